@@ -1,0 +1,115 @@
+/**
+ * `phong-lab solve FILE [--table] [--lang de|en]`: evaluates a scene file in
+ * float64 and prints JSON (or a table for an answer key). FILE `-` reads
+ * standard input. Exit status 0 on success, 2 on bad input or usage.
+ */
+import { readFileSync, statSync } from 'node:fs';
+import { solveScene } from '../scene/solve';
+import { limits } from '../scene/types';
+import { formatProblem, parseSceneText } from '../scene/validate';
+import { formatTable, type TableLanguage } from './table';
+
+export interface CliIO {
+  stdout: (text: string) => void;
+  stderr: (text: string) => void;
+  readStdin: () => string;
+}
+
+const usage = `usage: phong-lab solve FILE [--table] [--lang de|en]
+  FILE     a scene JSON file, or - for standard input
+  --table  print a readable table instead of JSON
+  --lang   language of the table: de (default) or en`;
+
+class InputError extends Error {}
+
+function readInput(file: string, io: CliIO): string {
+  if (file === '-') {
+    const text = io.readStdin();
+    if (text.length > limits.maxFileBytes) throw new InputError(`is too large (over ${limits.maxFileBytes / 1024 / 1024} MB)`);
+    return text;
+  }
+  let size: number;
+  try {
+    const st = statSync(file);
+    if (st.isDirectory()) throw new InputError('is a directory, not a scene file');
+    size = st.size;
+  } catch (e) {
+    if (e instanceof InputError) throw e;
+    const code = (e as NodeJS.ErrnoException).code;
+    throw new InputError(code === 'ENOENT' ? 'no such file' : `cannot be read (${code ?? 'unknown error'})`);
+  }
+  if (size > limits.maxFileBytes) {
+    throw new InputError(`is too large (${(size / 1024 / 1024).toFixed(1)} MB; at most ${limits.maxFileBytes / 1024 / 1024} MB)`);
+  }
+  const bytes = readFileSync(file);
+  return new TextDecoder('utf-8', { fatal: false }).decode(bytes);
+}
+
+export function run(argv: readonly string[], io: CliIO): number {
+  const [command, ...rest] = argv;
+  if (command === '--help' || command === '-h' || command === 'help') {
+    io.stdout(`${usage}\n`);
+    return 0;
+  }
+  if (command !== 'solve') {
+    io.stderr(`${command === undefined ? 'missing command' : `unknown command "${command}"`}\n${usage}\n`);
+    return 2;
+  }
+  let file: string | undefined;
+  let table = false;
+  let lang: TableLanguage = 'de';
+  for (let i = 0; i < rest.length; i++) {
+    const a = rest[i];
+    if (a === '--table') table = true;
+    else if (a === '--lang') {
+      const v = rest[++i];
+      if (v !== 'de' && v !== 'en') {
+        io.stderr(`--lang: must be de or en, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`);
+        return 2;
+      }
+      lang = v;
+    } else if (a.startsWith('--lang=')) {
+      const v = a.slice('--lang='.length);
+      if (v !== 'de' && v !== 'en') {
+        io.stderr(`--lang: must be de or en, got ${JSON.stringify(v)}\n`);
+        return 2;
+      }
+      lang = v;
+    } else if (a.startsWith('-') && a !== '-') {
+      io.stderr(`unknown option "${a}"\n${usage}\n`);
+      return 2;
+    } else if (file === undefined) file = a;
+    else {
+      io.stderr(`only one FILE may be given, got also "${a}"\n`);
+      return 2;
+    }
+  }
+  if (file === undefined) {
+    io.stderr(`missing FILE\n${usage}\n`);
+    return 2;
+  }
+  const label = file === '-' ? 'stdin' : file;
+  let text: string;
+  try {
+    text = readInput(file, io);
+  } catch (e) {
+    if (e instanceof InputError) {
+      io.stderr(`${label}: ${e.message}\n`);
+      return 2;
+    }
+    throw e;
+  }
+  const parsed = parseSceneText(text);
+  if (!parsed.ok) {
+    io.stderr(parsed.problems.map((p) => `${label}: ${formatProblem(p)}\n`).join(''));
+    return 2;
+  }
+  const solution = solveScene(parsed.scene);
+  io.stdout(table ? formatTable(parsed.scene, solution, lang) : `${formatJson(solution)}\n`);
+  return 0;
+}
+
+/** JSON with two-space indentation, but each array of numbers on one line. */
+export function formatJson(value: unknown): string {
+  return JSON.stringify(value, null, 2).replace(/\[\s+([-+\d.eE,\s]+?)\s+\]/g, (_, inner: string) => `[${inner.split(/,\s*/).join(', ')}]`);
+}

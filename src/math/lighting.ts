@@ -1,0 +1,237 @@
+/**
+ * The lecture's lighting equation ("Beleuchtungsgleichung"), in float64:
+ *
+ *   I = I_a·k_a + Σ_i f_att_i · ( I_d_i·k_d·max(0, N·L_i) + I_s_i·k_s·max(0, R_i·V)^n )
+ *
+ * Intensities and coefficients are RGB and multiplied componentwise; N·L and
+ * R·V are scalar products. Every vector is in camera coordinates: the eye is
+ * at the origin, so V = normalize(−P).
+ *
+ * Nothing here allocates per evaluation: callers create the result objects
+ * once (createPointShading) and `shade` overwrites them.
+ */
+import { attenuation } from './attenuation';
+import { reflectGLSLFromL, reflectLecture } from './reflect';
+import { diffuseFactor, specularFactor } from './specular';
+import { direction, dot, negate, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
+
+export type SpecularMode = 'lecture' | 'gated';
+export type ReflectFormula = 'lecture' | 'glsl';
+
+export interface LightingOptions {
+  /** `lecture`: the literal equation, specular counts even where N·L ≤ 0. `gated`: specular is 0 where N·L ≤ 0. */
+  specular: SpecularMode;
+  /** `lecture`: R = 2·N·(N·L) − L. `glsl`: R = reflect(−L, N). */
+  reflect: ReflectFormula;
+}
+
+export const defaultOptions: Readonly<LightingOptions> = { specular: 'lecture', reflect: 'lecture' };
+
+export interface Material {
+  ka: ReadonlyVec3;
+  kd: ReadonlyVec3;
+  ks: ReadonlyVec3;
+  /** specular exponent n ≥ 0 */
+  n: number;
+}
+
+/** A point light whose position is already in camera coordinates. */
+export interface CameraLight {
+  position: ReadonlyVec3;
+  Id: ReadonlyVec3;
+  Is: ReadonlyVec3;
+  /** (c1, c2, c3) of f_att */
+  attenuation: ReadonlyVec3;
+}
+
+/** Bit flags; `flagNames` turns them into the strings of the solve output. */
+export const Flags = {
+  /** zero-length normal, or a singular model-view: no direction, diffuse and specular 0 */
+  degenerateNormal: 1,
+  /** the light sits at the point (d = 0): this light's diffuse and specular 0 */
+  lightAtPoint: 2,
+  /** the eye sits at the point: every specular 0 */
+  eyeAtPoint: 4,
+  /** lecture mode, N·L ≤ 0, and still a specular contribution */
+  specularBehindSurface: 8,
+  /** a channel of I above 1 */
+  overexposed: 16,
+} as const;
+
+const flagOrder: ReadonlyArray<[number, string]> = [
+  [Flags.degenerateNormal, 'degenerate-normal'],
+  [Flags.lightAtPoint, 'light-at-point'],
+  [Flags.eyeAtPoint, 'eye-at-point'],
+  [Flags.specularBehindSurface, 'specular-behind-surface'],
+  [Flags.overexposed, 'overexposed'],
+];
+
+export function flagNames(flags: number): string[] {
+  const names: string[] = [];
+  for (const [bit, name] of flagOrder) if (flags & bit) names.push(name);
+  return names;
+}
+
+/** One light's terms at one point. */
+export interface LightTerm {
+  /** unit vector from the point to the light; (0,0,0) when undefined */
+  L: Vec3;
+  /** unit reflection of L about N; (0,0,0) when undefined */
+  R: Vec3;
+  /** distance from the point to the light */
+  d: number;
+  fatt: number;
+  /** raw cosine N·L in [−1, 1] */
+  NdotL: number;
+  /** raw cosine R·V in [−1, 1] */
+  RdotV: number;
+  /** max(0, N·L) */
+  diffuseFactor: number;
+  /** max(0, R·V)^n after the specular mode */
+  specularFactor: number;
+  /** f_att·I_d·k_d·max(0, N·L) */
+  diffuse: Vec3;
+  /** f_att·I_s·k_s·max(0, R·V)^n */
+  specular: Vec3;
+  flags: number;
+}
+
+export interface PointShading {
+  /** unit normal in camera coordinates, (0,0,0) if degenerate */
+  N: Vec3;
+  /** unit vector to the eye, (0,0,0) if the eye is at the point */
+  V: Vec3;
+  /** I_a·k_a */
+  ambient: Vec3;
+  lights: LightTerm[];
+  /** the sum, unclamped */
+  I: Vec3;
+  /** I clamped to [0, 1], what a display shows */
+  display: Vec3;
+  /** point-level flags: degenerate-normal, eye-at-point, overexposed */
+  flags: number;
+}
+
+export function createLightTerm(): LightTerm {
+  return {
+    L: [0, 0, 0], R: [0, 0, 0], d: 0, fatt: 1, NdotL: 0, RdotV: 0,
+    diffuseFactor: 0, specularFactor: 0, diffuse: [0, 0, 0], specular: [0, 0, 0], flags: 0,
+  };
+}
+
+export function createPointShading(lightCount: number): PointShading {
+  const lights: LightTerm[] = [];
+  for (let i = 0; i < lightCount; i++) lights.push(createLightTerm());
+  return { N: [0, 0, 0], V: [0, 0, 0], ambient: [0, 0, 0], lights, I: [0, 0, 0], display: [0, 0, 0], flags: 0 };
+}
+
+function clampCosine(c: number): number {
+  return c > 1 ? 1 : c < -1 ? -1 : c;
+}
+
+/**
+ * One light's contribution at point P with unit normal N and unit eye vector V
+ * (either may be (0,0,0) when undefined; pass the matching flags).
+ */
+export function evaluateLight(
+  out: LightTerm,
+  P: ReadonlyVec3,
+  N: ReadonlyVec3,
+  V: ReadonlyVec3,
+  pointFlags: number,
+  light: CameraLight,
+  material: Material,
+  options: LightingOptions,
+): LightTerm {
+  let flags = 0;
+  const d = direction(out.L, P, light.position);
+  // a distance beyond float64 (only for unvalidated input) saturates; a
+  // non-finite light position has no direction and counts as light-at-point
+  out.d = d === Infinity ? Number.MAX_VALUE : d > 0 ? d : 0;
+  const c = light.attenuation;
+  out.fatt = attenuation(c[0], c[1], c[2], out.d);
+
+  if (!(d > 0)) flags |= Flags.lightAtPoint;
+  if (flags & Flags.lightAtPoint || pointFlags & Flags.degenerateNormal) {
+    set(out.L, 0, 0, 0);
+    set(out.R, 0, 0, 0);
+    out.NdotL = 0;
+    out.RdotV = 0;
+    out.diffuseFactor = 0;
+    out.specularFactor = 0;
+    set(out.diffuse, 0, 0, 0);
+    set(out.specular, 0, 0, 0);
+    out.flags = flags;
+    return out;
+  }
+
+  const L = out.L;
+  const NdotL = clampCosine(dot(N, L));
+  out.NdotL = NdotL;
+  out.diffuseFactor = diffuseFactor(NdotL);
+
+  if (options.reflect === 'glsl') reflectGLSLFromL(out.R, N, L);
+  else reflectLecture(out.R, N, L);
+
+  if (pointFlags & Flags.eyeAtPoint) {
+    out.RdotV = 0;
+    out.specularFactor = 0;
+  } else {
+    out.RdotV = clampCosine(dot(out.R, V));
+    out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(out.RdotV, material.n);
+  }
+
+  const fd = out.fatt * out.diffuseFactor;
+  const fs = out.fatt * out.specularFactor;
+  const Id = light.Id, Is = light.Is, kd = material.kd, ks = material.ks;
+  set(out.diffuse, fd * Id[0] * kd[0], fd * Id[1] * kd[1], fd * Id[2] * kd[2]);
+  set(out.specular, fs * Is[0] * ks[0], fs * Is[1] * ks[1], fs * Is[2] * ks[2]);
+  if (NdotL <= 0 && (out.specular[0] > 0 || out.specular[1] > 0 || out.specular[2] > 0)) {
+    flags |= Flags.specularBehindSurface;
+  }
+  out.flags = flags;
+  return out;
+}
+
+/**
+ * The whole equation at one point, in camera coordinates.
+ * `Nraw` is the (not necessarily unit) normal in camera coordinates; it is
+ * normalised here. `out.lights` must have one entry per light.
+ */
+export function shade(
+  out: PointShading,
+  P: ReadonlyVec3,
+  Nraw: ReadonlyVec3,
+  Ia: ReadonlyVec3,
+  material: Material,
+  lights: readonly CameraLight[],
+  options: LightingOptions = defaultOptions,
+  extraFlags = 0,
+): PointShading {
+  let flags = extraFlags & Flags.degenerateNormal;
+  if (flags & Flags.degenerateNormal || !(normalize(out.N, Nraw) > 0)) {
+    flags |= Flags.degenerateNormal;
+    set(out.N, 0, 0, 0);
+  }
+  // the eye is the origin of camera coordinates: V points from P to (0,0,0)
+  if (!(normalize(out.V, negate(out.V, P)) > 0)) flags |= Flags.eyeAtPoint;
+
+  const ka = material.ka;
+  set(out.ambient, Ia[0] * ka[0], Ia[1] * ka[1], Ia[2] * ka[2]);
+  let r = out.ambient[0], g = out.ambient[1], b = out.ambient[2];
+  for (let i = 0; i < lights.length; i++) {
+    const t = evaluateLight(out.lights[i], P, out.N, out.V, flags, lights[i], material, options);
+    r += t.diffuse[0] + t.specular[0];
+    g += t.diffuse[1] + t.specular[1];
+    b += t.diffuse[2] + t.specular[2];
+  }
+  set(out.I, r, g, b);
+  if (r > 1 || g > 1 || b > 1) flags |= Flags.overexposed;
+  set(out.display, clamp01(r), clamp01(g), clamp01(b));
+  out.flags = flags;
+  return out;
+}
+
+function clamp01(x: number): number {
+  return x > 1 ? 1 : x > 0 ? x : 0;
+}

@@ -1,0 +1,17 @@
+/**
+ * The specular factor max(0, R·V)^n.
+ *
+ * n = 0 gives 1 for every R·V, including 0 (0^0 = 1, as Math.pow and the
+ * lecture's equation read literally). R·V is clamped to at most 1 so that
+ * rounding in unit vectors cannot push the factor above 1 for huge n.
+ */
+export function specularFactor(RdotV: number, n: number): number {
+  if (n === 0) return 1;
+  const c = RdotV > 0 ? (RdotV < 1 ? RdotV : 1) : 0;
+  return Math.pow(c, n);
+}
+
+/** The diffuse factor max(0, N·L), clamped to at most 1 against rounding. */
+export function diffuseFactor(NdotL: number): number {
+  return NdotL > 0 ? (NdotL < 1 ? NdotL : 1) : 0;
+}

@@ -1,0 +1,54 @@
+import { expect, test } from '@playwright/test';
+
+test('the page loads with the typeset equation, no console error and no foreign request', async ({ page, baseURL }) => {
+  const errors: string[] = [];
+  const foreign: string[] = [];
+  const origin = new URL(baseURL!).origin;
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('request', (r) => {
+    const url = new URL(r.url());
+    if (!['data:', 'blob:'].includes(url.protocol) && url.origin !== origin) foreign.push(r.url());
+  });
+
+  await page.goto('/');
+  await expect(page.locator('h1')).toHaveText('Phong Lab');
+  const eq = page.locator('#equation .katex-display');
+  await expect(eq).toBeVisible();
+  // KaTeX's MathML copy holds the symbols; the HTML part is what is seen
+  await expect(page.locator('#equation .katex-mathml')).toContainText('max');
+  await expect(page.locator('#equation .katex-html')).toContainText('diffus');
+  // the KaTeX fonts were bundled and actually loaded
+  await page.evaluate(() => document.fonts.ready);
+  const fontLoaded = await page.evaluate(() => document.fonts.check('20px KaTeX_Main'));
+  expect(fontLoaded).toBe(true);
+
+  const webgl2 = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return null;
+    return { version: gl.getParameter(gl.VERSION) as string, floatTargets: !!gl.getExtension('EXT_color_buffer_float') };
+  });
+  expect(webgl2, 'WebGL2 context').not.toBeNull();
+  expect(webgl2!.version).toContain('WebGL 2.0');
+
+  expect(errors).toEqual([]);
+  expect(foreign).toEqual([]);
+});
+
+test('the language toggle switches to English and back, and is remembered', async ({ page }) => {
+  await page.goto('/');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'de');
+  await expect(page.locator('#eq-heading')).toHaveText('Die Beleuchtungsgleichung');
+  const toggle = page.getByRole('button', { name: 'Switch to English' });
+  await toggle.focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+  await expect(page.locator('#eq-heading')).toHaveText('The lighting equation');
+  await expect(page.locator('#equation .katex-html')).toContainText('diffuse');
+  await page.reload();
+  await expect(page.locator('#eq-heading')).toHaveText('The lighting equation');
+  await page.getByRole('button', { name: 'Auf Deutsch umschalten' }).click();
+  await expect(page.locator('#eq-heading')).toHaveText('Die Beleuchtungsgleichung');
+});
