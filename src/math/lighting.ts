@@ -13,7 +13,7 @@
 import { attenuation } from './attenuation';
 import { reflectGLSLFromL, reflectLecture } from './reflect';
 import { diffuseFactor, specularFactor } from './specular';
-import { direction, dot, negate, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
+import { direction, dot, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
 
 export type SpecularMode = 'lecture' | 'gated';
 export type ReflectFormula = 'lecture' | 'glsl';
@@ -214,7 +214,7 @@ export function shade(
     set(out.N, 0, 0, 0);
   }
   // the eye is the origin of camera coordinates: V points from P to (0,0,0)
-  if (!(normalize(out.V, negate(out.V, P)) > 0)) flags |= Flags.eyeAtPoint;
+  if (!(normalize(out.V, set(out.V, 0 - P[0], 0 - P[1], 0 - P[2])) > 0)) flags |= Flags.eyeAtPoint;
 
   const ka = material.ka;
   set(out.ambient, Ia[0] * ka[0], Ia[1] * ka[1], Ia[2] * ka[2]);

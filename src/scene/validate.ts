@@ -5,6 +5,7 @@
  * Scene with defaults filled in, never the input object itself.
  */
 import { lookAtProblem } from '../math/mat4';
+import { locateJsonError } from './json-error';
 import { limits, type Scene, type SceneLight, type ScenePoint, type XYZ } from './types';
 
 export interface SceneProblem {
@@ -252,13 +253,7 @@ export function parseSceneText(text: string): ParseResult {
 }
 
 function jsonErrorText(text: string, e: unknown): string {
-  const message = e instanceof Error ? e.message : String(e);
-  const m = /position (\d+)/.exec(message);
-  const reason = message.replace(/\s*in JSON at position \d+.*$/, '').replace(/, ".*" is not valid JSON$/s, '');
-  if (!m) return reason;
-  const pos = Number(m[1]);
-  const before = text.slice(0, pos);
-  const line = before.split('\n').length;
-  const column = pos - before.lastIndexOf('\n');
-  return `${reason} at line ${line}, column ${column}`;
+  const where = locateJsonError(text);
+  if (where) return `${where.reason} at line ${where.line}, column ${where.column}`;
+  return e instanceof Error ? e.message : String(e);
 }

@@ -1,0 +1,119 @@
+import { describe, expect, it } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, mkdirSync, truncateSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { run } from '../../../src/cli/main';
+
+const dir = mkdtempSync(join(tmpdir(), 'phong-lab-cli-'));
+const example = readFileSync('examples/reflection.json', 'utf8');
+
+function cli(args: string[], stdin = ''): { code: number; out: string; err: string } {
+  let out = '';
+  let err = '';
+  const code = run(args, { stdout: (t) => (out += t), stderr: (t) => (err += t), readStdin: () => stdin });
+  return { code, out, err };
+}
+
+function file(name: string, content: string): string {
+  const p = join(dir, name);
+  writeFileSync(p, content);
+  return p;
+}
+
+describe('phong-lab solve', () => {
+  it('prints the solution as JSON, and reads standard input with -', () => {
+    const r = cli(['solve', 'examples/reflection.json']);
+    expect(r.code).toBe(0);
+    expect(r.err).toBe('');
+    const sol = JSON.parse(r.out);
+    const light = sol.points[0].lights[0];
+    expect(light.NdotL).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(light.diffuseFactor).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(light.flags).toEqual([]);
+    expect(sol.points[0].flags).toEqual(['overexposed']);
+    expect(Object.keys(light)).toEqual(['L', 'R', 'd', 'fatt', 'NdotL', 'RdotV', 'diffuseFactor', 'specularFactor', 'diffuse', 'specular', 'flags']);
+    expect(Object.keys(sol.points[0])).toEqual(['position', 'N', 'V', 'ambient', 'lights', 'I', 'display', 'flags']);
+    const viaStdin = cli(['solve', '-'], example);
+    expect(viaStdin.out).toBe(r.out);
+  });
+
+  it('round-trips: the printed numbers are float64 values that parse back exactly', () => {
+    const r = cli(['solve', 'examples/reflection.json']);
+    const sol = JSON.parse(r.out);
+    expect(JSON.stringify(JSON.parse(JSON.stringify(sol)))).toBe(JSON.stringify(sol));
+    const I = sol.points[0].I;
+    expect(I[0]).toBe(sol.points[0].ambient[0] + (sol.points[0].lights[0].diffuse[0] + sol.points[0].lights[0].specular[0]));
+  });
+
+  it('prints a German table by default and an English one with --lang en', () => {
+    const de = cli(['solve', 'examples/reflection.json', '--table']);
+    expect(de.code).toBe(0);
+    expect(de.out).toContain('Punkt 1');
+    expect(de.out).toContain('0,7071');
+    expect(de.out).toContain('überbelichtet');
+    const en = cli(['solve', '--table', '--lang', 'en', 'examples/reflection.json']);
+    expect(en.out).toContain('Point 1');
+    expect(en.out).toContain('0.7071');
+    expect(en.out).toContain('overexposed');
+  });
+
+  it('bad scene content exits with 2 and lists every problem with its path', () => {
+    const scene = JSON.parse(example);
+    scene.lights[0].Id[2] = -0.5;
+    scene.material.kd = [1, 1];
+    const r = cli(['solve', file('bad.json', JSON.stringify(scene))]);
+    expect(r.code).toBe(2);
+    expect(r.out).toBe('');
+    const lines = r.err.trim().split('\n');
+    expect(lines).toContain(`${join(dir, 'bad.json')}: lights[0].Id[2]: must be a finite number >= 0, got -0.5`);
+    expect(lines).toContain(`${join(dir, 'bad.json')}: material.kd: must be an array of 3 numbers, got an array of 2 items`);
+  });
+
+  it.each([
+    ['missing.json', null, 'no such file'],
+    ['empty.json', '', 'is empty'],
+    ['notjson.json', 'hello', 'is not valid JSON: expected a value, found "h" at line 1, column 1'],
+    ['trailing.json', '{"ambient": [1,2,3],}', 'trailing comma'],
+    ['array.json', '[1, 2]', 'scene: must be an object'],
+  ])('%s gives a clear message and status 2', (name, content, message) => {
+    const path = content === null ? join(dir, name) : file(name, content);
+    const r = cli(['solve', path]);
+    expect(r.code).toBe(2);
+    expect(r.err).toContain(message);
+    expect(r.err).not.toMatch(/\n\s+at /); // no stack trace
+  });
+
+  it('refuses a file over 50 MB without reading it', () => {
+    const p = file('huge.json', '');
+    truncateSync(p, 50 * 1024 * 1024 + 1);
+    const r = cli(['solve', p]);
+    expect(r.code).toBe(2);
+    expect(r.err).toMatch(/is too large \(50\.0 MB; at most 50 MB\)/);
+  });
+
+  it('a directory, a usage error and an unknown option are status 2 with a message', () => {
+    mkdirSync(join(dir, 'sub'), { recursive: true });
+    expect(cli(['solve', join(dir, 'sub')]).err).toContain('is a directory');
+    expect(cli([]).code).toBe(2);
+    expect(cli(['frobnicate']).err).toContain('unknown command "frobnicate"');
+    expect(cli(['solve']).err).toContain('missing FILE');
+    expect(cli(['solve', 'a', '--color']).err).toContain('unknown option "--color"');
+    expect(cli(['solve', 'a', '--lang', 'fr']).err).toContain('--lang: must be de or en, got "fr"');
+  });
+});
+
+describe('npx phong-lab (the installed command)', () => {
+  it('runs with no build step and prints only JSON on stdout', () => {
+    const r = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: example, encoding: 'utf8', timeout: 60_000 });
+    expect(r.status).toBe(0);
+    expect(JSON.parse(r.stdout).points).toHaveLength(1);
+  });
+
+  it('exits with 2 and the path on bad input', () => {
+    const r = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: '{"ambient": 1}', encoding: 'utf8', timeout: 60_000 });
+    expect(r.status).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr).toContain('stdin: ambient: must be an array of 3 numbers, got 1');
+  });
+});

@@ -1,0 +1,184 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { createPointShading, flagNames, Flags, shade, type CameraLight, type Material } from '../../../src/math/lighting';
+
+const s = Math.SQRT1_2;
+
+function light(position: [number, number, number], over: Partial<CameraLight> = {}): CameraLight {
+  return { position, Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0], ...over };
+}
+
+describe('shade: the equation term by term', () => {
+  // camera coordinates: P = (0,0,−2), N = (0,0,1), so V = (0,0,1);
+  // the light at (1,0,−1) gives L = (1/√2, 0, 1/√2), R = (−1/√2, 0, 1/√2), d = √2
+  const material: Material = { ka: [1, 0.5, 0], kd: [0.8, 0.8, 0.8], ks: [0.5, 0.5, 0.5], n: 2 };
+  const lights = [light([1, 0, -1], { Id: [1, 0.5, 0], attenuation: [0, 0, 1] })];
+  const out = shade(createPointShading(1), [0, 0, -2], [0, 0, 3], [0.2, 0.2, 0.2], material, lights);
+  const t = out.lights[0];
+
+  it('finds N, V, L, R and d in camera coordinates', () => {
+    expect(out.N).toEqual([0, 0, 1]);
+    expect(out.V).toEqual([0, 0, 1]);
+    expect(t.L[0]).toBeCloseTo(s, 15);
+    expect(t.L[2]).toBeCloseTo(s, 15);
+    expect(t.R[0]).toBeCloseTo(-s, 15);
+    expect(t.R[2]).toBeCloseTo(s, 15);
+    expect(t.d).toBeCloseTo(Math.SQRT2, 15);
+  });
+
+  it('computes each factor and each RGB term', () => {
+    expect(out.ambient).toEqual([0.2, 0.1, 0]);
+    expect(t.fatt).toBeCloseTo(0.5, 15); // 1/(0 + 0·d + 1·d²) with d² = 2
+    expect(t.NdotL).toBeCloseTo(s, 15);
+    expect(t.diffuseFactor).toBeCloseTo(s, 15);
+    expect(t.RdotV).toBeCloseTo(s, 15);
+    expect(t.specularFactor).toBeCloseTo(0.5, 15);
+    expect(t.diffuse[0]).toBeCloseTo(0.5 * s * 0.8, 15);
+    expect(t.diffuse[1]).toBeCloseTo(0.5 * s * 0.4, 15);
+    expect(t.diffuse[2]).toBe(0);
+    for (const c of t.specular) expect(c).toBeCloseTo(0.125, 15);
+    expect(out.I[0]).toBeCloseTo(0.2 + 0.4 * s + 0.125, 15);
+    expect(out.I[1]).toBeCloseTo(0.1 + 0.2 * s + 0.125, 15);
+    expect(out.I[2]).toBeCloseTo(0.125, 15);
+    expect(out.display).toEqual(out.I);
+    expect(out.flags).toBe(0);
+    expect(t.flags).toBe(0);
+  });
+
+  it('sums several lights', () => {
+    const two = shade(createPointShading(2), [0, 0, -2], [0, 0, 1], [0, 0, 0], material, [lights[0], lights[0]]);
+    for (let i = 0; i < 3; i++) expect(two.I[i]).toBeCloseTo(2 * (out.I[i] - out.ambient[i]), 15);
+  });
+
+  it('flags overexposure and clamps only the display value', () => {
+    const hot = shade(createPointShading(1), [0, 0, -1], [0, 0, 1], [0, 0, 0], { ...material, kd: [3, 3, 3] }, [light([0, 0, 0])]);
+    expect(hot.I[0]).toBeGreaterThan(1);
+    expect(hot.display).toEqual([1, 1, 1]);
+    expect(flagNames(hot.flags)).toEqual(['overexposed']);
+  });
+});
+
+describe('specular modes', () => {
+  // N·L < 0 but R·V > 0: P = (−1,0,0) so V = (1,0,0); L = (−0.6, 0, −0.8), R = (0.6, 0, −0.8)
+  const material: Material = { ka: [0, 0, 0], kd: [1, 1, 1], ks: [1, 1, 1], n: 3 };
+  const lights = [light([-1.6, 0, -0.8])];
+
+  it('lecture mode counts specular behind the surface, and flags it', () => {
+    const out = shade(createPointShading(1), [-1, 0, 0], [0, 0, 1], [0, 0, 0], material, lights, { specular: 'lecture', reflect: 'lecture' });
+    const t = out.lights[0];
+    expect(t.NdotL).toBeCloseTo(-0.8, 15);
+    expect(t.diffuseFactor).toBe(0);
+    expect(t.RdotV).toBeCloseTo(0.6, 15);
+    expect(t.specularFactor).toBeCloseTo(0.216, 15);
+    expect(flagNames(t.flags)).toEqual(['specular-behind-surface']);
+  });
+
+  it('gated mode gives 0 there', () => {
+    const out = shade(createPointShading(1), [-1, 0, 0], [0, 0, 1], [0, 0, 0], material, lights, { specular: 'gated', reflect: 'lecture' });
+    expect(out.lights[0].specularFactor).toBe(0);
+    expect(out.lights[0].specular).toEqual([0, 0, 0]);
+    expect(out.lights[0].flags).toBe(0);
+  });
+
+  it('the GLSL reflect formula gives the same R', () => {
+    const a = shade(createPointShading(1), [-1, 0, 0], [0, 0, 1], [0, 0, 0], material, lights, { specular: 'lecture', reflect: 'lecture' });
+    const b = shade(createPointShading(1), [-1, 0, 0], [0, 0, 1], [0, 0, 0], material, lights, { specular: 'lecture', reflect: 'glsl' });
+    for (let i = 0; i < 3; i++) expect(b.lights[0].R[i]).toBeCloseTo(a.lights[0].R[i], 15);
+  });
+
+  it('n = 0 gives a specular factor of 1 even where R·V ≤ 0 (0^0 = 1)', () => {
+    const out = shade(createPointShading(1), [0, 0, -1], [0, 0, 1], [0, 0, 0], { ...material, n: 0 }, [light([5, 0, -1])]);
+    expect(out.lights[0].RdotV).toBeLessThanOrEqual(0);
+    expect(out.lights[0].specularFactor).toBe(1);
+  });
+});
+
+describe('degenerate input is finite and flagged', () => {
+  const material: Material = { ka: [0.1, 0.1, 0.1], kd: [1, 1, 1], ks: [1, 1, 1], n: 0 };
+
+  it('a zero normal makes every diffuse and specular 0 (degenerate-normal)', () => {
+    const out = shade(createPointShading(2), [0, 0, -1], [0, 0, 0], [1, 1, 1], material, [light([0, 1, 0]), light([1, 0, 0])]);
+    expect(flagNames(out.flags)).toEqual(['degenerate-normal']);
+    for (const t of out.lights) {
+      expect(t.diffuseFactor).toBe(0);
+      expect(t.specularFactor).toBe(0);
+      expect(t.L).toEqual([0, 0, 0]);
+    }
+    expect(out.I).toEqual([0.1, 0.1, 0.1]);
+  });
+
+  it('a singular model-view, passed as a flag, does the same', () => {
+    const out = shade(createPointShading(1), [0, 0, -1], [0, 0, 1], [1, 1, 1], material, [light([0, 1, 0])], undefined, Flags.degenerateNormal);
+    expect(flagNames(out.flags)).toEqual(['degenerate-normal']);
+    expect(out.N).toEqual([0, 0, 0]);
+  });
+
+  it('a light at the point makes only that light 0 (light-at-point)', () => {
+    const out = shade(createPointShading(2), [0, 0, -1], [0, 0, 1], [0, 0, 0], material, [light([0, 0, -1]), light([0, 0, 0])]);
+    expect(flagNames(out.lights[0].flags)).toEqual(['light-at-point']);
+    expect(out.lights[0].d).toBe(0);
+    expect(out.lights[0].diffuse).toEqual([0, 0, 0]);
+    expect(out.lights[0].specular).toEqual([0, 0, 0]);
+    expect(out.lights[1].diffuseFactor).toBe(1);
+  });
+
+  it('the eye at the point makes every specular 0 (eye-at-point)', () => {
+    const out = shade(createPointShading(1), [0, 0, 0], [0, 0, 1], [0, 0, 0], material, [light([0, 0, 1])]);
+    expect(flagNames(out.flags)).toEqual(['eye-at-point']);
+    expect(out.V).toEqual([0, 0, 0]);
+    expect(out.lights[0].specularFactor).toBe(0);
+    expect(out.lights[0].diffuseFactor).toBe(1);
+  });
+
+  it('non-finite vectors from unvalidated input never produce NaN', () => {
+    const out = shade(createPointShading(1), [NaN, 0, 0], [Infinity, 0, 0], [1, 1, 1], material, [light([NaN, 1, 1])]);
+    for (const v of [out.N, out.V, out.I, out.display, out.lights[0].L, out.lights[0].R, out.lights[0].diffuse]) {
+      for (const x of v) expect(Number.isFinite(x)).toBe(true);
+    }
+  });
+});
+
+describe('bounds (property)', () => {
+  const coord = fc.oneof(
+    fc.double({ min: -1e30, max: 1e30, noNaN: true }),
+    fc.constantFrom(0, -0, 1e-30, -1e-17, 1e-17),
+  );
+  const v3 = fc.tuple(coord, coord, coord);
+  const rgb = fc.tuple(fc.double({ min: 0, max: 2, noNaN: true }), fc.double({ min: 0, max: 2, noNaN: true }), fc.double({ min: 0, max: 2, noNaN: true }));
+  const atten = fc.tuple(fc.double({ min: 0, max: 10, noNaN: true }), fc.double({ min: 0, max: 10, noNaN: true }), fc.double({ min: 0, max: 10, noNaN: true }));
+  const lightArb = fc.record({ position: v3, Id: rgb, Is: rgb, attenuation: atten });
+
+  it('every output is finite and within its range; vectors are unit or zero', () => {
+    fc.assert(
+      fc.property(
+        v3, v3, rgb, rgb, rgb, rgb, fc.oneof(fc.constantFrom(0, 1, 10000), fc.double({ min: 0, max: 10000, noNaN: true })),
+        fc.array(lightArb, { maxLength: 4 }), fc.constantFrom('lecture', 'gated'), fc.constantFrom('lecture', 'glsl'),
+        (P, N, Ia, ka, kd, ks, n, lights, specular, reflect) => {
+          const out = shade(createPointShading(lights.length), P, N, Ia, { ka, kd, ks, n }, lights, { specular, reflect } as const);
+          const unitOrZero = (v: ArrayLike<number>) => {
+            const len = Math.hypot(v[0], v[1], v[2]);
+            expect(len === 0 || Math.abs(len - 1) < 1e-14).toBe(true);
+          };
+          unitOrZero(out.N);
+          unitOrZero(out.V);
+          for (const x of out.I) expect(Number.isFinite(x) && x >= 0).toBe(true);
+          for (const x of out.display) expect(x >= 0 && x <= 1).toBe(true);
+          for (const t of out.lights) {
+            unitOrZero(t.L);
+            unitOrZero(t.R);
+            expect(t.fatt >= 0 && t.fatt <= 1).toBe(true);
+            expect(t.NdotL >= -1 && t.NdotL <= 1).toBe(true);
+            expect(t.RdotV >= -1 && t.RdotV <= 1).toBe(true);
+            expect(t.diffuseFactor >= 0 && t.diffuseFactor <= 1).toBe(true);
+            expect(t.specularFactor >= 0 && t.specularFactor <= 1).toBe(true);
+            expect(t.d >= 0 && Number.isFinite(t.d)).toBe(true);
+            if (specular === 'gated' && t.NdotL <= 0) expect(t.specularFactor).toBe(0);
+            if (t.flags & Flags.specularBehindSurface) expect(t.NdotL).toBeLessThanOrEqual(0);
+          }
+          if ((out.I[0] > 1 || out.I[1] > 1 || out.I[2] > 1) !== !!(out.flags & Flags.overexposed)) throw new Error('overexposed flag wrong');
+        },
+      ),
+      { seed: 11, numRuns: 3000 },
+    );
+  });
+});
