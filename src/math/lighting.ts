@@ -23,6 +23,11 @@ export interface LightingOptions {
   specular: SpecularMode;
   /** `lecture`: R = 2·N·(N·L) − L. `glsl`: R = reflect(−L, N). */
   reflect: ReflectFormula;
+  /**
+   * `phong` (default): the lecture's max(0, R·V)^n. `blinn`: Blinn-Phong's
+   * max(0, N·H)^n with H = normalize(L + V), for comparison in the renderer.
+   */
+  highlight?: 'phong' | 'blinn';
 }
 
 export const defaultOptions: Readonly<LightingOptions> = { specular: 'lecture', reflect: 'lecture' };
@@ -85,6 +90,9 @@ export interface LightTerm {
   NdotL: number;
   /** raw cosine R·V in [−1, 1] */
   RdotV: number;
+  /** Blinn-Phong only: the half vector H = normalize(L + V) and N·H; zero otherwise */
+  H: Vec3;
+  NdotH: number;
   /** max(0, N·L) */
   diffuseFactor: number;
   /** max(0, R·V)^n after the specular mode */
@@ -114,7 +122,7 @@ export interface PointShading {
 
 export function createLightTerm(): LightTerm {
   return {
-    L: [0, 0, 0], R: [0, 0, 0], d: 0, fatt: 1, NdotL: 0, RdotV: 0,
+    L: [0, 0, 0], R: [0, 0, 0], d: 0, fatt: 1, NdotL: 0, RdotV: 0, H: [0, 0, 0], NdotH: 0,
     diffuseFactor: 0, specularFactor: 0, diffuse: [0, 0, 0], specular: [0, 0, 0], flags: 0,
   };
 }
@@ -144,6 +152,8 @@ export function evaluateLight(
   options: LightingOptions,
 ): LightTerm {
   let flags = 0;
+  set(out.H, 0, 0, 0);
+  out.NdotH = 0;
   const d = direction(out.L, P, light.position);
   // a distance beyond float64 (only for unvalidated input) saturates; a
   // non-finite light position has no direction and counts as light-at-point
@@ -178,7 +188,14 @@ export function evaluateLight(
     out.specularFactor = 0;
   } else {
     out.RdotV = clampCosine(dot(out.R, V));
-    out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(out.RdotV, material.n);
+    let cosine = out.RdotV;
+    if (options.highlight === 'blinn') {
+      const H = out.H;
+      set(H, L[0] + V[0], L[1] + V[1], L[2] + V[2]);
+      normalize(H, H); // L = −V leaves no half vector: H = 0, N·H = 0
+      out.NdotH = cosine = clampCosine(dot(N, H));
+    }
+    out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(cosine, material.n);
   }
 
   const fd = out.fatt * out.diffuseFactor;

@@ -1,0 +1,128 @@
+// The lecture's lighting equation in camera coordinates, term for term as
+// src/math/lighting.ts. Included by the vertex shader (flat, Gouraud) and the
+// fragment shader (per-fragment Phong).
+//
+// Specialised programs get constants through #define: NUM_LIGHTS, HAS_AMBIENT,
+// HAS_DIFFUSE, HAS_SPECULAR (0 or 1) and USE_BLINN, USE_GATED,
+// USE_REFLECT_GLSL, USE_NAIVE_POW (true or false). The
+// generic program (GENERIC) reads the same switches from uniforms, so one
+// program covers every scene while a specialised one compiles.
+
+#ifdef GENERIC
+  #define MAX_LIGHTS 16
+  uniform int u_lightCount;
+  uniform vec3 u_terms;          // ambient, diffuse, specular: 1.0 on, 0.0 off
+  uniform ivec4 u_modes;         // blinn, gated, reflectGlsl, naivePow
+  #define LIGHT_COUNT u_lightCount
+  #define USE_BLINN (u_modes.x != 0)
+  #define USE_GATED (u_modes.y != 0)
+  #define USE_REFLECT_GLSL (u_modes.z != 0)
+  #define USE_NAIVE_POW (u_modes.w != 0)
+  #define HAS_AMBIENT 1
+  #define HAS_DIFFUSE 1
+  #define HAS_SPECULAR 1
+  #define TERM_AMBIENT u_terms.x
+  #define TERM_DIFFUSE u_terms.y
+  #define TERM_SPECULAR u_terms.z
+#else
+  #define MAX_LIGHTS NUM_LIGHTS
+  #define LIGHT_COUNT NUM_LIGHTS
+  #define TERM_AMBIENT 1.0
+  #define TERM_DIFFUSE 1.0
+  #define TERM_SPECULAR 1.0
+#endif
+
+#if HAS_AMBIENT
+uniform vec3 u_Ia;
+uniform vec3 u_ka;
+#endif
+
+#if MAX_LIGHTS > 0
+uniform vec3 u_lightPosition[MAX_LIGHTS];   // camera coordinates
+uniform vec3 u_attenuation[MAX_LIGHTS];     // c1, c2, c3
+#if HAS_DIFFUSE
+uniform vec3 u_kd;
+uniform vec3 u_Id[MAX_LIGHTS];
+#endif
+#if HAS_SPECULAR
+uniform vec3 u_ks;
+uniform float u_n;
+uniform vec3 u_Is[MAX_LIGHTS];
+#endif
+#endif
+
+// f_att = min(1, 1/(c1 + c2·d + c3·d²)); a zero denominator means no attenuation
+float attenuation(vec3 c, float d) {
+  float denominator = c.x + c.y * d + c.z * d * d;
+  return denominator > 0.0 ? min(1.0, 1.0 / denominator) : 1.0;
+}
+
+// (1 − s)^n for s = 1 − cos α in [0, 2], without pow's loss of precision:
+// for unit a and b, 1 − a·b = |a − b|²/2 keeps full precision where a·b
+// rounds to 1, and log(1 − s) comes from its series for small s.
+// n = 0 gives 1 (0^0 = 1); s ≥ 1 (cos α ≤ 0) gives 0.
+float powOneMinus(float s, float n) {
+  if (n == 0.0) return 1.0;
+  if (s >= 1.0) return 0.0;
+  float logc;
+  if (s < 0.125) {
+    // log(1 − s) = −(s + s²/2 + s³/3 + …), ten terms: remainder below 1e-11
+    logc = -s * (1.0 + s * (1.0 / 2.0 + s * (1.0 / 3.0 + s * (1.0 / 4.0 + s * (1.0 / 5.0
+         + s * (1.0 / 6.0 + s * (1.0 / 7.0 + s * (1.0 / 8.0 + s * (1.0 / 9.0 + s * (1.0 / 10.0))))))))));
+  } else {
+    logc = log(1.0 - s);
+  }
+  return exp(n * logc);
+}
+
+// max(0, a·b)^n for unit a, b; the naive form is kept to show the difference
+float specularPower(vec3 a, vec3 b, float n) {
+  if (USE_NAIVE_POW) {
+    if (n == 0.0) return 1.0;   // GLSL leaves pow(0, 0) undefined
+    return pow(max(0.0, dot(a, b)), n);
+  }
+  vec3 diff = a - b;
+  return powOneMinus(0.5 * dot(diff, diff), n);
+}
+
+// I at camera-space point P with unit normal N
+vec3 lighting(vec3 P, vec3 N) {
+  vec3 I = vec3(0.0);
+#if HAS_AMBIENT
+  I += TERM_AMBIENT * u_Ia * u_ka;
+#endif
+#if MAX_LIGHTS > 0 && (HAS_DIFFUSE || HAS_SPECULAR)
+  vec3 V = normalize(-P);      // the eye is the origin of camera coordinates
+  bool eyeAtPoint = dot(P, P) == 0.0;
+  // a zero normal (degenerate-normal) has no direction: no diffuse, no specular
+  int count = dot(N, N) == 0.0 ? 0 : LIGHT_COUNT;
+  for (int i = 0; i < MAX_LIGHTS; ++i) {
+    if (i >= count) break;
+    vec3 toLight = u_lightPosition[i] - P;
+    float d = length(toLight);
+    if (d == 0.0) continue;    // light at the point: no direction, no contribution
+    vec3 L = toLight / d;
+    float NdotL = dot(N, L);
+    float fatt = attenuation(u_attenuation[i], d);
+    vec3 term = vec3(0.0);
+  #if HAS_DIFFUSE
+    term += TERM_DIFFUSE * u_Id[i] * u_kd * max(0.0, NdotL);
+  #endif
+  #if HAS_SPECULAR
+    if (!eyeAtPoint && !(USE_GATED && NdotL <= 0.0)) {
+      float factor;
+      if (USE_BLINN) {
+        vec3 H = normalize(L + V);
+        factor = specularPower(N, H, u_n);
+      } else {
+        vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) : 2.0 * N * NdotL - L;
+        factor = specularPower(R, V, u_n);
+      }
+      term += TERM_SPECULAR * u_Is[i] * u_ks * factor;
+    }
+  #endif
+    I += fatt * term;
+  }
+#endif
+  return I;
+}

@@ -1,0 +1,609 @@
+/**
+ * The 3D view's engine: draws a mesh lit by the lecture's equation.
+ *
+ * Everything the shader needs in camera coordinates (light positions × View,
+ * Model·View, the normal matrix) is computed on the CPU in float64 and
+ * uploaded when it changes. Programs are specialised per scene (light count,
+ * which terms are non-zero, modes); while a new variant compiles and warms,
+ * a generic program that reads the same switches from uniforms draws
+ * identical pixels. Nothing is drawn unless something changed.
+ */
+import { mat4 as glMat4 } from 'gl-matrix';
+import { lookAt, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import type { Mesh } from '../mesh/types';
+import { bounds } from '../mesh/types';
+import type { Scene, SceneLight } from '../scene/types';
+import { deleteGeometry, drawGeometry, flatGeometry, hedgehogGeometry, smoothGeometry, type Geometry } from './geometry';
+import { ProgramCache, type Program } from './program';
+import type { Defines } from './shader-source';
+import meshVert from '../../shaders/mesh.vert.glsl?raw';
+import meshFrag from '../../shaders/mesh.frag.glsl?raw';
+import hedgehogVert from '../../shaders/hedgehog.vert.glsl?raw';
+import gizmoVert from '../../shaders/gizmo.vert.glsl?raw';
+import solidFrag from '../../shaders/solid.frag.glsl?raw';
+
+export type ShadingMethod = 'flat' | 'gouraud' | 'phong';
+export type ReflectionModel = 'phong' | 'blinn';
+export type TermView = 'full' | 'ambient' | 'diffuse' | 'specular' | 'light';
+
+export interface RenderOptions {
+  shading: ShadingMethod;
+  reflectionModel: ReflectionModel;
+  /** which part of the equation is shown */
+  terms: TermView;
+  /** with terms = 'light': the index of the light whose contribution is shown */
+  soloLight: number;
+  /** stripe pixels where a channel of I exceeds 1 */
+  overexposure: boolean;
+  /** back faces lit with the flipped normal, or culled */
+  backFaces: 'flip' | 'cull';
+  /** 'naive' = plain pow(dot(R, V), n), kept to show its error */
+  specularPower: 'stable' | 'naive';
+  hedgehog: boolean;
+  gizmos: boolean;
+  /** 'auto': the specialised variant once it is ready, the generic one meanwhile */
+  program: 'auto' | 'specialised' | 'generic';
+  /** vertical field of view, radians */
+  fovY: number;
+  background: [number, number, number];
+}
+
+export const defaultRenderOptions: Readonly<RenderOptions> = {
+  shading: 'phong',
+  reflectionModel: 'phong',
+  terms: 'full',
+  soloLight: 0,
+  overexposure: false,
+  backFaces: 'flip',
+  specularPower: 'stable',
+  hedgehog: false,
+  gizmos: true,
+  program: 'auto',
+  fovY: (45 * Math.PI) / 180,
+  background: [0.12, 0.13, 0.16],
+};
+
+/** What the renderer needs of a scene (points are for the solver only). */
+export type RenderScene = Omit<Scene, 'points'>;
+
+export interface RenderStats {
+  /** frames drawn to the canvas */
+  frames: number;
+  /** frames drawn with the generic program */
+  genericFrames: number;
+  /** off-screen warm-up draws of upcoming variants */
+  warmups: number;
+}
+
+export interface VariantInfo {
+  key: string;
+  generic: boolean;
+  defines: Defines;
+  activeUniforms: string[];
+  /** lights actually uploaded */
+  lightCount: number;
+}
+
+export interface GBuffer {
+  width: number;
+  height: number;
+  /** RGBA float: I in rgb */
+  color: Float32Array;
+  /** camera-space position in rgb, 1 in alpha where the mesh covers the pixel */
+  position: Float32Array;
+  /** unit normal used for lighting, camera coordinates */
+  normal: Float32Array;
+}
+
+const shadingIndex: Record<ShadingMethod, number> = { flat: 0, gouraud: 1, phong: 2 };
+
+function nonZero(v: readonly number[]): boolean {
+  return v[0] !== 0 || v[1] !== 0 || v[2] !== 0;
+}
+
+function product(a: readonly number[], b: readonly number[]): boolean {
+  return a[0] * b[0] !== 0 || a[1] * b[1] !== 0 || a[2] * b[2] !== 0;
+}
+
+/** The lights the chosen term view shows (all, or the solo light). */
+export function viewedLights(scene: RenderScene, options: RenderOptions): SceneLight[] {
+  if (options.terms !== 'light') return scene.lights.slice(0, 16);
+  const l = scene.lights[options.soloLight];
+  return l ? [l] : [];
+}
+
+function termSwitches(options: RenderOptions): [number, number, number] {
+  switch (options.terms) {
+    case 'ambient': return [1, 0, 0];
+    case 'diffuse': return [0, 1, 0];
+    case 'specular': return [0, 0, 1];
+    case 'light': return [0, 1, 1];
+    default: return [1, 1, 1];
+  }
+}
+
+/**
+ * The define set of the specialised program for a scene: only the lights
+ * that contribute, only the terms that are non-zero.
+ */
+export function specialisedVariant(scene: RenderScene, options: RenderOptions, gbuffer = false): { defines: Defines; lights: SceneLight[] } {
+  const [ta, td, ts] = termSwitches(options);
+  const m = scene.material;
+  const candidates = viewedLights(scene, options);
+  const diffuseOn = td === 1 && nonZero(m.kd);
+  const specularOn = ts === 1 && nonZero(m.ks);
+  const lights = candidates.filter((l) => (diffuseOn && product(l.Id, m.kd)) || (specularOn && product(l.Is, m.ks)));
+  const defines: Record<string, string | number | boolean> = {
+    SHADING: shadingIndex[options.shading],
+    NUM_LIGHTS: lights.length,
+    HAS_AMBIENT: ta === 1 && product(scene.ambient, m.ka) ? 1 : 0,
+    HAS_DIFFUSE: diffuseOn && lights.some((l) => product(l.Id, m.kd)) ? 1 : 0,
+    HAS_SPECULAR: specularOn && lights.some((l) => product(l.Is, m.ks)) ? 1 : 0,
+    USE_BLINN: options.reflectionModel === 'blinn',
+    USE_GATED: scene.options.specular === 'gated',
+    USE_REFLECT_GLSL: scene.options.reflect === 'glsl',
+    USE_NAIVE_POW: options.specularPower === 'naive',
+  };
+  if (gbuffer) defines.GBUFFER = 1;
+  return { defines, lights };
+}
+
+export function genericVariant(options: RenderOptions, gbuffer = false): Defines {
+  const d: Record<string, string | number | boolean> = { GENERIC: 1, SHADING: shadingIndex[options.shading] };
+  if (gbuffer) d.GBUFFER = 1;
+  return d;
+}
+
+interface Frame {
+  view: Mat4;
+  modelView: Float32Array;
+  normalMatrix: Float32Array;
+  projection: Float32Array;
+}
+
+export class Renderer {
+  readonly canvas: HTMLCanvasElement;
+  gl: WebGL2RenderingContext;
+  scene: RenderScene;
+  options: RenderOptions;
+  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0 };
+  /** the variant used by the last frame */
+  lastVariant: VariantInfo | null = null;
+  lost = false;
+
+  private programs: ProgramCache;
+  private mesh: Mesh | null = null;
+  private meshRadius = 1;
+  private meshCenter: [number, number, number] = [0, 0, 0];
+  private smooth: Geometry | null = null;
+  private flat: Geometry | null = null;
+  private hedgehog: Geometry | null = null;
+  private frameRequest = 0;
+  private warmed = new Set<string>();
+  private warmQueue: Array<{ defines: Defines }> = [];
+  private warmTimer = 0;
+  private warmTarget: { fbo: WebGLFramebuffer; rb: WebGLRenderbuffer } | null = null;
+  private resizeObserver: ResizeObserver | null = null;
+  private listeners: Array<() => void> = [];
+  /** called after each frame (views that overlay the canvas follow it) */
+  onFrame: (() => void) | null = null;
+
+  constructor(canvas: HTMLCanvasElement, scene: RenderScene, options: Partial<RenderOptions> = {}) {
+    this.canvas = canvas;
+    const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, premultipliedAlpha: false, alpha: false });
+    if (!gl) throw new Error('WebGL2 is not available');
+    this.gl = gl;
+    this.scene = scene;
+    this.options = { ...defaultRenderOptions, ...options };
+    this.programs = new ProgramCache(gl);
+    const lostHandler = (e: Event) => {
+      e.preventDefault();
+      this.lost = true;
+      cancelAnimationFrame(this.frameRequest);
+      this.frameRequest = 0;
+      clearTimeout(this.warmTimer);
+    };
+    const restoredHandler = () => this.restore();
+    canvas.addEventListener('webglcontextlost', lostHandler);
+    canvas.addEventListener('webglcontextrestored', restoredHandler);
+    this.listeners.push(() => canvas.removeEventListener('webglcontextlost', lostHandler));
+    this.listeners.push(() => canvas.removeEventListener('webglcontextrestored', restoredHandler));
+    this.warmGeneric();
+  }
+
+  /** Follows the element's size (device pixel ratio capped at 2). */
+  observeSize(): void {
+    if (typeof ResizeObserver === 'undefined') return;
+    this.resizeObserver = new ResizeObserver(() => this.fitCanvas());
+    this.resizeObserver.observe(this.canvas);
+    this.fitCanvas();
+  }
+
+  fitCanvas(): void {
+    const dpr = Math.min(2, window.devicePixelRatio || 1);
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    if (w !== this.canvas.width || h !== this.canvas.height) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+      this.requestDraw();
+    }
+  }
+
+  setMesh(mesh: Mesh): void {
+    this.mesh = mesh;
+    const b = bounds(mesh);
+    this.meshCenter = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as [number, number, number];
+    this.meshRadius = Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) / 2);
+    this.releaseGeometry();
+    this.requestDraw();
+  }
+
+  setScene(scene: RenderScene): void {
+    this.scene = scene;
+    this.requestDraw();
+  }
+
+  setOptions(options: Partial<RenderOptions>): void {
+    this.options = { ...this.options, ...options };
+    this.requestDraw();
+  }
+
+  /** Schedules one frame; several requests before it collapse into one. */
+  requestDraw(): void {
+    if (this.frameRequest || this.lost) return;
+    this.frameRequest = requestAnimationFrame(() => {
+      this.frameRequest = 0;
+      this.draw();
+    });
+  }
+
+  /** Whether a frame is scheduled (for tests: the app is idle when false). */
+  get pending(): boolean {
+    return this.frameRequest !== 0 || this.warmQueue.length > 0;
+  }
+
+  /** Draws one frame now. */
+  draw(): void {
+    if (this.lost || !this.mesh) return;
+    const gl = this.gl;
+    const program = this.chooseProgram(false);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    const bg = this.options.background;
+    gl.clearColor(bg[0], bg[1], bg[2], 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    const frame = this.frame(this.canvas.width / this.canvas.height);
+    this.drawMesh(program.program, program.lights, program.generic, frame);
+    if (this.options.hedgehog) this.drawHedgehog(frame);
+    if (this.options.gizmos) this.drawGizmos(frame);
+    this.stats.frames++;
+    if (program.generic) this.stats.genericFrames++;
+    this.onFrame?.();
+  }
+
+  /**
+   * Renders the current view into float targets: I, camera-space position
+   * and the normal used, for comparison with the float64 reference.
+   * Needs EXT_color_buffer_float.
+   */
+  renderGBuffer(width: number, height: number, which: 'auto' | 'specialised' | 'generic' = 'specialised'): GBuffer {
+    const gl = this.gl;
+    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('EXT_color_buffer_float is not available');
+    if (!this.mesh) throw new Error('no mesh');
+    const saved = this.options.program;
+    this.options.program = which;
+    const chosen = this.chooseProgram(true);
+    this.options.program = saved;
+    const fbo = gl.createFramebuffer()!;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    const textures: WebGLTexture[] = [];
+    for (let i = 0; i < 3; i++) {
+      const t = gl.createTexture()!;
+      gl.bindTexture(gl.TEXTURE_2D, t);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, t, 0);
+      textures.push(t);
+    }
+    const depth = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1, gl.COLOR_ATTACHMENT2]);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`G-buffer incomplete: 0x${status.toString(16)}`);
+    gl.viewport(0, 0, width, height);
+    gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
+    gl.clearBufferfv(gl.COLOR, 1, [0, 0, 0, 0]);
+    gl.clearBufferfv(gl.COLOR, 2, [0, 0, 0, 0]);
+    gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
+    this.drawMesh(chosen.program, chosen.lights, chosen.generic, this.frame(width / height));
+    const read = (i: number) => {
+      const out = new Float32Array(width * height * 4);
+      gl.readBuffer(gl.COLOR_ATTACHMENT0 + i);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+      return out;
+    };
+    const result = { width, height, color: read(0), position: read(1), normal: read(2) };
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    for (const t of textures) gl.deleteTexture(t);
+    gl.deleteRenderbuffer(depth);
+    gl.deleteFramebuffer(fbo);
+    return result;
+  }
+
+  /** Reads the canvas' 8-bit pixels (bottom row first, as WebGL reads). */
+  readCanvas(): Uint8Array {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const out = new Uint8Array(this.canvas.width * this.canvas.height * 4);
+    gl.readPixels(0, 0, this.canvas.width, this.canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return out;
+  }
+
+  /** Camera-space matrices, in float64 until the upload. */
+  frame(aspect: number): Frame {
+    const s = this.scene;
+    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const mv = mat4Multiply(mat4Identity(), view, s.model);
+    const nm: Mat3 = new Array<number>(9).fill(0);
+    normalMatrixDirection(nm, mv);
+    // near and far planes around the mesh's bounding sphere in camera coordinates
+    const c = transformPoint([0, 0, 0], mv, this.meshCenter);
+    const scale = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));
+    const r = this.meshRadius * scale;
+    const dist = -c[2];
+    const lightDepths = s.lights.map((l) => -transformPoint([0, 0, 0], view, l.position)[2]);
+    const far = Math.max(dist + r, ...lightDepths) * 1.05 + r * 0.01;
+    const near = Math.max(far * 1e-4, Math.min(dist - r, ...lightDepths.filter((z) => z > 0)) * 0.95);
+    const projection = glMat4.perspective(new Float32Array(16), this.options.fovY, aspect, near, far) as Float32Array;
+    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection };
+  }
+
+  /** Lights in camera coordinates, float64. */
+  cameraLightPositions(view: Mat4, lights: readonly SceneLight[]): number[][] {
+    return lights.map((l) => transformPoint([0, 0, 0], view, l.position) as number[]);
+  }
+
+  private chooseProgram(gbuffer: boolean): { program: Program; lights: SceneLight[]; generic: boolean } {
+    const o = this.options;
+    const spec = specialisedVariant(this.scene, o, gbuffer);
+    const useGeneric = o.program === 'generic';
+    if (!useGeneric) {
+      const key = this.variantKey(spec.defines);
+      const ready = o.program === 'specialised' || gbuffer || this.warmed.has(key);
+      if (ready) {
+        const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
+        if (this.programs.poll(p)) {
+          this.warmed.add(key);
+          this.note(p, spec.defines, false, spec.lights.length);
+          if (!gbuffer) this.scheduleNeighbours();
+          return { program: p, lights: spec.lights, generic: false };
+        }
+        if (p.error) throw new Error(`shader variant failed: ${p.error}`);
+      }
+      this.queueWarm(spec.defines);
+    }
+    const defines = genericVariant(o, gbuffer);
+    const g = this.programs.get('mesh', meshVert, meshFrag, defines);
+    if (!this.programs.poll(g)) {
+      // without parallel compilation the link status query waits for the driver
+      if (g.error) throw new Error(`generic program failed: ${g.error}`);
+    }
+    const lights = viewedLights(this.scene, o);
+    this.note(g, defines, true, lights.length);
+    return { program: g, lights, generic: true };
+  }
+
+  private note(p: Program, defines: Defines, generic: boolean, lightCount: number): void {
+    this.lastVariant = { key: p.key, generic, defines, activeUniforms: p.activeUniforms, lightCount };
+  }
+
+  private variantKey(defines: Defines): string {
+    return JSON.stringify(Object.entries(defines).sort());
+  }
+
+  private geometry(): Geometry {
+    const gl = this.gl;
+    if (this.options.shading === 'flat') return (this.flat ??= flatGeometry(gl, this.mesh!));
+    return (this.smooth ??= smoothGeometry(gl, this.mesh!));
+  }
+
+  private drawMesh(p: Program, lights: readonly SceneLight[], generic: boolean, frame: Frame): void {
+    const gl = this.gl;
+    const s = this.scene;
+    const o = this.options;
+    gl.useProgram(p.program);
+    gl.enable(gl.DEPTH_TEST);
+    if (o.backFaces === 'cull') gl.enable(gl.CULL_FACE);
+    else gl.disable(gl.CULL_FACE);
+    const u = p.uniforms;
+    const set3 = (name: string, v: readonly number[]) => {
+      const loc = u.get(name);
+      if (loc) gl.uniform3f(loc, v[0], v[1], v[2]);
+    };
+    const setArray = (name: string, values: readonly (readonly number[])[]) => {
+      const loc = u.get(name);
+      if (loc && values.length) gl.uniform3fv(loc, Float32Array.from(values.flat()));
+    };
+    gl.uniformMatrix4fv(u.get('u_modelView') ?? null, false, frame.modelView);
+    gl.uniformMatrix4fv(u.get('u_projection') ?? null, false, frame.projection);
+    gl.uniformMatrix3fv(u.get('u_normalMatrix') ?? null, false, frame.normalMatrix);
+    set3('u_Ia', s.ambient);
+    set3('u_ka', s.material.ka);
+    set3('u_kd', s.material.kd);
+    set3('u_ks', s.material.ks);
+    const n = u.get('u_n');
+    if (n) gl.uniform1f(n, s.material.n);
+    setArray('u_lightPosition', this.cameraLightPositions(frame.view, lights));
+    setArray('u_Id', lights.map((l) => l.Id));
+    setArray('u_Is', lights.map((l) => l.Is));
+    setArray('u_attenuation', lights.map((l) => l.attenuation));
+    const flip = u.get('u_flipBackFaces');
+    if (flip) gl.uniform1i(flip, o.backFaces === 'flip' ? 1 : 0);
+    const over = u.get('u_overexposure');
+    if (over) gl.uniform1i(over, o.overexposure ? 1 : 0);
+    if (generic) {
+      gl.uniform1i(u.get('u_lightCount') ?? null, lights.length);
+      const t = termSwitches(o);
+      gl.uniform3f(u.get('u_terms') ?? null, t[0], t[1], t[2]);
+      gl.uniform4i(
+        u.get('u_modes') ?? null,
+        o.reflectionModel === 'blinn' ? 1 : 0,
+        s.options.specular === 'gated' ? 1 : 0,
+        s.options.reflect === 'glsl' ? 1 : 0,
+        o.specularPower === 'naive' ? 1 : 0,
+      );
+    }
+    drawGeometry(gl, this.geometry());
+  }
+
+  private drawHedgehog(frame: Frame): void {
+    const gl = this.gl;
+    const p = this.programs.get('hedgehog', hedgehogVert, solidFrag, {});
+    if (!this.programs.poll(p)) return;
+    gl.useProgram(p.program);
+    gl.uniformMatrix4fv(p.uniforms.get('u_modelView') ?? null, false, frame.modelView);
+    gl.uniformMatrix4fv(p.uniforms.get('u_projection') ?? null, false, frame.projection);
+    gl.uniformMatrix3fv(p.uniforms.get('u_normalMatrix') ?? null, false, frame.normalMatrix);
+    const scale = Math.hypot(frame.modelView[0], frame.modelView[1], frame.modelView[2]);
+    gl.uniform1f(p.uniforms.get('u_length') ?? null, this.meshRadius * scale * 0.12);
+    gl.uniform3f(p.uniforms.get('u_color') ?? null, 0.1, 0.9, 1.0);
+    gl.uniform1i(p.uniforms.get('u_round') ?? null, 0);
+    drawGeometry(gl, (this.hedgehog ??= hedgehogGeometry(gl, this.mesh!)));
+  }
+
+  private drawGizmos(frame: Frame): void {
+    const gl = this.gl;
+    const p = this.programs.get('gizmo', gizmoVert, solidFrag, {});
+    if (!this.programs.poll(p)) return;
+    gl.useProgram(p.program);
+    gl.uniformMatrix4fv(p.uniforms.get('u_projection') ?? null, false, frame.projection);
+    gl.uniform1f(p.uniforms.get('u_size') ?? null, 14 * Math.min(2, window.devicePixelRatio || 1));
+    gl.uniform1i(p.uniforms.get('u_round') ?? null, 1);
+    gl.disable(gl.DEPTH_TEST);
+    const positions = this.cameraLightPositions(frame.view, this.scene.lights);
+    this.scene.lights.forEach((l, i) => {
+      const pos = positions[i];
+      gl.uniform3f(p.uniforms.get('u_lightPosition') ?? null, pos[0], pos[1], pos[2]);
+      const m = Math.max(l.Id[0], l.Id[1], l.Id[2], 1e-6);
+      gl.uniform3f(p.uniforms.get('u_color') ?? null, Math.min(1, l.Id[0] / m), Math.min(1, l.Id[1] / m), Math.min(1, l.Id[2] / m));
+      gl.drawArrays(gl.POINTS, 0, 1);
+    });
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  // --- variant warm-up ------------------------------------------------------
+
+  private warmGeneric(): void {
+    for (const shading of ['phong', 'gouraud', 'flat'] as const) {
+      this.queueWarm(genericVariant({ ...this.options, shading }));
+    }
+  }
+
+  /** The variants a student is likely to ask for next: one light more or fewer, a term switched. */
+  private scheduleNeighbours(): void {
+    const s = this.scene;
+    const o = this.options;
+    const neighbours: RenderScene[] = [];
+    if (s.lights.length > 0) neighbours.push({ ...s, lights: s.lights.slice(0, -1) });
+    if (s.lights.length > 0 && s.lights.length < 16) neighbours.push({ ...s, lights: [...s.lights, s.lights[s.lights.length - 1]] });
+    const m = s.material;
+    neighbours.push({ ...s, material: { ...m, ks: nonZero(m.ks) ? [0, 0, 0] : [0.5, 0.5, 0.5] } });
+    neighbours.push({ ...s, material: { ...m, kd: nonZero(m.kd) ? [0, 0, 0] : [0.5, 0.5, 0.5] } });
+    for (const n of neighbours) this.queueWarm(specialisedVariant(n, o).defines);
+  }
+
+  private queueWarm(defines: Defines): void {
+    const key = this.variantKey(defines);
+    if (this.warmed.has(key) || this.warmQueue.some((w) => this.variantKey(w.defines) === key)) return;
+    this.warmQueue.push({ defines });
+    this.scheduleWarm();
+  }
+
+  private scheduleWarm(): void {
+    if (this.warmTimer || this.lost || this.warmQueue.length === 0) return;
+    const run = () => {
+      this.warmTimer = 0;
+      this.warmOne();
+      if (this.warmQueue.length) this.scheduleWarm();
+    };
+    // after the current frame, when the page is idle
+    const w = window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number };
+    this.warmTimer = w.requestIdleCallback ? w.requestIdleCallback(run, { timeout: 200 }) : window.setTimeout(run, 16);
+  }
+
+  /** Compiles a variant and draws it once into a 1×1 target, so the driver builds its pipeline now. */
+  private warmOne(): void {
+    const item = this.warmQueue.shift();
+    if (!item || this.lost) return;
+    const gl = this.gl;
+    const p = this.programs.get('mesh', meshVert, meshFrag, item.defines);
+    if (!this.programs.poll(p)) {
+      if (!p.error) this.warmQueue.push(item); // still compiling in parallel: look again later
+      return;
+    }
+    if (!this.warmTarget) {
+      const fbo = gl.createFramebuffer()!;
+      const rb = gl.createRenderbuffer()!;
+      gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, 1, 1);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb);
+      this.warmTarget = { fbo, rb };
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.warmTarget.fbo);
+    gl.viewport(0, 0, 1, 1);
+    gl.useProgram(p.program);
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    gl.disableVertexAttribArray(0);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+    gl.deleteVertexArray(vao);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.stats.warmups++;
+    const key = this.variantKey(item.defines);
+    const wasNeeded = !this.warmed.has(key);
+    this.warmed.add(key);
+    // the frame drawn with the generic program can now use the specialised one
+    if (wasNeeded && this.lastVariant?.generic && this.options.program === 'auto') this.requestDraw();
+  }
+
+  // --- lifetime ---------------------------------------------------------------
+
+  private releaseGeometry(): void {
+    const gl = this.gl;
+    deleteGeometry(gl, this.smooth);
+    deleteGeometry(gl, this.flat);
+    deleteGeometry(gl, this.hedgehog);
+    this.smooth = this.flat = this.hedgehog = null;
+  }
+
+  /** Rebuilds every GL object after webglcontextrestored. */
+  private restore(): void {
+    this.lost = false;
+    this.programs.clear(false);
+    this.programs = new ProgramCache(this.gl);
+    this.smooth = this.flat = this.hedgehog = null;
+    this.warmTarget = null;
+    this.warmed.clear();
+    this.warmQueue = [];
+    this.warmGeneric();
+    this.requestDraw();
+  }
+
+  /** Number of programs in the cache (for tests). */
+  get programCount(): number {
+    return this.programs.size;
+  }
+
+  dispose(): void {
+    cancelAnimationFrame(this.frameRequest);
+    clearTimeout(this.warmTimer);
+    this.resizeObserver?.disconnect();
+    for (const off of this.listeners) off();
+    this.releaseGeometry();
+    this.programs.clear();
+  }
+}

@@ -1,0 +1,84 @@
+// Test harness page: exposes the renderer and the float64 reference to Playwright.
+import { Renderer, defaultRenderOptions, specialisedVariant } from '../../src/gl/renderer';
+import { compareWithReference } from '../../src/gl/accuracy';
+import { uvSphere, icoSphere } from '../../src/mesh/sphere';
+import { cube, plane, torus } from '../../src/mesh/shapes';
+import { presets } from '../../src/scene/presets';
+import { createPointShading, shade } from '../../src/math/lighting';
+
+const api = { Renderer, defaultRenderOptions, specialisedVariant, compareWithReference, meshes: { uvSphere, icoSphere, cube, plane, torus }, presets, createPointShading, shade };
+(window as unknown as { harness: typeof api }).harness = api;
+document.title = 'harness ready';
+
+export interface MeasureConfig {
+  lights?: number;
+  n?: number;
+  ks?: number;
+  Is?: number;
+  specular?: 'lecture' | 'gated';
+  reflect?: 'lecture' | 'glsl';
+  reflectionModel?: 'phong' | 'blinn';
+  shading?: 'flat' | 'gouraud' | 'phong';
+  specularPower?: 'stable' | 'naive';
+  terms?: 'full' | 'ambient' | 'diffuse' | 'specular' | 'light';
+  program?: 'specialised' | 'generic';
+  scale?: number;
+  attenuated?: boolean;
+  size?: number;
+  mesh?: 'sphere' | 'torus' | 'cube' | 'plane';
+}
+
+/** A sphere scene with `lights` lights spread over the front, scaled by `scale` throughout. */
+export function makeScene(cfg: MeasureConfig) {
+  const k = cfg.scale ?? 1;
+  const count = cfg.lights ?? 1;
+  const lights = Array.from({ length: count }, (_, i) => {
+    // points on a spiral over the hemisphere facing the camera
+    const t = count === 1 ? 0.35 : i / (count - 1);
+    const z = 0.2 + 0.8 * (1 - t);
+    const r = Math.sqrt(1 - z * z), phi = i * 2.399963 + 0.7;
+    const Is = cfg.Is ?? 1;
+    return {
+      position: [4 * k * r * Math.cos(phi), 4 * k * r * Math.sin(phi) + 0.5 * k, 4 * k * z] as [number, number, number],
+      Id: [0.9 / Math.sqrt(count), 0.7 / Math.sqrt(count), (0.4 + 0.5 * t) / Math.sqrt(count)] as [number, number, number],
+      Is: [Is, Is, Is] as [number, number, number],
+      attenuation: (cfg.attenuated ? [0.5, 0.1 / k, 0.05 / (k * k)] : [1, 0, 0]) as [number, number, number],
+    };
+  });
+  const ks = cfg.ks ?? 0.8;
+  return {
+    ambient: [0.2, 0.2, 0.2] as [number, number, number],
+    material: { ka: [0.3, 0.2, 0.2] as [number, number, number], kd: [0.8, 0.4, 0.3] as [number, number, number], ks: [ks, ks, ks] as [number, number, number], n: cfg.n ?? 32 },
+    lights,
+    camera: { eye: [0, 0, 3.2 * k] as [number, number, number], target: [0, 0, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number] },
+    model: [k, 0, 0, 0, 0, k, 0, 0, 0, 0, k, 0, 0, 0, 0, 1],
+    options: { specular: cfg.specular ?? 'lecture', reflect: cfg.reflect ?? 'lecture' },
+  };
+}
+
+let renderer: Renderer | null = null;
+
+export function measure(cfg: MeasureConfig) {
+  const size = cfg.size ?? 128;
+  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  canvas.width = size;
+  canvas.height = size;
+  const scene = makeScene(cfg);
+  const options = {
+    shading: cfg.shading ?? 'phong', reflectionModel: cfg.reflectionModel ?? 'phong', terms: cfg.terms ?? 'full',
+    specularPower: cfg.specularPower ?? 'stable', program: cfg.program ?? 'specialised', gizmos: false,
+  } as const;
+  if (!renderer) renderer = new Renderer(canvas, scene, options);
+  renderer.setScene(scene);
+  renderer.setOptions(options);
+  const meshes = { sphere: () => uvSphere(64, 32), torus: () => torus(0.7, 0.3, 64, 32), cube: () => cube(0.7), plane: () => plane(1, 8) };
+  renderer.setMesh(meshes[cfg.mesh ?? 'sphere']());
+  const g = renderer.renderGBuffer(size, size, options.program);
+  renderer.draw();
+  const canvas8 = renderer.readCanvas();
+  const report = compareWithReference(g, scene, renderer.options, canvas8);
+  return { ...report, variant: renderer.lastVariant };
+}
+
+(window as unknown as { measure: typeof measure; makeScene: typeof makeScene }).measure = measure;
+(window as unknown as { makeScene: typeof makeScene }).makeScene = makeScene;

@@ -1,0 +1,62 @@
+import { expect, test, type Page } from '@playwright/test';
+import type { MeasureConfig } from './harness';
+
+type Report = { pixels: number; max255: number; mean255: number; nonFinite: number; max8?: number; worst: unknown; variant: { generic: boolean; defines: Record<string, unknown> } | null };
+
+async function measure(page: Page, cfg: MeasureConfig): Promise<Report> {
+  return page.evaluate((c) => (window as unknown as { measure: (c: MeasureConfig) => Report }).measure(c), cfg);
+}
+
+test.describe('GPU image against the float64 reference', () => {
+  test.beforeEach(async ({ page }) => {
+    await page.goto('/tests/browser/harness.html');
+    await expect(page).toHaveTitle('harness ready');
+  });
+
+  const bound = 0.01; // in 1/255, interior pixels, per-fragment shading
+
+  const cases: Array<[string, MeasureConfig]> = [
+    ['n = 0', { n: 0 }],
+    ['n = 1', { n: 1 }],
+    ['n = 32', { n: 32 }],
+    ['n = 1000', { n: 1000 }],
+    ['n = 10000, hot highlight', { n: 10000, ks: 1, Is: 1 }],
+    ['n = 1000, hot highlight, GLSL reflect', { n: 1000, ks: 1, Is: 1, reflect: 'glsl' }],
+    ['gated specular', { n: 8, specular: 'gated' }],
+    ['Blinn-Phong n = 32', { n: 32, reflectionModel: 'blinn' }],
+    ['Blinn-Phong n = 10000', { n: 10000, ks: 1, reflectionModel: 'blinn' }],
+    ['16 lights, attenuated', { lights: 16, n: 64, attenuated: true }],
+    ['scale 1e-3', { n: 200, scale: 1e-3, attenuated: true }],
+    ['scale 1e4', { n: 200, scale: 1e4, attenuated: true }],
+    ['specular only', { n: 50, terms: 'specular' }],
+    ['generic program, 5 lights', { lights: 5, n: 100, program: 'generic' }],
+  ];
+
+  for (const [name, cfg] of cases) {
+    test(`per-fragment Phong: ${name}`, async ({ page }) => {
+      const r = await measure(page, cfg);
+      console.log(`${name}: max ${r.max255.toExponential(2)}/255, mean ${r.mean255.toExponential(2)}/255 over ${r.pixels} px`);
+      expect(r.pixels).toBeGreaterThan(5000);
+      expect(r.nonFinite).toBe(0);
+      expect(r.max255, JSON.stringify(r.worst)).toBeLessThanOrEqual(bound);
+      expect(r.max8).toBeLessThanOrEqual(1);
+    });
+  }
+
+  test('naive pow against the stable form at n = 10000 (reported)', async ({ page }) => {
+    const stable = await measure(page, { n: 10000, ks: 1, Is: 1 });
+    const naive = await measure(page, { n: 10000, ks: 1, Is: 1, specularPower: 'naive' });
+    console.log(`n = 10000: stable max ${stable.max255.toExponential(2)}/255, naive max ${naive.max255.toExponential(2)}/255`);
+    expect(naive.nonFinite).toBe(0);
+    expect(naive.max255).toBeGreaterThan(stable.max255);
+  });
+
+  test('flat and Gouraud shading (reported, not asserted beyond finiteness)', async ({ page }) => {
+    for (const shading of ['flat', 'gouraud'] as const) {
+      const r = await measure(page, { n: 32, shading });
+      console.log(`${shading}: max ${r.max255.toFixed(2)}/255, mean ${r.mean255.toFixed(3)}/255`);
+      expect(r.nonFinite).toBe(0);
+      expect(r.pixels).toBeGreaterThan(5000);
+    }
+  });
+});
