@@ -1,0 +1,200 @@
+import { expect, test, type Page } from '@playwright/test';
+
+// Counts every draw call the page makes, on any WebGL2 context.
+async function countDraws(page: Page) {
+  await page.addInitScript(() => {
+    const w = window as unknown as { drawCalls: number };
+    w.drawCalls = 0;
+    const proto = WebGL2RenderingContext.prototype;
+    for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced', 'drawRangeElements'] as const) {
+      const original = proto[name] as (...a: unknown[]) => void;
+      (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+        w.drawCalls++;
+        return original.apply(this, args);
+      };
+    }
+  });
+}
+
+test.describe('renderer behaviour', () => {
+  test.beforeEach(async ({ page }) => {
+    await countDraws(page);
+    await page.goto('/tests/browser/harness.html');
+    await expect(page).toHaveTitle('harness ready');
+  });
+
+  test('k_s = 0 runs a program without specular code; removing a light drops a loop', async ({ page }) => {
+    const r = await page.evaluate(() => {
+      const { measure, makeScene } = window as unknown as { measure: (c: object) => { variant: { defines: Record<string, unknown>; activeUniforms: string[] } }; makeScene: (c: object) => unknown };
+      void makeScene;
+      const noSpec = measure({ lights: 2, ks: 0 }).variant;
+      const withSpec = measure({ lights: 2, ks: 0.5 }).variant;
+      const three = measure({ lights: 3 }).variant;
+      const two = measure({ lights: 2 }).variant;
+      return { noSpec, withSpec, three, two };
+    });
+    expect(r.noSpec.defines.HAS_SPECULAR).toBe(0);
+    expect(r.noSpec.defines.NUM_LIGHTS).toBe(2);
+    // the compiled program has no specular uniforms at all
+    expect(r.noSpec.activeUniforms).not.toContain('u_ks');
+    expect(r.noSpec.activeUniforms).not.toContain('u_Is');
+    expect(r.noSpec.activeUniforms).not.toContain('u_n');
+    expect(r.noSpec.activeUniforms).toContain('u_Id');
+    expect(r.withSpec.activeUniforms).toContain('u_ks');
+    expect(r.withSpec.activeUniforms).toContain('u_n');
+    expect(r.three.defines.NUM_LIGHTS).toBe(3);
+    expect(r.two.defines.NUM_LIGHTS).toBe(2);
+  });
+
+  test('a black light and a zero ambient are left out of the specialised program', async ({ page }) => {
+    const v = await page.evaluate(() => {
+      const h = (window as unknown as { harness: { specialisedVariant: (s: unknown, o: unknown) => { defines: Record<string, unknown> }; defaultRenderOptions: object } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => { lights: { Id: number[]; Is: number[] }[]; ambient: number[] } };
+      const s = makeScene({ lights: 3 });
+      s.lights[1].Id = [0, 0, 0];
+      s.lights[1].Is = [0, 0, 0];
+      s.ambient = [0, 0, 0];
+      return h.specialisedVariant(s, h.defaultRenderOptions).defines;
+    });
+    expect(v.NUM_LIGHTS).toBe(2);
+    expect(v.HAS_AMBIENT).toBe(0);
+  });
+
+  test('the generic and the specialised programs give the same pixels', async ({ page }) => {
+    const r = await page.evaluate(() => {
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => { setMesh(m: unknown): void; setOptions(o: object): void; draw(): void; readCanvas(): Uint8Array; renderGBuffer(w: number, h: number, p: string): { color: Float32Array }; lastVariant: { generic: boolean } }; meshes: { torus: (...a: number[]) => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const results = [];
+      for (const cfg of [{ lights: 3, n: 40 }, { lights: 1, ks: 0 }, { lights: 5, n: 500, specular: 'gated', reflect: 'glsl' }]) {
+        const renderer = new h.Renderer(canvas, makeScene(cfg), { gizmos: false });
+        renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
+        renderer.setOptions({ program: 'specialised' });
+        renderer.draw();
+        const a = renderer.readCanvas();
+        const specialisedUsed = !renderer.lastVariant.generic;
+        renderer.setOptions({ program: 'generic' });
+        renderer.draw();
+        const b = renderer.readCanvas();
+        const genericUsed = renderer.lastVariant.generic;
+        let diff8 = 0;
+        for (let i = 0; i < a.length; i++) diff8 = Math.max(diff8, Math.abs(a[i] - b[i]));
+        const fa = renderer.renderGBuffer(96, 96, 'specialised').color;
+        const fb = renderer.renderGBuffer(96, 96, 'generic').color;
+        let diffF = 0;
+        for (let i = 0; i < fa.length; i++) diffF = Math.max(diffF, Math.abs(fa[i] - fb[i]));
+        let lit = 0;
+        for (let i = 0; i < a.length; i += 4) if (a[i] > 60) lit++;
+        results.push({ diff8, diffF, specialisedUsed, genericUsed, lit });
+      }
+      return results;
+    });
+    for (const x of r) {
+      expect(x.specialisedUsed).toBe(true);
+      expect(x.genericUsed).toBe(true);
+      expect(x.lit).toBeGreaterThan(500);
+      expect(x.diff8).toBe(0);
+      expect(x.diffF).toBeLessThan(1e-6);
+    }
+  });
+
+  test('no draw call at all while nothing changes for 2 s; one change draws one frame', async ({ page }) => {
+    await page.evaluate(() => {
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => unknown; meshes: { uvSphere: () => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
+      const r = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 2 }), {}) as { setMesh(m: unknown): void; pending: boolean };
+      r.setMesh(h.meshes.uvSphere());
+      (window as unknown as { r: unknown }).r = r;
+    });
+    // let the first frame and the warm-up of likely variants finish
+    await page.waitForFunction(() => !(window as unknown as { r: { pending: boolean } }).r.pending, null, { timeout: 20_000 });
+    await page.waitForTimeout(300);
+    const before = await page.evaluate(() => (window as unknown as { drawCalls: number }).drawCalls);
+    expect(before).toBeGreaterThan(0);
+    await page.waitForTimeout(2000);
+    const after = await page.evaluate(() => (window as unknown as { drawCalls: number }).drawCalls);
+    expect(after - before).toBe(0);
+    // many changes within one animation frame collapse into a single frame
+    const frames = await page.evaluate(async () => {
+      const r = (window as unknown as { r: { setOptions(o: object): void; stats: { frames: number } } }).r;
+      const start = r.stats.frames;
+      for (let i = 0; i < 50; i++) r.setOptions({ overexposure: i % 2 === 0 });
+      await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+      return r.stats.frames - start;
+    });
+    expect(frames).toBe(1);
+  });
+
+  test('after a lost and restored context the image is identical', async ({ page }) => {
+    const r = await page.evaluate(async () => {
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => { setMesh(m: unknown): void; draw(): void; readCanvas(): Uint8Array; gl: WebGL2RenderingContext; stats: { frames: number }; lost: boolean } ; meshes: { uvSphere: () => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
+      const renderer = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 3, n: 60 }), { program: 'specialised' });
+      renderer.setMesh(h.meshes.uvSphere());
+      renderer.draw();
+      const before = renderer.readCanvas();
+      const ext = renderer.gl.getExtension('WEBGL_lose_context')!;
+      const lostEvent = new Promise((res) => renderer.gl.canvas.addEventListener('webglcontextlost', res, { once: true }));
+      ext.loseContext();
+      await lostEvent;
+      const wasLost = renderer.lost;
+      await new Promise((res) => setTimeout(res, 50));
+      const restored = new Promise((res) => renderer.gl.canvas.addEventListener('webglcontextrestored', res, { once: true }));
+      ext.restoreContext();
+      await restored;
+      const frames = renderer.stats.frames;
+      await new Promise((res) => setTimeout(res, 300));
+      const redrawn = renderer.stats.frames > frames;
+      const after = renderer.readCanvas();
+      let diff = 0, lit = 0;
+      for (let i = 0; i < before.length; i++) diff = Math.max(diff, Math.abs(before[i] - after[i]));
+      for (let i = 0; i < after.length; i += 4) if (after[i] > 60) lit++;
+      return { wasLost, redrawn, diff, lit };
+    });
+    expect(r.wasLost).toBe(true);
+    expect(r.redrawn).toBe(true);
+    expect(r.lit).toBeGreaterThan(1000);
+    expect(r.diff).toBe(0);
+  });
+
+  test('no NaN or Inf pixel for a light on the surface, the eye on the surface, or a zero normal', async ({ page }) => {
+    const r = await page.evaluate(() => {
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => { setMesh(m: unknown): void; setScene(s: unknown): void; renderGBuffer(w: number, h: number, p: string): { color: Float32Array; position: Float32Array; normal: Float32Array; width: number; height: number }; options: object }; meshes: { plane: (s: number, d: number) => { normals: Float32Array }; uvSphere: () => { normals: Float32Array } }; compareWithReference: (g: unknown, s: unknown, o: unknown) => { nonFinite: number; max255: number; pixels: number } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => { lights: { position: number[] }[]; camera: { eye: number[]; target: number[] }; model: number[] } };
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const out: Record<string, { nonFinite: number; max255: number; pixels: number }> = {};
+      // a plane y = 0 with a light exactly on it (at a vertex) and the eye above
+      const lightOn = makeScene({ lights: 1, n: 20 });
+      lightOn.lights[0].position = [0, 0, 0];
+      lightOn.camera = { eye: [0, 2, 2], target: [0, 0, 0], up: [0, 1, 0] } as never;
+      const r1 = new h.Renderer(canvas, lightOn, { gizmos: false });
+      r1.setMesh(h.meshes.plane(1, 8));
+      const g1 = r1.renderGBuffer(96, 96, 'specialised');
+      out.lightOnSurface = h.compareWithReference(g1, lightOn, r1.options);
+      // a sphere whose normals are all zero
+      const zero = makeScene({ lights: 2, n: 0 });
+      const sphere = h.meshes.uvSphere();
+      sphere.normals.fill(0);
+      r1.setScene(zero);
+      r1.setMesh(sphere);
+      const g2 = r1.renderGBuffer(96, 96, 'specialised');
+      out.zeroNormal = h.compareWithReference(g2, zero, r1.options);
+      // the eye on the surface: camera on the sphere of radius 1
+      const eyeOn = makeScene({ lights: 1, n: 8 });
+      eyeOn.camera = { eye: [0, 0, 1], target: [0, 0, 0], up: [0, 1, 0] } as never;
+      r1.setScene(eyeOn);
+      r1.setMesh(h.meshes.uvSphere());
+      const g3 = r1.renderGBuffer(96, 96, 'specialised');
+      let nonFinite = 0;
+      for (const arr of [g3.color, g3.position, g3.normal]) for (const x of arr) if (!Number.isFinite(x)) nonFinite++;
+      out.eyeOnSurface = { nonFinite, max255: 0, pixels: 0 };
+      return out;
+    });
+    expect(r.lightOnSurface.nonFinite).toBe(0);
+    expect(r.lightOnSurface.pixels).toBeGreaterThan(1000);
+    expect(r.lightOnSurface.max255).toBeLessThanOrEqual(0.01);
+    expect(r.zeroNormal.nonFinite).toBe(0);
+    expect(r.zeroNormal.max255).toBeLessThanOrEqual(0.01);
+    expect(r.eyeOnSurface.nonFinite).toBe(0);
+  });
+});
