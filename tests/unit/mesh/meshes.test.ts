@@ -60,3 +60,29 @@ describe('spheres', () => {
     }
   });
 });
+
+describe('teapot', () => {
+  it('tessellates all 32 patches with unit normals, consistent winding and outward normals', async () => {
+    const { teapot } = await import('../../../src/mesh/teapot');
+    const m = teapot(6);
+    expect(m.positions.length / 3).toBe(32 * 49);
+    for (let i = 0; i < m.normals.length; i += 3) expect(Math.hypot(m.normals[i], m.normals[i + 1], m.normals[i + 2])).toBeCloseTo(1, 5);
+    const p = m.positions, nrm = m.normals;
+    for (let t = 0; t < m.indices.length; t += 3) {
+      const [a, b, c] = [m.indices[t] * 3, m.indices[t + 1] * 3, m.indices[t + 2] * 3];
+      const e1 = [p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]];
+      const e2 = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
+      const g = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+      const vn = [0, 1, 2].map((k) => nrm[a + k] + nrm[b + k] + nrm[c + k]);
+      expect(g[0] * vn[0] + g[1] * vn[1] + g[2] * vn[2]).toBeGreaterThan(0);
+    }
+    // the lid's top points up, the body's widest ring points away from the axis
+    let top = 0;
+    for (let i = 1; i < p.length; i += 3) if (p[i] > p[top * 3 + 1]) top = (i - 1) / 3;
+    expect(nrm[top * 3 + 1]).toBeGreaterThan(0.9);
+    let widest = 0;
+    for (let i = 0; i < 12 * 49 * 3; i += 3) if (Math.hypot(p[i], p[i + 2]) > Math.hypot(p[widest * 3], p[widest * 3 + 2])) widest = i / 3;
+    const radial = (nrm[widest * 3] * p[widest * 3] + nrm[widest * 3 + 2] * p[widest * 3 + 2]) / Math.hypot(p[widest * 3], p[widest * 3 + 2]);
+    expect(radial).toBeGreaterThan(0.9);
+  });
+});
