@@ -11,6 +11,13 @@ function light(name: string, position: [number, number, number], Id: [number, nu
   return { name, position, Id, Is, attenuation };
 }
 
+/** A point on the unit sphere with its normal. */
+function unitPoint(x: number, y: number, z: number) {
+  const l = Math.hypot(x, y, z);
+  const p: [number, number, number] = [x / l, y / l, z / l];
+  return { position: p, normal: [...p] as [number, number, number] };
+}
+
 export type PresetName = 'reflection' | 'sphere' | 'fiveLights' | 'shinyThree' | 'scaled';
 
 export const presets: Record<PresetName, () => Scene> = {
@@ -28,10 +35,10 @@ export const presets: Record<PresetName, () => Scene> = {
   sphere: () => ({
     ambient: [0.15, 0.15, 0.15],
     material: { ka: [0.8, 0.25, 0.2], kd: [0.8, 0.25, 0.2], ks: [0.9, 0.9, 0.9], n: 32 },
-    lights: [light('Licht 1', [3, 4, 5], [1, 1, 1])],
-    camera: { eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] },
+    lights: [light('Licht 1', [1.2, 1.1, 2.0], [1, 1, 1])],
+    camera: { eye: [0, 0.6, 5.5], target: [0, 0, 0], up: [0, 1, 0] },
     model: [...identity],
-    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
+    points: [unitPoint(0.3, 0.22, 0.93)],
     options: { specular: 'lecture', reflect: 'lecture' },
   }),
   /** Five lights, each teaching something: head-on, grazing, behind, mirror direction, far and attenuated. */

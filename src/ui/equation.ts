@@ -1,17 +1,101 @@
 import katex from 'katex';
-import { t, type Language } from './i18n';
+import type { SolvedPoint } from '../scene/solve';
+import { formatNumber, t, type Language } from './i18n';
+import type { AppState } from './state';
+
+/** Wraps TeX in a class so every view can highlight the same symbol. */
+function sym(name: string, tex: string): string {
+  return `\\htmlClass{sym sym-${name}}{${tex}}`;
+}
+
+const S = {
+  Ia: sym('Ia', 'I_a'), ka: sym('ka', 'k_a'), kd: sym('kd', 'k_d'), ks: sym('ks', 'k_s'), n: sym('n', 'n'),
+  Id: (i: string) => sym('Id', `I_{d_{${i}}}`), Is: (i: string) => sym('Is', `I_{s_{${i}}}`),
+  fatt: (i: string) => sym('fatt', `f_{att_{${i}}}`),
+  N: sym('N', 'N'), L: (i: string) => sym('L', `L_{${i}}`), R: (i: string) => sym('R', `R_{${i}}`), V: sym('V', 'V'),
+};
 
 /** The lecture's equation in TeX, with the three parts labelled in the chosen language. */
 export function lectureEquationTeX(lang: Language): string {
   const label = (key: 'equation.ambient' | 'equation.diffuse' | 'equation.specular') => `\\text{${t(lang, key)}}`;
   return (
-    `I = \\underbrace{I_a \\cdot k_a}_{${label('equation.ambient')}}` +
-    ` + \\sum_{i=1}^{m} f_{att_i} \\cdot \\Big(` +
-    `\\underbrace{I_{d_i} \\cdot k_d \\cdot \\max(0,\\, N \\cdot L_i)}_{${label('equation.diffuse')}}` +
-    ` + \\underbrace{I_{s_i} \\cdot k_s \\cdot \\max(0,\\, R_i \\cdot V)^n}_{${label('equation.specular')}}\\Big)`
+    `\\begin{aligned}I = {}& \\underbrace{${S.Ia} \\cdot ${S.ka}}_{${label('equation.ambient')}}` +
+    ` + \\sum_{i=1}^{m} ${S.fatt('i')} \\cdot \\Big(` +
+    `\\underbrace{${S.Id('i')} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L('i')})}_{${label('equation.diffuse')}}\\\\` +
+    ` &+ \\underbrace{${S.Is('i')} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R('i')} \\cdot ${S.V})^{${S.n}}}_{${label('equation.specular')}}\\Big)\\end{aligned}`
   );
 }
 
+const katexOptions = {
+  throwOnError: true,
+  output: 'htmlAndMathml' as const,
+  trust: (context: { command: string }) => context.command === '\\htmlClass',
+  strict: false as const,
+};
+
 export function renderEquation(el: HTMLElement, lang: Language): void {
-  katex.render(lectureEquationTeX(lang), el, { displayMode: true, throwOnError: true, output: 'htmlAndMathml' });
+  katex.render(lectureEquationTeX(lang), el, { ...katexOptions, displayMode: true });
+}
+
+function v3(v: readonly number[], lang: Language, digits = 3): string {
+  return `\\left(${v.map((x) => num(x, lang, digits)).join(lang === 'de' ? ';\\, ' : ',\\, ')}\\right)`;
+}
+
+function num(x: number, lang: Language, digits = 3): string {
+  return formatNumber(x, lang, digits).replace(',', '{,}');
+}
+
+/**
+ * The equation with the current numbers for one light (index k among the
+ * enabled lights) and the sum over all, as TeX lines.
+ */
+export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, lightNumber: number): string[] {
+  const lang = state.lang;
+  const m = state.material;
+  const lines = [`${S.Ia} \\cdot ${S.ka} = ${v3(state.ambient, lang)} \\cdot ${v3(m.ka, lang)} = ${v3(p.ambient, lang)}`];
+  const term = p.lights[k];
+  const light = state.lights.filter((l) => l.enabled)[k];
+  if (term && light) {
+    const i = String(lightNumber);
+    const [c1, c2, c3] = light.attenuation;
+    lines.push(
+      `${S.fatt(i)} = \\min\\!\\Big(1,\\, \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} \\cdot ${v3(m.kd, lang)} \\cdot \\max(0,\\, ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} \\cdot ${v3(m.ks, lang)} \\cdot \\max(0,\\, ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
+    );
+  }
+  lines.push(`I = ${S.Ia} \\cdot ${S.ka} + \\textstyle\\sum_i (\\text{${t(lang, 'equation.diffuse')}}_i + \\text{${t(lang, 'equation.specular')}}_i) = ${v3(p.I, lang)}`);
+  return lines;
+}
+
+export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: number, lightNumber: number): void {
+  const lines = liveEquationTeX(state, p, k, lightNumber);
+  el.replaceChildren(
+    ...lines.map((tex) => {
+      const div = document.createElement('div');
+      div.className = 'live-line';
+      // one row per "=", so long lines stay readable in a narrow column
+      const parts = splitTopLevel(tex);
+      const aligned = parts.length > 1 ? `\\begin{aligned}${parts[0]} &= ${parts.slice(1).join(' \\\\ &= ')}\\end{aligned}` : tex;
+      katex.render(aligned, div, { ...katexOptions, displayMode: false });
+      return div;
+    }),
+  );
+}
+
+/** Splits TeX at "=" signs outside braces. */
+function splitTopLevel(tex: string): string[] {
+  const parts: string[] = [];
+  let depth = 0, start = 0;
+  for (let i = 0; i < tex.length; i++) {
+    const c = tex[i];
+    if (c === '{') depth++;
+    else if (c === '}') depth--;
+    else if (c === '=' && depth === 0) {
+      parts.push(tex.slice(start, i).trim());
+      start = i + 1;
+    }
+  }
+  parts.push(tex.slice(start).trim());
+  return parts;
 }

@@ -1,0 +1,188 @@
+/**
+ * Wires the page: one store, and views that subscribe to it. Work that
+ * follows a change is batched into one animation frame.
+ */
+import { solveScene, type SolvedPoint } from '../scene/solve';
+import { presets, type PresetName } from '../scene/presets';
+import { formatProblem, parseSceneText } from '../scene/validate';
+import { renderEquation, renderLive } from './equation';
+import { messages, storedLanguage, storeLanguage, t, type Language, type MessageKey } from './i18n';
+import { Controls } from './controls';
+import { Lab2D } from './lab2d';
+import { renderTable } from './table';
+import { enabledIndex, presetState, sceneOf, stateFromScene, Store, type AppState } from './state';
+import { View3D } from './view3d';
+
+const symbols: Array<[string, string]> = [
+  ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
+];
+
+export interface App {
+  store: Store;
+  view: View3D;
+  lab: Lab2D;
+  /** the float64 solution for the selected point, as last shown */
+  solution: () => SolvedPoint | null;
+}
+
+export function startApp(doc: Document): App {
+  const lang: Language = storedLanguage();
+  const store = new Store(presetState('sphere', null, lang));
+  const $ = (id: string) => doc.getElementById(id)!;
+  const messagesEl = $('messages');
+
+  const showMessage = (text: string, kind: 'error' | 'info') => {
+    const box = doc.createElement('div');
+    box.className = `message message-${kind}`;
+    box.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+    const pre = doc.createElement('pre');
+    pre.textContent = text; // never HTML: messages may quote user input
+    const close = doc.createElement('button');
+    close.type = 'button';
+    close.className = 'message-close';
+    close.textContent = '×';
+    close.setAttribute('aria-label', t(store.state.lang, 'message.close'));
+    close.addEventListener('click', () => box.remove());
+    box.append(pre, close);
+    messagesEl.replaceChildren(box);
+  };
+
+  const view = new View3D($('view3d'), store, showMessage);
+  const lab = new Lab2D($('lab2d'), store);
+  new Controls($('controls'), store, showMessage);
+
+  // presets
+  const presetSelect = $('preset') as HTMLSelectElement;
+  const presetNames = Object.keys(presets) as PresetName[];
+  const fillPresets = (l: Language) => {
+    const current = presetSelect.value || 'sphere';
+    presetSelect.replaceChildren(...presetNames.map((name) => {
+      const o = doc.createElement('option');
+      o.value = name;
+      o.textContent = t(l, `preset.${name}` as MessageKey);
+      return o;
+    }));
+    presetSelect.value = current;
+  };
+  presetSelect.addEventListener('change', () => store.replace(presetState(presetSelect.value as PresetName, store.state, store.state.lang)));
+
+  // scene import / export: the format of `phong-lab solve`
+  const importInput = $('scene-import') as HTMLInputElement;
+  importInput.addEventListener('change', async () => {
+    const file = importInput.files?.[0];
+    importInput.value = '';
+    if (!file) return;
+    const text = file.size > 50 * 1024 * 1024 ? 'x'.repeat(0) + '\u0000too-large' : await file.text();
+    const result = file.size > 50 * 1024 * 1024
+      ? { ok: false as const, problems: [{ path: '', message: 'is too large (over 50 MB)' }] }
+      : parseSceneText(text);
+    const l = store.state.lang;
+    if (!result.ok) {
+      showMessage(`${t(l, 'scene.importFailed', { file: file.name })}\n${result.problems.map((p) => `${file.name}: ${formatProblem(p)}`).join('\n')}`, 'error');
+      return;
+    }
+    store.replace(stateFromScene(result.scene, store.state, l));
+    showMessage(t(l, 'scene.imported', { file: file.name }), 'info');
+  });
+  $('scene-export').addEventListener('click', () => {
+    const scene = sceneOf(store.state);
+    const blob = new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: 'application/json' });
+    const a = doc.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = 'phong-lab-scene.json';
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  });
+  const objInput = $('obj-import') as HTMLInputElement;
+  objInput.addEventListener('change', async () => {
+    const file = objInput.files?.[0];
+    objInput.value = '';
+    if (!file) return;
+    if (file.size > 200 * 1024 * 1024) {
+      showMessage(`${file.name}: too large (over 200 MB)`, 'error');
+      return;
+    }
+    view.loadObj(await file.text(), file.name);
+  });
+
+  // symbol legend: focusable chips that highlight a symbol everywhere
+  const legend = $('symbol-legend');
+  const highlight = (name: string | null) => {
+    for (const [s] of symbols) doc.body.classList.toggle(`hl-${s}`, s === name);
+  };
+  legend.replaceChildren(...symbols.map(([name, label]) => {
+    const b = doc.createElement('button');
+    b.type = 'button';
+    b.className = `sym-chip sym sym-${name}`;
+    b.textContent = label;
+    b.addEventListener('mouseenter', () => highlight(name));
+    b.addEventListener('mouseleave', () => highlight(null));
+    b.addEventListener('focus', () => highlight(name));
+    b.addEventListener('blur', () => highlight(null));
+    return b;
+  }));
+  doc.addEventListener('mouseover', (e) => {
+    const target = (e.target as Element | null)?.closest?.('.sym');
+    if (!target || target.classList.contains('sym-chip')) return;
+    const name = [...target.classList].find((c) => c.startsWith('sym-'))?.slice(4);
+    if (name) highlight(name);
+  });
+  doc.addEventListener('mouseout', (e) => {
+    if ((e.target as Element | null)?.closest?.('.sym') && !(e.target as Element).classList.contains('sym-chip')) highlight(null);
+  });
+
+  // language
+  let shownLang: Language | null = null;
+  const applyLanguage = (s: AppState) => {
+    if (s.lang === shownLang) return;
+    shownLang = s.lang;
+    doc.documentElement.lang = s.lang;
+    for (const el of doc.querySelectorAll<HTMLElement>('[data-i18n]')) {
+      const key = el.dataset.i18n as MessageKey;
+      if (key in messages[s.lang]) el.textContent = t(s.lang, key);
+    }
+    const toggle = $('lang-toggle');
+    toggle.textContent = t(s.lang, 'lang.toggle');
+    toggle.setAttribute('aria-label', t(s.lang, 'lang.toggleLabel'));
+    renderEquation($('equation'), s.lang);
+    $('equation-legend').replaceChildren(...(['legend.products', 'legend.symbols', 'legend.hint'] as const).map((k) => {
+      const p = doc.createElement('p');
+      p.textContent = t(s.lang, k);
+      return p;
+    }));
+    fillPresets(s.lang);
+  };
+  $('lang-toggle').addEventListener('click', () => {
+    const next = store.state.lang === 'de' ? 'en' : 'de';
+    storeLanguage(next);
+    store.update((d) => { d.lang = next; });
+  });
+
+  // the selected point's numbers: computed once per frame, for the equation, table and lab
+  let solved: SolvedPoint | null = null;
+  let frame = 0;
+  const refresh = () => {
+    frame = 0;
+    const s = store.state;
+    applyLanguage(s);
+    solved = solveScene(sceneOf(s)).points[0];
+    const k = enabledIndex(s, s.selectedLight);
+    const live = $('live-equation');
+    $('live-heading').textContent = t(s.lang, 'equation.live', { light: k >= 0 ? s.selectedLight + 1 : '–' });
+    renderLive(live, s, solved, k, s.selectedLight + 1);
+    if (solved.lights.length === 0) {
+      const p = doc.createElement('p');
+      p.textContent = t(s.lang, 'equation.noLight');
+      live.append(p);
+    }
+    renderTable($('table'), s, solved);
+    lab.render(s, solved);
+  };
+  store.subscribe(() => {
+    if (!frame) frame = requestAnimationFrame(refresh);
+  });
+  refresh();
+  const app: App = { store, view, lab, solution: () => solved };
+  (window as unknown as { phongLab: App }).phongLab = app;
+  return app;
+}

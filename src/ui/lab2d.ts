@@ -1,0 +1,410 @@
+/**
+ * The 2D vector lab: the plane through the selected point spanned by N and
+ * the selected light's L, in world coordinates. N, the light and the eye are
+ * draggable (mouse, touch, arrow keys); R is drawn with the lecture's
+ * construction on request, and both R formulas are shown with the numbers.
+ */
+import { attenuation } from '../math/attenuation';
+import { mat3TransformVec3, normalMatrixDirection, transformPoint } from '../math/mat4';
+import { reflectGLSL, reflectLecture } from '../math/reflect';
+import { cross, dot, negate, normalize, scale, subtract, type Vec3 } from '../math/vec3';
+import { lookAt, mat4Identity } from '../math/mat4';
+import type { SolvedPoint } from '../scene/solve';
+import type { XYZ } from '../scene/types';
+import { formatNumber, formatSmart, t, type Language } from './i18n';
+import { enabledIndex, type AppState, type Store } from './state';
+
+const SVG = 'http://www.w3.org/2000/svg';
+const W = 440, H = 300, CX = 220, CY = 205, U = 105;
+
+interface Basis { e1: Vec3; e2: Vec3; e3: Vec3; P: Vec3; scale: number }
+
+function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number>, parent?: Element): SVGElementTagNameMap[K] {
+  const e = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  parent?.append(e);
+  return e;
+}
+
+/** Camera-space vector back to world coordinates (View is a rotation plus translation). */
+function toWorld(view: number[], v: readonly number[]): Vec3 {
+  return [view[0] * v[0] + view[1] * v[1] + view[2] * v[2], view[4] * v[0] + view[5] * v[1] + view[6] * v[2], view[8] * v[0] + view[9] * v[1] + view[10] * v[2]];
+}
+
+export class Lab2D {
+  readonly svg: SVGSVGElement;
+  private readouts: HTMLElement;
+  private steps: HTMLElement;
+  private plots: HTMLElement;
+  private constructionBox: HTMLInputElement;
+  private basis: Basis | null = null;
+  private basisKey = '';
+  private dragging: 'N' | 'light' | 'eye' | null = null;
+  private focusName: string | null = null;
+  private last: { state: AppState; point: SolvedPoint | null } | null = null;
+
+  constructor(container: HTMLElement, private store: Store) {
+    this.svg = document.createElementNS(SVG, 'svg');
+    this.svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+    this.svg.classList.add('lab2d');
+    this.svg.setAttribute('role', 'group');
+    const options = document.createElement('label');
+    options.className = 'check';
+    this.constructionBox = document.createElement('input');
+    this.constructionBox.type = 'checkbox';
+    this.constructionBox.id = 'lab-construction';
+    this.constructionBox.addEventListener('change', () => this.redraw());
+    const span = document.createElement('span');
+    options.append(this.constructionBox, span);
+    this.readouts = document.createElement('dl');
+    this.readouts.className = 'readouts';
+    this.plots = document.createElement('div');
+    this.plots.className = 'plots';
+    this.steps = document.createElement('div');
+    this.steps.className = 'r-steps';
+    container.append(options, this.svg, this.readouts, this.plots, this.steps);
+    this.svg.addEventListener('pointermove', (e) => this.onMove(e));
+    this.svg.addEventListener('pointerup', () => this.endDrag());
+    this.svg.addEventListener('pointercancel', () => this.endDrag());
+  }
+
+  private endDrag(): void {
+    this.dragging = null;
+  }
+
+  private redraw(): void {
+    if (this.last) this.render(this.last.state, this.last.point);
+  }
+
+  /** Screen position of a world point in the lab's plane. */
+  private toScreen(b: Basis, world: readonly number[]): [number, number] {
+    const d = subtract([0, 0, 0], world as Vec3, b.P);
+    return [CX + dot(d, b.e1) * b.scale, CY - dot(d, b.e2) * b.scale];
+  }
+
+  private ensureBasis(s: AppState, p: SolvedPoint, view: number[]): Basis {
+    const P = transformPoint([0, 0, 0], s.model, s.point.position) as Vec3;
+    const N = toWorld(view, p.N);
+    const k = enabledIndex(s, s.selectedLight);
+    const L = k >= 0 && p.lights[k] ? toWorld(view, p.lights[k].L) : toWorld(view, p.V);
+    const lightPos = k >= 0 ? s.lights[s.selectedLight].position : s.camera.eye;
+    const dist = Math.max(Math.hypot(...subtract([0, 0, 0], lightPos, P)), Math.hypot(...subtract([0, 0, 0], s.camera.eye, P)), 1e-9);
+    // keep the basis while dragging within the plane; build a new one when the plane changes
+    const e3: Vec3 = [0, 0, 0];
+    const planeOk = normalize(e3, cross(e3, L, N)) > 1e-6;
+    const key = `${s.point.position.join()}|${s.selectedLight}|${planeOk ? e3.map((x) => x.toFixed(6)).join() : 'none'}`;
+    if (this.basis && (this.dragging || key === this.basisKey)) {
+      this.basis.P = P;
+      if (!this.dragging) this.basis.scale = (U * 1.45) / dist;
+      return this.basis;
+    }
+    this.basisKey = key;
+    const e2: Vec3 = [N[0], N[1], N[2]];
+    if (!(Math.hypot(...e2) > 0)) e2[1] = 1;
+    const e1: Vec3 = [0, 0, 0];
+    if (planeOk) normalize(e1, cross(e1, e2, e3));
+    else {
+      const ref: Vec3 = Math.abs(e2[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+      normalize(e1, subtract(e1, ref, scale([0, 0, 0], e2, dot(ref, e2))));
+    }
+    const e3b = cross([0, 0, 0], e1, e2);
+    this.basis = { e1, e2, e3: e3b, P, scale: (U * 1.45) / dist };
+    return this.basis;
+  }
+
+  render(s: AppState, p: SolvedPoint | null): void {
+    this.last = { state: s, point: p };
+    const lang = s.lang;
+    this.svg.setAttribute('aria-label', t(lang, 'lab.label'));
+    (this.constructionBox.nextElementSibling as HTMLElement).textContent = t(lang, 'lab.construction');
+    const svg = this.svg;
+    svg.replaceChildren();
+    if (!p) return;
+    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up) as number[];
+    const b = this.ensureBasis(s, p, view);
+    const k = enabledIndex(s, s.selectedLight);
+    const term = k >= 0 ? p.lights[k] : undefined;
+    const N = toWorld(view, p.N), V = toWorld(view, p.V);
+    const L = term ? toWorld(view, term.L) : null;
+    const R = term ? toWorld(view, term.R) : null;
+    const dir2 = (v: ArrayLike<number>): [number, number] => [dot(v as Vec3, b.e1), dot(v as Vec3, b.e2)];
+    const at = (v: [number, number], len = U): [number, number] => [CX + v[0] * len, CY - v[1] * len];
+
+    const defs = el('defs', {}, svg);
+    defs.innerHTML = '<marker id="lab-head" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="6" markerHeight="6" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
+    // unit circle: every drawn direction has length 1
+    el('circle', { cx: CX, cy: CY, r: U, class: 'unit-circle' }, svg);
+    // the surface, perpendicular to N
+    const n2 = dir2(N);
+    const t2: [number, number] = [n2[1], -n2[0]];
+    el('line', { x1: CX - t2[0] * 200, y1: CY + t2[1] * 200, x2: CX + t2[0] * 200, y2: CY - t2[1] * 200, class: 'surface' }, svg);
+    const hatch = el('g', { class: 'surface-hatch' }, svg);
+    for (let i = -9; i <= 9; i++) {
+      const x = CX + t2[0] * i * 20, y = CY - t2[1] * i * 20;
+      el('line', { x1: x, y1: y, x2: x - n2[0] * 10 - t2[0] * 8, y2: y + n2[1] * 10 + t2[1] * 8 }, hatch);
+    }
+
+    const arrow = (v: [number, number], cls: string, label: string, len = U, dash?: string, from: [number, number] = [CX, CY]) => {
+      const end: [number, number] = [from[0] + v[0] * len, from[1] - v[1] * len];
+      const line = el('line', { x1: from[0], y1: from[1], x2: end[0], y2: end[1], class: `arrow sym ${cls}`, 'marker-end': 'url(#lab-head)' }, svg);
+      if (dash) line.setAttribute('stroke-dasharray', dash);
+      if (label) {
+        const tx = el('text', { x: end[0] + v[0] * 14 - 5, y: end[1] - v[1] * 14 + 5, class: `arrow-label sym ${cls}` }, svg);
+        tx.textContent = label;
+      }
+      return end;
+    };
+    const sub = s.lights.filter((l) => l.enabled).length > 1 ? String(s.selectedLight + 1) : '';
+    if (L && R && term) {
+      const cos = term.NdotL;
+      // angle arcs: θ between N and L, θ between N and R, α between R and V
+      this.arc(dir2(N), dir2(L), 34, 'θ', 'angle sym sym-L');
+      this.arc(dir2(N), dir2(R), 44, 'θ', 'angle sym sym-R');
+      this.arc(dir2(R), dir2(V), 58, 'α', 'angle sym sym-V');
+      if (this.constructionBox.checked) {
+        const nc: [number, number] = [n2[0] * cos, n2[1] * cos];
+        const ncEnd = arrow(nc, 'construction', 'N·cosθ', U, '3 3');
+        const Sv = dir2(subtract([0, 0, 0], scale([0, 0, 0], N, cos), L));
+        arrow(Sv, 'construction', 'S', U, '3 3', at(dir2(L)));
+        arrow(Sv, 'construction', 'S', U, '3 3', ncEnd);
+      }
+      arrow(dir2(L), 'sym-L', `L${sub}`);
+      arrow(dir2(R), 'sym-R', `R${sub}`, U, '7 4');
+    }
+    arrow(n2, 'sym-N', 'N');
+    arrow(dir2(V), 'sym-V', 'V', U, '2 3');
+    el('circle', { cx: CX, cy: CY, r: 4, class: 'lab-point' }, svg);
+
+    // handles: the light, the eye, the tip of N
+    if (k >= 0) this.handle('light', this.toScreen(b, s.lights[s.selectedLight].position), t(lang, 'lab.handleLight', { light: s.selectedLight + 1 }), 'sym-L', String(s.selectedLight + 1));
+    this.handle('eye', this.toScreen(b, s.camera.eye), t(lang, 'lab.handleEye'), 'sym-V', 'eye');
+    this.handle('N', at(n2, U), t(lang, 'lab.handleN'), 'sym-N', '');
+    this.renderReadouts(s, p, term, b, view);
+    this.renderPlots(s, term);
+    this.renderSteps(lang, N, L);
+    if (this.focusName) (svg.querySelector(`[data-handle="${this.focusName}"]`) as SVGElement | null)?.focus();
+  }
+
+  private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {
+    const a1 = Math.atan2(a[1], a[0]), a2 = Math.atan2(c[1], c[0]);
+    let d = a2 - a1;
+    while (d > Math.PI) d -= 2 * Math.PI;
+    while (d < -Math.PI) d += 2 * Math.PI;
+    if (Math.abs(d) < 1e-3 || !Number.isFinite(d)) return;
+    const p1 = [CX + Math.cos(a1) * r, CY - Math.sin(a1) * r], p2 = [CX + Math.cos(a2) * r, CY - Math.sin(a2) * r];
+    el('path', { d: `M${p1[0]},${p1[1]} A${r},${r} 0 0 ${d > 0 ? 0 : 1} ${p2[0]},${p2[1]}`, class: cls, fill: 'none' }, this.svg);
+    const mid = a1 + d / 2;
+    const tx = el('text', { x: CX + Math.cos(mid) * (r + 10) - 4, y: CY - Math.sin(mid) * (r + 10) + 4, class: `angle-label ${cls}` }, this.svg);
+    tx.textContent = label;
+  }
+
+  private handle(name: 'N' | 'light' | 'eye', pos: [number, number], label: string, cls: string, text: string): void {
+    const x = Math.max(12, Math.min(W - 12, pos[0])), y = Math.max(12, Math.min(H - 12, pos[1]));
+    const g = el('g', { class: `handle ${cls}`, tabindex: 0, role: 'slider', 'aria-label': label, 'data-handle': name, transform: `translate(${x},${y})` }, this.svg);
+    el('circle', { r: 11 }, g);
+    if (text === 'eye') {
+      // an eye: lid outline and pupil
+      el('path', { d: 'M-8,0 Q0,-8 8,0 Q0,8 -8,0 Z', class: 'eye-lid' }, g);
+      el('circle', { r: 2.6, class: 'eye-pupil' }, g);
+    } else if (text) {
+      const tx = el('text', { y: 5, 'text-anchor': 'middle' }, g);
+      tx.textContent = text;
+    }
+    g.addEventListener('pointerdown', (e) => {
+      e.preventDefault();
+      this.dragging = name;
+      this.svg.setPointerCapture(e.pointerId);
+      g.focus();
+    });
+    g.addEventListener('focus', () => { this.focusName = name; });
+    g.addEventListener('blur', () => { if (this.focusName === name) this.focusName = null; });
+    g.addEventListener('keydown', (e) => {
+      const big = e.shiftKey;
+      const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const m = moves[e.key];
+      if (!m) return;
+      e.preventDefault();
+      if (name === 'N') {
+        const deg = (big ? 5 : 1) * (m[0] !== 0 ? -m[0] : m[1]);
+        this.rotateNormal((deg * Math.PI) / 180);
+      } else {
+        const step = big ? 0.25 : 0.05;
+        this.moveInPlane(name, m[0] * step, m[1] * step);
+      }
+    });
+  }
+
+  private onMove(e: PointerEvent): void {
+    if (!this.dragging || !this.basis) return;
+    const r = this.svg.getBoundingClientRect();
+    const x = ((e.clientX - r.left) / r.width) * W, y = ((e.clientY - r.top) / r.height) * H;
+    const b = this.basis;
+    const u = (x - CX) / b.scale, v = (CY - y) / b.scale;
+    if (this.dragging === 'N') {
+      const len = Math.hypot(x - CX, CY - y);
+      if (len < 5) return;
+      this.setNormal([(x - CX) / len, (CY - y) / len]);
+      return;
+    }
+    this.setInPlane(this.dragging, u, v);
+  }
+
+  /** Places the light or the eye at in-plane coordinates (u, v), keeping its part outside the plane. */
+  private setInPlane(which: 'light' | 'eye', u: number, v: number): void {
+    const b = this.basis;
+    if (!b) return;
+    this.store.update((d) => {
+      const current = which === 'light' ? d.lights[d.selectedLight].position : d.camera.eye;
+      const off = subtract([0, 0, 0], current, b.P);
+      const w = dot(off, b.e3);
+      const next: XYZ = [0, 1, 2].map((k) => b.P[k] + u * b.e1[k] + v * b.e2[k] + w * b.e3[k]) as XYZ;
+      if (which === 'light') d.lights[d.selectedLight].position = next;
+      else if (Math.hypot(next[0] - b.P[0], next[1] - b.P[1], next[2] - b.P[2]) > 1e-3) d.camera.eye = next;
+    });
+  }
+
+  moveInPlane(which: 'light' | 'eye', du: number, dv: number): void {
+    const s = this.store.state;
+    const b = this.basis;
+    if (!b) return;
+    const pos = which === 'light' ? s.lights[s.selectedLight]?.position : s.camera.eye;
+    if (!pos) return;
+    const off = subtract([0, 0, 0], pos, b.P);
+    this.setInPlane(which, dot(off, b.e1) + du, dot(off, b.e2) + dv);
+  }
+
+  /** Sets N to the in-plane direction (x, y); the object normal follows by M^T (the inverse of (M^T)^-1). */
+  private setNormal(dir: [number, number]): void {
+    const b = this.basis;
+    if (!b) return;
+    const Nw: Vec3 = [0, 1, 2].map((k) => dir[0] * b.e1[k] + dir[1] * b.e2[k]) as Vec3;
+    this.store.update((d) => {
+      const m = d.model;
+      // n_object ∝ M^T · N_world, so that (M^T)^-1 · n_object ∝ N_world
+      const n: XYZ = [
+        m[0] * Nw[0] + m[1] * Nw[1] + m[2] * Nw[2],
+        m[4] * Nw[0] + m[5] * Nw[1] + m[6] * Nw[2],
+        m[8] * Nw[0] + m[9] * Nw[1] + m[10] * Nw[2],
+      ];
+      d.point.normal = n;
+    });
+  }
+
+  rotateNormal(angle: number): void {
+    const b = this.basis;
+    const s = this.store.state;
+    if (!b) return;
+    const nm = new Array<number>(9).fill(0);
+    normalMatrixDirection(nm, s.model);
+    const N = mat3TransformVec3([0, 0, 0], nm, s.point.normal);
+    normalize(N, N);
+    const a = Math.atan2(dot(N, b.e1), dot(N, b.e2)) - angle;
+    this.setNormal([Math.sin(a), Math.cos(a)]);
+  }
+
+  private renderReadouts(s: AppState, p: SolvedPoint, term: SolvedPoint['lights'][number] | undefined, b: Basis, view: number[]): void {
+    const lang = s.lang;
+    const items: Array<[string, string, string, number | null]> = [];
+    if (term) {
+      items.push(['sym-N', 'N·L', 'NdotL', term.NdotL], ['sym-L', 'max(0, N·L)', 'diffuseFactor', term.diffuseFactor],
+        ['sym-R', 'R·V', 'RdotV', term.RdotV], ['sym-R', `max(0, R·V)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor],
+        ['sym-L', 'θ', 'theta', (Math.acos(Math.max(-1, Math.min(1, term.NdotL))) * 180) / Math.PI],
+        ['sym-V', 'α', 'alpha', (Math.acos(Math.max(-1, Math.min(1, term.RdotV))) * 180) / Math.PI],
+        ['sym-fatt', 'd', 'd', term.d], ['sym-fatt', 'f_att', 'fatt', term.fatt]);
+    }
+    const Vw = toWorld(view, p.V);
+    const out = dot(Vw, b.e3);
+    this.readouts.replaceChildren();
+    for (const [cls, label, key, value] of items) {
+      const dt = document.createElement('dt');
+      dt.className = `sym ${cls}`;
+      dt.textContent = label;
+      const dd = document.createElement('dd');
+      dd.dataset.readout = key;
+      dd.dataset.value = String(value);
+      dd.textContent = key === 'theta' || key === 'alpha' ? `${formatNumber(value!, lang, 1)}°` : formatSmart(value!, lang, 4);
+      this.readouts.append(dt, dd);
+    }
+    const note = document.createElement('p');
+    note.className = 'out-of-plane';
+    note.textContent = t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) });
+    this.readouts.append(note);
+  }
+
+  private renderPlots(s: AppState, term: SolvedPoint['lights'][number] | undefined): void {
+    const lang = s.lang;
+    this.plots.replaceChildren();
+    if (!term) return;
+    const plot = (title: string, xs: number[], ys: number[], x0: number, y0: number, xLabel: string, cls: string) => {
+      const w = 200, h = 110, pad = 22;
+      const svg = document.createElementNS(SVG, 'svg');
+      svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
+      svg.setAttribute('role', 'img');
+      svg.setAttribute('aria-label', `${title}: ${formatNumber(y0, lang, 4)}`);
+      svg.classList.add('plot');
+      const xmin = xs[0], xmax = xs[xs.length - 1];
+      const X = (x: number) => pad + ((x - xmin) / (xmax - xmin)) * (w - pad - 6);
+      const Y = (y: number) => h - pad - y * (h - pad - 14);
+      el('line', { x1: pad, y1: Y(0), x2: w - 4, y2: Y(0), class: 'axis' }, svg);
+      el('line', { x1: pad, y1: Y(0), x2: pad, y2: 8, class: 'axis' }, svg);
+      el('polyline', { points: xs.map((x, i) => `${X(x)},${Y(ys[i])}`).join(' '), class: `curve ${cls}`, fill: 'none' }, svg);
+      el('line', { x1: X(x0), y1: Y(0), x2: X(x0), y2: Y(y0), class: `marker ${cls}`, 'stroke-dasharray': '3 2' }, svg);
+      el('circle', { cx: X(x0), cy: Y(y0), r: 4, class: `marker-dot ${cls}` }, svg);
+      const tt = el('text', { x: pad + 4, y: 11, class: 'plot-title' }, svg);
+      tt.textContent = title;
+      const xl = el('text', { x: w - 6, y: h - 6, 'text-anchor': 'end', class: 'plot-axis' }, svg);
+      xl.textContent = xLabel;
+      const one = el('text', { x: pad - 4, y: Y(1) + 4, 'text-anchor': 'end', class: 'plot-axis' }, svg);
+      one.textContent = '1';
+      this.plots.append(svg);
+    };
+    const n = s.material.n;
+    const alphas = Array.from({ length: 181 }, (_, i) => -90 + i);
+    plot(t(lang, 'lab.specPlot'), alphas, alphas.map((a) => (n === 0 ? 1 : Math.pow(Math.max(0, Math.cos((a * Math.PI) / 180)), n))),
+      (Math.acos(Math.max(-1, Math.min(1, term.RdotV))) * 180) / Math.PI, term.specularFactor, 'α [°]', 'sym-R');
+    const light = s.lights[s.selectedLight];
+    const dmax = Math.max(1, term.d * 2);
+    const ds = Array.from({ length: 101 }, (_, i) => (i / 100) * dmax);
+    plot(t(lang, 'lab.attPlot'), ds, ds.map((d) => attenuation(light.attenuation[0], light.attenuation[1], light.attenuation[2], d)), term.d, term.fatt, 'd', 'sym-fatt');
+  }
+
+  /** Both ways to R, step by step with the current numbers (world coordinates, as drawn). */
+  private renderSteps(lang: Language, N: Vec3, L: Vec3 | null): void {
+    this.steps.replaceChildren();
+    if (!L) return;
+    const f = (v: ArrayLike<number>) => `(${Array.from(v).map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+    const cos = dot(L, N);
+    const nc = scale([0, 0, 0], N, cos);
+    const S = subtract([0, 0, 0], nc, L);
+    const R1 = reflectLecture([0, 0, 0], N, L);
+    const I = negate([0, 0, 0], L);
+    const NI = dot(N, I);
+    const R2 = reflectGLSL([0, 0, 0], I, N);
+    const block = (title: string, lines: string[], id: string) => {
+      const div = document.createElement('div');
+      div.className = 'r-formula';
+      div.dataset.formula = id;
+      const h = document.createElement('h4');
+      h.textContent = title;
+      const ol = document.createElement('ol');
+      for (const line of lines) {
+        const li = document.createElement('li');
+        li.textContent = line;
+        ol.append(li);
+      }
+      div.append(h, ol);
+      this.steps.append(div);
+    };
+    block(t(lang, 'lab.rLecture'), [
+      `cos θ = L·N = ${formatNumber(cos, lang, 4)}`,
+      `N·cos θ = ${f(nc)}`,
+      `S = N·cos θ − L = ${f(S)}`,
+      `R = N·cos θ + S = 2·N·(L·N) − L = ${f(R1)}`,
+    ], 'lecture');
+    block(t(lang, 'lab.rGlsl'), [
+      `I = −L = ${f(I)}`,
+      `N·I = ${formatNumber(NI, lang, 4)}`,
+      `R = reflect(I, N) = I − 2·(N·I)·N = ${f(R2)}`,
+    ], 'glsl');
+  }
+}

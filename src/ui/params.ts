@@ -1,0 +1,129 @@
+/**
+ * Every parameter of the lab, declared once: its symbol in the lecture's
+ * notation, its labels, range and step, where it lives in the state. The
+ * controls, the URL encoding and the equation's live values are all built
+ * from this list; the renderer's uniforms come from the same state fields.
+ */
+import type { AppState } from './state';
+
+export type Text = { de: string; en: string };
+
+interface Base {
+  id: string;
+  /** TeX for the equation and labels */
+  tex: string;
+  /** plain-text symbol for buttons and screen readers */
+  symbol: string;
+  label: Text;
+  /** CSS colour token of the symbol, shared by every view */
+  colour?: string;
+}
+
+export interface NumberParam extends Base {
+  kind: 'number';
+  min: number;
+  max: number;
+  step: number;
+  /** logarithmic slider (the exact value is typed in the number field) */
+  log?: boolean;
+  get: (s: AppState, light: number) => number;
+  set: (s: AppState, v: number, light: number) => void;
+}
+
+export interface RGBParam extends Base {
+  kind: 'rgb';
+  min: number;
+  max: number;
+  step: number;
+  get: (s: AppState, light: number) => [number, number, number];
+  set: (s: AppState, v: [number, number, number], light: number) => void;
+}
+
+export interface ChoiceParam extends Base {
+  kind: 'choice';
+  choices: ReadonlyArray<{ value: string; label: Text }>;
+  get: (s: AppState) => string;
+  set: (s: AppState, v: string) => void;
+}
+
+export interface BoolParam extends Base {
+  kind: 'bool';
+  get: (s: AppState, light: number) => boolean;
+  set: (s: AppState, v: boolean, light: number) => void;
+}
+
+export type Param = NumberParam | RGBParam | ChoiceParam | BoolParam;
+
+const L = (s: AppState, i: number) => s.lights[i];
+
+/** Scene-wide and material parameters. */
+export const sceneParams: readonly Param[] = [
+  { id: 'Ia', kind: 'rgb', tex: 'I_a', symbol: 'I_a', colour: 'ambient', label: { de: 'Ambiente Intensität', en: 'Ambient intensity' }, min: 0, max: 2, step: 0.01, get: (s) => s.ambient, set: (s, v) => { s.ambient = v; } },
+  { id: 'ka', kind: 'rgb', tex: 'k_a', symbol: 'k_a', colour: 'ambient', label: { de: 'Ambienter Reflexionskoeffizient', en: 'Ambient reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ka, set: (s, v) => { s.material.ka = v; } },
+  { id: 'kd', kind: 'rgb', tex: 'k_d', symbol: 'k_d', colour: 'diffuse', label: { de: 'Diffuser Reflexionskoeffizient', en: 'Diffuse reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.kd, set: (s, v) => { s.material.kd = v; } },
+  { id: 'ks', kind: 'rgb', tex: 'k_s', symbol: 'k_s', colour: 'specular', label: { de: 'Spekularer Reflexionskoeffizient', en: 'Specular reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ks, set: (s, v) => { s.material.ks = v; } },
+  { id: 'n', kind: 'number', tex: 'n', symbol: 'n', colour: 'specular', label: { de: 'Spekularer Exponent', en: 'Specular exponent' }, min: 0, max: 10000, step: 1, log: true, get: (s) => s.material.n, set: (s, v) => { s.material.n = v; } },
+];
+
+/** Per-light parameters (index = position in state.lights). */
+export const lightParams: readonly Param[] = [
+  { id: 'on', kind: 'bool', tex: '', symbol: 'on', label: { de: 'Eingeschaltet', en: 'On' }, get: (s, i) => L(s, i).enabled, set: (s, v, i) => { L(s, i).enabled = v; } },
+  { id: 'Id', kind: 'rgb', tex: 'I_d', symbol: 'I_d', colour: 'diffuse', label: { de: 'Diffuse Intensität', en: 'Diffuse intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Id, set: (s, v, i) => { L(s, i).Id = v; } },
+  { id: 'Is', kind: 'rgb', tex: 'I_s', symbol: 'I_s', colour: 'specular', label: { de: 'Spekulare Intensität', en: 'Specular intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Is, set: (s, v, i) => { L(s, i).Is = v; } },
+  { id: 'c1', kind: 'number', tex: 'c_1', symbol: 'c1', colour: 'attenuation', label: { de: 'Abschwächung konstant', en: 'Attenuation, constant' }, min: 0, max: 4, step: 0.01, get: (s, i) => L(s, i).attenuation[0], set: (s, v, i) => { L(s, i).attenuation[0] = v; } },
+  { id: 'c2', kind: 'number', tex: 'c_2', symbol: 'c2', colour: 'attenuation', label: { de: 'Abschwächung linear', en: 'Attenuation, linear' }, min: 0, max: 2, step: 0.005, get: (s, i) => L(s, i).attenuation[1], set: (s, v, i) => { L(s, i).attenuation[1] = v; } },
+  { id: 'c3', kind: 'number', tex: 'c_3', symbol: 'c3', colour: 'attenuation', label: { de: 'Abschwächung quadratisch', en: 'Attenuation, quadratic' }, min: 0, max: 1, step: 0.001, get: (s, i) => L(s, i).attenuation[2], set: (s, v, i) => { L(s, i).attenuation[2] = v; } },
+  { id: 'pos', kind: 'rgb', tex: '\\vec{p}', symbol: 'position', colour: 'light', label: { de: 'Position (Welt)', en: 'Position (world)' }, min: -20, max: 20, step: 0.05, get: (s, i) => L(s, i).position, set: (s, v, i) => { L(s, i).position = v; } },
+];
+
+/** How the equation is read and drawn. */
+export const modeParams: readonly Param[] = [
+  { id: 'specular', kind: 'choice', tex: '', symbol: 'specular mode', label: { de: 'Glanz hinter der Fläche', en: 'Specular behind the surface' },
+    choices: [{ value: 'lecture', label: { de: 'wie in der Gleichung (zählt mit)', en: 'as in the equation (counts)' } }, { value: 'gated', label: { de: 'abgeschaltet, wenn N·L ≤ 0', en: 'off where N·L ≤ 0' } }],
+    get: (s) => s.options.specular, set: (s, v) => { s.options.specular = v as AppState['options']['specular']; } },
+  { id: 'reflect', kind: 'choice', tex: 'R', symbol: 'R', colour: 'R', label: { de: 'Berechnung von R', en: 'Computing R' },
+    choices: [{ value: 'lecture', label: { de: 'R = 2N(N·L) − L (Vorlesung)', en: 'R = 2N(N·L) − L (lecture)' } }, { value: 'glsl', label: { de: 'R = reflect(−L, N) (GLSL)', en: 'R = reflect(−L, N) (GLSL)' } }],
+    get: (s) => s.options.reflect, set: (s, v) => { s.options.reflect = v as AppState['options']['reflect']; } },
+  { id: 'shading', kind: 'choice', tex: '', symbol: 'shading', label: { de: 'Schattierung', en: 'Shading' },
+    choices: [{ value: 'phong', label: { de: 'Phong (pro Fragment)', en: 'Phong (per fragment)' } }, { value: 'gouraud', label: { de: 'Gouraud (pro Vertex)', en: 'Gouraud (per vertex)' } }, { value: 'flat', label: { de: 'Flach (pro Dreieck)', en: 'Flat (per triangle)' } }],
+    get: (s) => s.render.shading, set: (s, v) => { s.render.shading = v as AppState['render']['shading']; } },
+  { id: 'model', kind: 'choice', tex: '', symbol: 'highlight', label: { de: 'Glanzmodell', en: 'Highlight model' },
+    choices: [{ value: 'phong', label: { de: 'Phong: R·V', en: 'Phong: R·V' } }, { value: 'blinn', label: { de: 'Blinn-Phong: N·H', en: 'Blinn-Phong: N·H' } }],
+    get: (s) => s.render.reflectionModel, set: (s, v) => { s.render.reflectionModel = v as AppState['render']['reflectionModel']; } },
+  { id: 'terms', kind: 'choice', tex: '', symbol: 'terms', label: { de: 'Angezeigte Terme', en: 'Terms shown' },
+    choices: [
+      { value: 'full', label: { de: 'alle (I)', en: 'all (I)' } }, { value: 'ambient', label: { de: 'nur ambient', en: 'ambient only' } },
+      { value: 'diffuse', label: { de: 'nur diffus', en: 'diffuse only' } }, { value: 'specular', label: { de: 'nur spekular', en: 'specular only' } },
+      { value: 'light', label: { de: 'nur gewähltes Licht', en: 'selected light only' } },
+    ],
+    get: (s) => s.render.terms, set: (s, v) => { s.render.terms = v as AppState['render']['terms']; } },
+  { id: 'mesh', kind: 'choice', tex: '', symbol: 'mesh', label: { de: 'Objekt', en: 'Object' },
+    choices: [
+      { value: 'uvSphere', label: { de: 'Kugel (UV)', en: 'Sphere (UV)' } }, { value: 'icoSphere', label: { de: 'Ikosaederkugel', en: 'Icosphere' } },
+      { value: 'torus', label: { de: 'Torus', en: 'Torus' } }, { value: 'cube', label: { de: 'Würfel', en: 'Cube' } },
+      { value: 'plane', label: { de: 'Ebene', en: 'Plane' } }, { value: 'teapot', label: { de: 'Utah-Teekanne', en: 'Utah teapot' } },
+      { value: 'obj', label: { de: 'Eigene OBJ-Datei', en: 'Own OBJ file' } },
+    ],
+    get: (s) => s.mesh, set: (s, v) => { s.mesh = v as AppState['mesh']; } },
+  { id: 'detail', kind: 'number', tex: '', symbol: 'detail', label: { de: 'Feinheit des Netzes', en: 'Mesh detail' }, min: 1, max: 4, step: 1, get: (s) => s.detail, set: (s, v) => { s.detail = v; } },
+  { id: 'backFaces', kind: 'choice', tex: '', symbol: 'back faces', label: { de: 'Rückseiten', en: 'Back faces' },
+    choices: [{ value: 'flip', label: { de: 'mit umgedrehter Normale', en: 'lit with flipped normal' } }, { value: 'cull', label: { de: 'weglassen', en: 'culled' } }],
+    get: (s) => s.render.backFaces, set: (s, v) => { s.render.backFaces = v as AppState['render']['backFaces']; } },
+  { id: 'power', kind: 'choice', tex: '', symbol: 'power', label: { de: 'Potenz auf der GPU', en: 'Power on the GPU' },
+    choices: [{ value: 'stable', label: { de: 'stabil (|R−V|²/2)', en: 'stable (|R−V|²/2)' } }, { value: 'naive', label: { de: 'naiv: pow(R·V, n)', en: 'naive: pow(R·V, n)' } }],
+    get: (s) => s.render.specularPower, set: (s, v) => { s.render.specularPower = v as AppState['render']['specularPower']; } },
+  { id: 'overexposure', kind: 'bool', tex: '', symbol: 'overexposure', label: { de: 'Überbelichtung schraffieren (I > 1)', en: 'Hatch overexposure (I > 1)' }, get: (s) => s.render.overexposure, set: (s, v) => { s.render.overexposure = v; } },
+  { id: 'hedgehog', kind: 'bool', tex: '', symbol: 'normals', label: { de: 'Normalen zeigen', en: 'Show normals' }, get: (s) => s.render.hedgehog, set: (s, v) => { s.render.hedgehog = v; } },
+  { id: 'gizmos', kind: 'bool', tex: '', symbol: 'lights', label: { de: 'Lichtquellen zeigen', en: 'Show lights' }, get: (s) => s.render.gizmos, set: (s, v) => { s.render.gizmos = v; } },
+];
+
+/** Slider position (0..1) ↔ value for logarithmic parameters: 0 maps to 0, then log-spaced. */
+export function logToValue(t: number, max: number): number {
+  if (t <= 0) return 0;
+  return Math.round(Math.pow(max + 1, t) - 1);
+}
+
+export function valueToLog(v: number, max: number): number {
+  if (v <= 0) return 0;
+  return Math.log(v + 1) / Math.log(max + 1);
+}

@@ -1,0 +1,144 @@
+/**
+ * The app's state: one scene (the lecture's quantities), the render
+ * settings, the mesh, and the selected point and light. A tiny typed store
+ * notifies subscribers; `subscribe` returns its own unsubscribe.
+ */
+import { defaultRenderOptions, type RenderOptions } from '../gl/renderer';
+import { presets, type PresetName } from '../scene/presets';
+import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
+import type { Language } from './i18n';
+
+export interface AppLight extends SceneLight {
+  name: string;
+  enabled: boolean;
+}
+
+export type MeshKind = 'uvSphere' | 'icoSphere' | 'torus' | 'cube' | 'plane' | 'teapot' | 'obj';
+
+export interface RenderSettings {
+  shading: RenderOptions['shading'];
+  reflectionModel: RenderOptions['reflectionModel'];
+  terms: RenderOptions['terms'];
+  overexposure: boolean;
+  backFaces: RenderOptions['backFaces'];
+  specularPower: RenderOptions['specularPower'];
+  hedgehog: boolean;
+  gizmos: boolean;
+}
+
+export interface AppState {
+  ambient: RGB;
+  material: Scene['material'];
+  lights: AppLight[];
+  camera: Scene['camera'];
+  model: number[];
+  options: Scene['options'];
+  render: RenderSettings;
+  mesh: MeshKind;
+  /** tessellation detail, 1 (coarse) to 4 (fine) */
+  detail: number;
+  /** the point whose equation is shown: object coordinates */
+  point: { position: XYZ; normal: XYZ };
+  selectedLight: number;
+  lang: Language;
+}
+
+/** Light colours for the swatches and gizmos: the light's own I_d, never the only cue (each light is numbered). */
+export function lightName(i: number, lang: Language): string {
+  return lang === 'de' ? `Licht ${i + 1}` : `Light ${i + 1}`;
+}
+
+export const presetMeshes: Record<PresetName, MeshKind> = {
+  reflection: 'plane',
+  sphere: 'uvSphere',
+  fiveLights: 'plane',
+  shinyThree: 'teapot',
+  scaled: 'uvSphere',
+};
+
+export function stateFromScene(scene: Scene, base: AppState | null, lang: Language, mesh?: MeshKind): AppState {
+  const render: RenderSettings = base?.render ?? {
+    shading: defaultRenderOptions.shading,
+    reflectionModel: defaultRenderOptions.reflectionModel,
+    terms: defaultRenderOptions.terms,
+    overexposure: false,
+    backFaces: 'flip',
+    specularPower: 'stable',
+    hedgehog: false,
+    gizmos: true,
+  };
+  const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];
+  return {
+    ambient: copy3(scene.ambient),
+    material: { ka: copy3(scene.material.ka), kd: copy3(scene.material.kd), ks: copy3(scene.material.ks), n: scene.material.n },
+    lights: scene.lights.map((l, i) => ({
+      name: l.name ?? lightName(i, lang),
+      enabled: true,
+      position: copy3(l.position),
+      Id: copy3(l.Id),
+      Is: copy3(l.Is),
+      attenuation: copy3(l.attenuation),
+    })),
+    camera: { eye: copy3(scene.camera.eye), target: copy3(scene.camera.target), up: copy3(scene.camera.up) },
+    model: [...scene.model],
+    options: { ...scene.options },
+    render,
+    mesh: mesh ?? base?.mesh ?? 'uvSphere',
+    detail: base?.detail ?? 3,
+    point: { position: copy3(scene.points[0].position), normal: copy3(scene.points[0].normal) },
+    selectedLight: 0,
+    lang,
+  };
+}
+
+export function presetState(name: PresetName, base: AppState | null, lang: Language): AppState {
+  return stateFromScene(presets[name](), base, lang, presetMeshes[name]);
+}
+
+/** The scene of the state: enabled lights only, the selected point as the one point. */
+export function sceneOf(state: AppState): Scene {
+  return {
+    ambient: state.ambient,
+    material: state.material,
+    lights: state.lights.filter((l) => l.enabled).map(({ name, position, Id, Is, attenuation }) => ({ name, position, Id, Is, attenuation })),
+    camera: state.camera,
+    model: state.model,
+    points: [state.point],
+    options: state.options,
+  };
+}
+
+/** Index among the enabled lights of the light at `index` in state.lights, or −1 when it is off. */
+export function enabledIndex(state: AppState, index: number): number {
+  if (!state.lights[index]?.enabled) return -1;
+  let k = 0;
+  for (let i = 0; i < index; i++) if (state.lights[i].enabled) k++;
+  return k;
+}
+
+export type Listener = (state: AppState, previous: AppState) => void;
+
+export class Store {
+  private listeners = new Set<Listener>();
+  constructor(public state: AppState) {}
+
+  subscribe(fn: Listener): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  /** Replaces the state by a changed copy (structuredClone keeps nested arrays apart). */
+  update(change: (draft: AppState) => void): void {
+    const previous = this.state;
+    const draft = structuredClone(previous);
+    change(draft);
+    this.state = draft;
+    for (const fn of this.listeners) fn(draft, previous);
+  }
+
+  replace(next: AppState): void {
+    const previous = this.state;
+    this.state = next;
+    for (const fn of this.listeners) fn(next, previous);
+  }
+}

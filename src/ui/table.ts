@@ -1,0 +1,80 @@
+/** The per-light table at the selected point; every cell carries its full float64 value. */
+import type { SolvedPoint } from '../scene/solve';
+import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
+import type { AppState } from './state';
+
+function cell(tag: 'td' | 'th', value: number | readonly number[] | string, lang: Language, cls?: string): HTMLTableCellElement {
+  const el = document.createElement(tag) as HTMLTableCellElement;
+  if (cls) el.className = cls;
+  if (typeof value === 'string') el.textContent = value;
+  else if (typeof value === 'number') {
+    el.textContent = formatSmart(value, lang, 4);
+    el.dataset.value = String(value);
+  } else {
+    el.textContent = `(${value.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+    el.dataset.value = JSON.stringify(value);
+  }
+  return el;
+}
+
+const columns: Array<[string, string]> = [
+  ['d', 'd'], ['fatt', 'f_att'], ['NdotL', 'N·L'], ['diffuseFactor', 'max(0, N·L)'], ['RdotV', 'R·V'],
+  ['specularFactor', 'max(0, R·V)ⁿ'], ['diffuse', 'diffuse'], ['specular', 'specular'],
+];
+
+export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): void {
+  const lang = state.lang;
+  const table = document.createElement('table');
+  table.className = 'values';
+  const caption = document.createElement('caption');
+  caption.textContent = t(lang, 'table.heading');
+  table.append(caption);
+  const head = document.createElement('tr');
+  head.append(cell('th', t(lang, 'table.light'), lang));
+  for (const [key, label] of columns) {
+    const th = cell('th', key === 'diffuse' ? t(lang, 'equation.diffuse') : key === 'specular' ? t(lang, 'equation.specular') : label, lang);
+    th.scope = 'col';
+    head.append(th);
+  }
+  head.append(cell('th', '', lang));
+  const thead = document.createElement('thead');
+  thead.append(head);
+  const body = document.createElement('tbody');
+  const enabled = state.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
+  p.lights.forEach((term, k) => {
+    const { l, i } = enabled[k];
+    const tr = document.createElement('tr');
+    tr.dataset.light = String(i);
+    if (i === state.selectedLight) tr.classList.add('selected');
+    const name = cell('th', `${i + 1} ${l.name}`, lang);
+    name.scope = 'row';
+    tr.append(name);
+    for (const [key] of columns) tr.append(cell('td', term[key as keyof typeof term] as number | number[], lang, `col-${key}`));
+    tr.append(cell('td', term.flags.map((f) => t(lang, `flag.${f}` as MessageKey)).join(', '), lang, 'flags'));
+    body.append(tr);
+  });
+  const sum = document.createElement('tr');
+  sum.className = 'sum';
+  const sumName = cell('th', t(lang, 'table.sum'), lang);
+  sumName.scope = 'row';
+  sum.append(sumName);
+  const ambient = cell('td', `I_a·k_a = (${p.ambient.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`, lang, 'col-ambient');
+  ambient.colSpan = 6;
+  ambient.dataset.value = JSON.stringify(p.ambient);
+  const I = cell('td', p.I, lang, 'col-I');
+  I.colSpan = 2;
+  sum.append(ambient, I, cell('td', p.flags.map((f) => t(lang, `flag.${f}` as MessageKey)).join(', '), lang, 'flags'));
+  body.append(sum);
+  table.append(thead, body);
+  const vectors = document.createElement('p');
+  vectors.className = 'vectors';
+  const fmt = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+  vectors.textContent = `${t(lang, 'table.point')} = ${fmt(p.position)}, N = ${fmt(p.N)}, V = ${fmt(p.V)}`;
+  vectors.dataset.position = JSON.stringify(p.position);
+  vectors.dataset.n = JSON.stringify(p.N);
+  vectors.dataset.v = JSON.stringify(p.V);
+  const wrap = document.createElement('div');
+  wrap.className = 'table-wrap';
+  wrap.append(table);
+  el.replaceChildren(vectors, wrap);
+}
