@@ -22,46 +22,9 @@ import hedgehogVert from '../../shaders/hedgehog.vert.glsl?raw';
 import gizmoVert from '../../shaders/gizmo.vert.glsl?raw';
 import solidFrag from '../../shaders/solid.frag.glsl?raw';
 
-export type ShadingMethod = 'flat' | 'gouraud' | 'phong';
-export type ReflectionModel = 'phong' | 'blinn';
-export type TermView = 'full' | 'ambient' | 'diffuse' | 'specular' | 'light';
-
-export interface RenderOptions {
-  shading: ShadingMethod;
-  reflectionModel: ReflectionModel;
-  /** which part of the equation is shown */
-  terms: TermView;
-  /** with terms = 'light': the index of the light whose contribution is shown */
-  soloLight: number;
-  /** stripe pixels where a channel of I exceeds 1 */
-  overexposure: boolean;
-  /** back faces lit with the flipped normal, or culled */
-  backFaces: 'flip' | 'cull';
-  /** 'naive' = plain pow(dot(R, V), n), kept to show its error */
-  specularPower: 'stable' | 'naive';
-  hedgehog: boolean;
-  gizmos: boolean;
-  /** 'auto': the specialised variant once it is ready, the generic one meanwhile */
-  program: 'auto' | 'specialised' | 'generic';
-  /** vertical field of view, radians */
-  fovY: number;
-  background: [number, number, number];
-}
-
-export const defaultRenderOptions: Readonly<RenderOptions> = {
-  shading: 'phong',
-  reflectionModel: 'phong',
-  terms: 'full',
-  soloLight: 0,
-  overexposure: false,
-  backFaces: 'flip',
-  specularPower: 'stable',
-  hedgehog: false,
-  gizmos: true,
-  program: 'auto',
-  fovY: (45 * Math.PI) / 180,
-  background: [0.12, 0.13, 0.16],
-};
+import type { RenderOptions, ShadingMethod } from './render-options';
+import { defaultRenderOptions } from './render-options';
+export { defaultRenderOptions, type RenderOptions, type ShadingMethod, type TermView, type ReflectionModel } from './render-options';
 
 /** What the renderer needs of a scene (points are for the solver only). */
 export type RenderScene = Omit<Scene, 'points'>;

@@ -40,7 +40,6 @@ export class Lab2D {
   private basis: Basis | null = null;
   private basisKey = '';
   private dragging: 'N' | 'light' | 'eye' | null = null;
-  private focusName: string | null = null;
   private last: { state: AppState; point: SolvedPoint | null } | null = null;
 
   constructor(container: HTMLElement, private store: Store) {
@@ -118,6 +117,8 @@ export class Lab2D {
     this.svg.setAttribute('aria-label', t(lang, 'lab.label'));
     (this.constructionBox.nextElementSibling as HTMLElement).textContent = t(lang, 'lab.construction');
     const svg = this.svg;
+    const active = document.activeElement;
+    const focused = active && svg.contains(active) ? active.getAttribute('data-handle') : null;
     svg.replaceChildren();
     if (!p) return;
     const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up) as number[];
@@ -182,7 +183,7 @@ export class Lab2D {
     this.renderReadouts(s, p, term, b, view);
     this.renderPlots(s, term);
     this.renderSteps(lang, N, L);
-    if (this.focusName) (svg.querySelector(`[data-handle="${this.focusName}"]`) as SVGElement | null)?.focus();
+    if (focused) (svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
   }
 
   private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {
@@ -216,8 +217,6 @@ export class Lab2D {
       this.svg.setPointerCapture(e.pointerId);
       g.focus();
     });
-    g.addEventListener('focus', () => { this.focusName = name; });
-    g.addEventListener('blur', () => { if (this.focusName === name) this.focusName = null; });
     g.addEventListener('keydown', (e) => {
       const big = e.shiftKey;
       const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };

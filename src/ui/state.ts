@@ -3,7 +3,7 @@
  * settings, the mesh, and the selected point and light. A tiny typed store
  * notifies subscribers; `subscribe` returns its own unsubscribe.
  */
-import { defaultRenderOptions, type RenderOptions } from '../gl/renderer';
+import { defaultRenderOptions, type RenderOptions } from '../gl/render-options';
 import { presets, type PresetName } from '../scene/presets';
 import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
 import type { Language } from './i18n';

@@ -1,0 +1,42 @@
+/** The renderer's settings; kept apart from the renderer so Node code can use them without shaders. */
+export type ShadingMethod = 'flat' | 'gouraud' | 'phong';
+export type ReflectionModel = 'phong' | 'blinn';
+export type TermView = 'full' | 'ambient' | 'diffuse' | 'specular' | 'light';
+
+export interface RenderOptions {
+  shading: ShadingMethod;
+  reflectionModel: ReflectionModel;
+  /** which part of the equation is shown */
+  terms: TermView;
+  /** with terms = 'light': the index of the light whose contribution is shown */
+  soloLight: number;
+  /** stripe pixels where a channel of I exceeds 1 */
+  overexposure: boolean;
+  /** back faces lit with the flipped normal, or culled */
+  backFaces: 'flip' | 'cull';
+  /** 'naive' = plain pow(dot(R, V), n), kept to show its error */
+  specularPower: 'stable' | 'naive';
+  hedgehog: boolean;
+  gizmos: boolean;
+  /** 'auto': the specialised variant once it is ready, the generic one meanwhile */
+  program: 'auto' | 'specialised' | 'generic';
+  /** vertical field of view, radians */
+  fovY: number;
+  background: [number, number, number];
+}
+
+export const defaultRenderOptions: Readonly<RenderOptions> = {
+  shading: 'phong',
+  reflectionModel: 'phong',
+  terms: 'full',
+  soloLight: 0,
+  overexposure: false,
+  backFaces: 'flip',
+  specularPower: 'stable',
+  hedgehog: false,
+  gizmos: true,
+  program: 'auto',
+  fovY: (45 * Math.PI) / 180,
+  background: [0.12, 0.13, 0.16],
+};
+

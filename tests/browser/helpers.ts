@@ -1,0 +1,27 @@
+import type { Page } from '@playwright/test';
+import type { AppState } from '../../src/ui/state';
+
+/** The app's state, read from the page. */
+export async function appState(page: Page): Promise<AppState> {
+  return page.evaluate(() => structuredClone((window as unknown as { phongLab: { store: { state: AppState } } }).phongLab.store.state));
+}
+
+/** Waits until the app has drawn and is idle (no frame scheduled). */
+export async function settle(page: Page): Promise<void> {
+  await page.waitForFunction(() => {
+    const app = (window as unknown as { phongLab?: { view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
+    const r = app?.view.renderer;
+    return !!app && (!r || (!r.pending && r.stats.frames > 0));
+  }, null, { timeout: 30_000 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+export async function choosePreset(page: Page, name: string): Promise<void> {
+  await page.locator('#preset').selectOption(name);
+  await settle(page);
+}
+
+/** Parses a number as the page shows it (German decimal comma, or English point). */
+export function shown(text: string | null): number {
+  return Number((text ?? '').trim().replace('−', '-').replace(',', '.').replace('°', ''));
+}

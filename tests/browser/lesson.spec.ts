@@ -1,0 +1,231 @@
+import { expect, test } from '@playwright/test';
+import { spawnSync } from 'node:child_process';
+import { solveScene } from '../../src/scene/solve';
+import { sceneOf } from '../../src/ui/state';
+import { appState, choosePreset, settle, shown } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+});
+
+test('dragging L in the 2D lab to 60° shows the reference values of that geometry', async ({ page }) => {
+  await choosePreset(page, 'reflection');
+  const svg = page.locator('svg.lab2d');
+  await svg.scrollIntoViewIfNeeded();
+  const box = (await svg.boundingBox())!;
+  const handle = page.locator('svg.lab2d [data-handle="light"]');
+  const hb = (await handle.boundingBox())!;
+  // the lab's point sits at (220, 205) of its 440×300 view box, N points up the screen
+  const k = box.width / 440;
+  const cx = box.x + 220 * k, cy = box.y + 205 * k;
+  const r = 140 * k;
+  const theta = (60 * Math.PI) / 180;
+  await page.mouse.move(hb.x + hb.width / 2, hb.y + hb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(cx + r * Math.sin(theta) * 0.5, cy - r * Math.cos(theta) * 0.5, { steps: 4 });
+  await page.mouse.move(cx + r * Math.sin(theta), cy - r * Math.cos(theta), { steps: 4 });
+  await page.mouse.up();
+  await settle(page);
+
+  const state = await appState(page);
+  const expected = solveScene(sceneOf(state)).points[0].lights[0];
+  const readout = async (key: string) => shown(await page.locator(`[data-readout="${key}"]`).textContent());
+  // the light now lies 60° from N (to the drop's pixel precision)
+  expect(Math.abs((await readout('theta')) - 60)).toBeLessThan(0.6);
+  expect(Math.abs(Math.acos(expected.NdotL) * 180 / Math.PI - 60)).toBeLessThan(0.6);
+  // every displayed number is the float64 core's, to the displayed precision
+  expect(await readout('NdotL')).toBeCloseTo(expected.NdotL, 4);
+  expect(await readout('diffuseFactor')).toBeCloseTo(expected.diffuseFactor, 4);
+  expect(await readout('RdotV')).toBeCloseTo(expected.RdotV, 4);
+  const spec = await page.locator('[data-readout="specularFactor"]').getAttribute('data-value');
+  expect(Number(spec)).toBe(expected.specularFactor);
+  // the table shows the same
+  const row = page.locator('table.values tbody tr[data-light="0"]');
+  expect(Number(await row.locator('.col-NdotL').getAttribute('data-value'))).toBe(expected.NdotL);
+  expect(shown(await row.locator('.col-NdotL').textContent())).toBeCloseTo(expected.NdotL, 4);
+});
+
+test('clicking a pixel of the sphere selects that point: the table matches phong-lab solve and the pixel', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  const x = b.x + b.width * 0.47, y = b.y + b.height * 0.56;
+  await page.mouse.click(x, y);
+  await settle(page);
+  const state = await appState(page);
+  const scene = sceneOf(state);
+  // the same scene through the command-line solver
+  const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: JSON.stringify(scene), encoding: 'utf8' });
+  expect(cli.status, cli.stderr).toBe(0);
+  const solved = JSON.parse(cli.stdout).points[0];
+  const row = page.locator('table.values tbody tr[data-light="0"]');
+  for (const key of ['d', 'fatt', 'NdotL', 'diffuseFactor', 'RdotV', 'specularFactor']) {
+    const v = Number(await row.locator(`.col-${key}`).getAttribute('data-value'));
+    expect(Math.abs(v - solved.lights[0][key]), key).toBeLessThan(1e-6);
+  }
+  for (const key of ['diffuse', 'specular']) {
+    const v = JSON.parse((await row.locator(`.col-${key}`).getAttribute('data-value'))!);
+    for (let c = 0; c < 3; c++) expect(Math.abs(v[c] - solved.lights[0][key][c])).toBeLessThan(1e-6);
+  }
+  const I = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
+  for (let c = 0; c < 3; c++) expect(Math.abs(I[c] - solved.I[c])).toBeLessThan(1e-6);
+  // the rendered pixel under the click shows the same I (8-bit, within 1/255)
+  const pixel = await page.evaluate(({ fx, fy }) => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { canvas: HTMLCanvasElement; gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
+    const gl = r.gl;
+    const px = Math.floor(fx * r.canvas.width), py = Math.floor((1 - fy) * r.canvas.height);
+    const out = new Uint8Array(4);
+    gl.readPixels(px, py, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return Array.from(out);
+  }, { fx: 0.47, fy: 0.56 });
+  for (let c = 0; c < 3; c++) expect(Math.abs(pixel[c] - Math.round(255 * Math.min(1, Math.max(0, solved.I[c]))))).toBeLessThanOrEqual(1);
+  // the point in camera coordinates: the selected point lies on the unit sphere
+  const p = state.point.position;
+  expect(Math.hypot(p[0], p[1], p[2])).toBeCloseTo(1, 2);
+});
+
+test('k_s, n, a light position and the language update the equation, the table and the image', async ({ page }) => {
+  const image = () => page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    let sum = 0;
+    for (let i = 0; i < px.length; i += 4) sum += px[i] + px[i + 1] + px[i + 2];
+    return sum;
+  });
+  const tableI = async () => (await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!;
+  const live = async () => (await page.locator('#live-equation').textContent())!;
+  const before = { img: await image(), I: await tableI(), eq: await live() };
+
+  // k_s (red channel) by its number field
+  const ks = page.locator('[data-control="ks"] [data-param="ks-0-value"]');
+  await ks.fill('0,2');
+  await ks.press('Enter');
+  await settle(page);
+  expect((await appState(page)).material.ks[0]).toBe(0.2);
+  const afterKs = { img: await image(), I: await tableI(), eq: await live() };
+  expect(afterKs.img).not.toBe(before.img);
+  expect(afterKs.I).not.toBe(before.I);
+  expect(afterKs.eq).not.toBe(before.eq);
+
+  // n by its exact field
+  const n = page.locator('[data-param="n-value"]');
+  await n.fill('4');
+  await n.press('Enter');
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(4);
+  expect(await live()).toContain('4');
+  expect(await tableI()).not.toBe(afterKs.I);
+
+  // a light's position
+  const pos = page.locator('[data-param="pos-0-value"]');
+  const beforeImg = await image();
+  await pos.fill('-2');
+  await pos.press('Enter');
+  await settle(page);
+  expect((await appState(page)).lights[0].position[0]).toBe(-2);
+  expect(await image()).not.toBe(beforeImg);
+
+  // the language: the equation's labels and numbers' decimal sign change
+  await page.getByRole('button', { name: 'Switch to English' }).click();
+  await settle(page);
+  await expect(page.locator('#equation .katex-html')).toContainText('specular');
+  await expect(page.locator('#live-heading')).toContainText('With the current numbers');
+  expect(await page.locator('table.values tr.sum .col-I').textContent()).toMatch(/\d\.\d{3}/);
+});
+
+test('removing a light removes its row and its term', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(3);
+  const I3 = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
+  await page.locator('.light-chip[data-light="1"]').click();
+  await page.getByRole('button', { name: 'Entfernen' }).click();
+  await settle(page);
+  await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(2);
+  const state = await appState(page);
+  expect(state.lights.map((l) => l.name)).toEqual(['Rot', 'Blau']);
+  const I2 = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
+  const expected = solveScene(sceneOf(state)).points[0].I;
+  expect(I2).toEqual(expected);
+  expect(I2).not.toEqual(I3);
+});
+
+test('keyboard only: select a light, move it, change a slider', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  // Tab reaches the controls; the light chips are buttons
+  const chip = page.locator('.light-chip[data-light="2"]');
+  await chip.focus();
+  await page.keyboard.press('Enter');
+  await settle(page);
+  expect((await appState(page)).selectedLight).toBe(2);
+  const before = (await appState(page)).lights[2].position;
+  // the 2D lab's light handle moves with the arrow keys
+  const handle = page.locator('svg.lab2d [data-handle="light"]');
+  await handle.focus();
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const after = (await appState(page)).lights[2].position;
+  const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
+  expect(moved).toBeCloseTo(Math.hypot(0.1, 0.05), 6);
+  await expect(handle).toBeFocused();
+  // a slider: n with the arrow keys
+  const slider = page.locator('[data-param="n"]');
+  await slider.focus();
+  const n0 = (await appState(page)).material.n;
+  for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  expect((await appState(page)).material.n).toBeGreaterThan(n0);
+  // focus is visible: the focused slider has an outline
+  const outline = await slider.evaluate((el) => getComputedStyle(el).outlineStyle);
+  expect(outline).not.toBe('none');
+});
+
+test('a bad scene file shows its problems and keeps the current scene', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  const before = await appState(page);
+  const bad = {
+    ambient: [0.1, 0.1],
+    material: { ka: [1, 1, 1], kd: [1, 1, 1], ks: [1, 1, 1], n: -3 },
+    lights: [{ position: [0, 1, 0], Id: [1, 1, -0.5], Is: [1, 1, 1] }],
+    camera: { eye: [0, 0, 0], target: [0, 0, 0], up: [0, 1, 0] },
+    points: [{ position: [0, 0, 0], normal: [0, 1, 0] }],
+    colour: 'red',
+  };
+  await page.locator('#scene-import').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
+  const msg = page.locator('.message-error');
+  await expect(msg).toContainText('broken.json: ambient: must be an array of 3 numbers');
+  await expect(msg).toContainText('material.n: must be a finite number >= 0, got -3');
+  await expect(msg).toContainText('lights[0].Id[2]: must be a finite number >= 0, got -0.5');
+  await expect(msg).toContainText('camera.target: must differ from camera.eye');
+  await expect(msg).toContainText('colour: unknown key');
+  expect(await appState(page)).toEqual(before);
+  // not JSON at all
+  await page.locator('#scene-import').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('<script>alert(1)</script>') });
+  await expect(msg).toContainText('is not valid JSON');
+  expect(await page.locator('.message-error script').count()).toBe(0);
+  expect(await appState(page)).toEqual(before);
+  // a good file is loaded
+  const good = { ...bad, ambient: [0.1, 0.1, 0.1], material: { ...bad.material, n: 5 }, lights: [{ position: [0, 1, 0], Id: [1, 1, 1], Is: [1, 1, 1] }], camera: { eye: [0, 0, 3], target: [0, 0, 0], up: [0, 1, 0] } } as Record<string, unknown>;
+  delete good.colour;
+  await page.locator('#scene-import').setInputFiles({ name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(good)) });
+  await expect(page.locator('.message-info')).toContainText('good.json');
+  expect((await appState(page)).material.n).toBe(5);
+});
+
+test('a scene exported from the app is the solve format and loads back unchanged', async ({ page }) => {
+  await choosePreset(page, 'fiveLights');
+  const download = page.waitForEvent('download');
+  await page.locator('#scene-export').click();
+  const file = await download;
+  const text = await (await file.createReadStream()).toArray();
+  const json = Buffer.concat(text.map((c) => Buffer.from(c))).toString('utf8');
+  const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: json, encoding: 'utf8' });
+  expect(cli.status, cli.stderr).toBe(0);
+  const before = await appState(page);
+  await page.locator('#scene-import').setInputFiles({ name: 'exported.json', mimeType: 'application/json', buffer: Buffer.from(json) });
+  await expect(page.locator('.message-info')).toContainText('exported.json');
+  const after = await appState(page);
+  expect(sceneOf(after)).toEqual(sceneOf(before));
+});
