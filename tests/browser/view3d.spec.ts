@@ -1,0 +1,212 @@
+import { expect, test, type Page } from '@playwright/test';
+import { appState, choosePreset, settle } from './helpers';
+
+const imageSum = (page: Page) => page.evaluate(() => {
+  const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+  const px = r.readCanvas();
+  let sum = 0;
+  for (let i = 0; i < px.length; i += 4) sum += px[i] * 3 + px[i + 1] * 5 + px[i + 2] * 7;
+  return sum;
+});
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+});
+
+test('the orbit camera turns by mouse drag, zooms by wheel and by keys', async ({ page }) => {
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  const eye0 = (await appState(page)).camera.eye;
+  const img0 = await imageSum(page);
+  await page.mouse.move(b.x + b.width * 0.2, b.y + b.height * 0.8);
+  await page.mouse.down();
+  await page.mouse.move(b.x + b.width * 0.5, b.y + b.height * 0.7, { steps: 5 });
+  await page.mouse.up();
+  await settle(page);
+  const eye1 = (await appState(page)).camera.eye;
+  const target = (await appState(page)).camera.target;
+  expect(eye1).not.toEqual(eye0);
+  // turning keeps the distance to the target
+  const dist = (e: number[]) => Math.hypot(e[0] - target[0], e[1] - target[1], e[2] - target[2]);
+  expect(dist(eye1)).toBeCloseTo(dist(eye0), 9);
+  expect(await imageSum(page)).not.toBe(img0);
+  // the wheel zooms in
+  await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+  await page.mouse.wheel(0, -200);
+  await settle(page);
+  expect(dist((await appState(page)).camera.eye)).toBeLessThan(dist(eye1));
+  // keyboard: arrows turn, minus zooms out
+  await canvas.focus();
+  const eye2 = (await appState(page)).camera.eye;
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('-');
+  await settle(page);
+  const eye3 = (await appState(page)).camera.eye;
+  expect(eye3).not.toEqual(eye2);
+  expect(dist(eye3)).toBeGreaterThan(dist(eye2));
+});
+
+test('a light is dragged in the view, and with Shift along one axis', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  const gizmo = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[0].position);
+  });
+  expect(gizmo).not.toBeNull();
+  const p0 = (await appState(page)).lights[0].position;
+  await page.mouse.move(b.x + gizmo![0], b.y + gizmo![1]);
+  await page.mouse.down();
+  await page.mouse.move(b.x + gizmo![0] - 40, b.y + gizmo![1] + 30, { steps: 5 });
+  await page.mouse.up();
+  await settle(page);
+  const p1 = (await appState(page)).lights[0].position;
+  expect(p1).not.toEqual(p0);
+  // the camera did not move while the light was dragged
+  expect((await appState(page)).camera.eye).toEqual([0, 0.6, 5.5]);
+  // Shift: only one world coordinate changes
+  const g2 = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[0].position)!;
+  });
+  await page.keyboard.down('Shift');
+  await page.mouse.move(b.x + g2[0], b.y + g2[1]);
+  await page.mouse.down();
+  await page.mouse.move(b.x + g2[0] + 50, b.y + g2[1] + 8, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  await settle(page);
+  const p2 = (await appState(page)).lights[0].position;
+  const changed = [0, 1, 2].filter((k) => Math.abs(p2[k] - p1[k]) > 1e-12);
+  expect(changed).toHaveLength(1);
+});
+
+const objWithNormals = `# two triangles
+v -1 -1 0
+v 1 -1 0
+v 1 1 0
+v -1 1 0
+vn 0 0 1
+f 1//1 2//1 3//1
+f 1//1 3//1 4//1
+`;
+
+test('an OBJ file with and without normals renders; bad files keep the old mesh', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const img0 = await imageSum(page);
+  const upload = (name: string, text: string) => page.locator('#obj-import').setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await upload('quad.obj', objWithNormals);
+  await expect(page.locator('.message-info')).toContainText('quad.obj: 2');
+  await settle(page);
+  expect((await appState(page)).mesh).toBe('obj');
+  const imgQuad = await imageSum(page);
+  expect(imgQuad).not.toBe(img0);
+  // without normals: computed from the faces
+  await upload('pyramid.obj', 'v 0 1 0\nv -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nf 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\n');
+  await expect(page.locator('.message-info')).toContainText('pyramid.obj: 4');
+  await expect(page.locator('.message-info')).toContainText('berechnet');
+  await settle(page);
+  const imgPyramid = await imageSum(page);
+  expect(imgPyramid).not.toBe(imgQuad);
+  // bad files: a message naming the line, and the pyramid stays
+  const cases: Array<[string, string, RegExp]> = [
+    ['index.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n', /index\.obj, Zeile 4: face vertex "9": vertex index 9 is out of range/],
+    ['nan.obj', 'v 0 0 0\nv NaN 0 0\nv 0 1 0\nf 1 2 3\n', /nan\.obj, Zeile 2: "v" has a coordinate that is not finite/],
+    ['flat.obj', 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n', /flat\.obj, Zeile 4: the face has zero area/],
+    ['scene.obj', '{"ambient": [1,1,1]}', /scene\.obj, Zeile 1: unknown statement/],
+    ['bad.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n', /bad\.obj, Zeile 4: face vertex "1\/2\/3\/4" is malformed/],
+  ];
+  for (const [name, text, re] of cases) {
+    await upload(name, text);
+    await expect(page.locator('.message-error')).toContainText(re);
+    await settle(page);
+    expect(await imageSum(page)).toBe(imgPyramid);
+  }
+});
+
+test('the mesh choice and detail change the geometry', async ({ page }) => {
+  const img0 = await imageSum(page);
+  await page.locator('[data-control="mesh"] select').selectOption('teapot');
+  await settle(page);
+  const imgTeapot = await imageSum(page);
+  expect(imgTeapot).not.toBe(img0);
+  await page.locator('[data-control="mesh"] select').selectOption('torus');
+  await settle(page);
+  expect(await imageSum(page)).not.toBe(imgTeapot);
+});
+
+test('without WebGL2 the view says so and everything else keeps working', async ({ page }) => {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      if (type === 'webgl2') return null;
+      return (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof original;
+  });
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('/');
+  await expect(page.locator('.view3d-message')).toContainText('kein WebGL2');
+  await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(1);
+  const n = page.locator('[data-param="n-value"]');
+  await n.fill('7');
+  await n.press('Enter');
+  await expect(page.locator('#live-equation')).toContainText('7');
+  expect(errors).toEqual([]);
+});
+
+test('term views, the overexposure hatching, the normals hedgehog and back-face culling change the image', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  const select = (id: string, value: string) => page.locator(`[data-control="${id}"] select`).selectOption(value);
+  const full = await imageSum(page);
+  const sums: Record<string, number> = {};
+  for (const v of ['ambient', 'diffuse', 'specular', 'light']) {
+    await select('terms', v);
+    await settle(page);
+    sums[v] = await imageSum(page);
+    expect(sums[v], v).not.toBe(full);
+  }
+  expect(new Set(Object.values(sums)).size).toBe(4);
+  await select('terms', 'full');
+  // overexposure: a hot scene, hatched pixels alternate between two fixed colours
+  await page.locator('[data-control="Ia"] [data-param="Ia-0-value"]').fill('2');
+  await page.locator('[data-control="Ia"] [data-param="Ia-0-value"]').press('Enter');
+  await settle(page);
+  const before = await imageSum(page);
+  await page.locator('[data-control="overexposure"] input').check();
+  await settle(page);
+  expect(await imageSum(page)).not.toBe(before);
+  const stripes = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    let magenta = 0, dark = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      if (px[i] === 255 && px[i + 1] === 51 && px[i + 2] === 204) magenta++;
+      if (px[i] === 13 && px[i + 1] === 13 && px[i + 2] === 13) dark++;
+    }
+    return { magenta, dark };
+  });
+  expect(stripes.magenta).toBeGreaterThan(100);
+  expect(stripes.dark).toBeGreaterThan(100);
+  await page.locator('[data-control="overexposure"] input').uncheck();
+  await settle(page);
+  expect(await imageSum(page)).toBe(before);
+  // the hedgehog
+  await page.locator('[data-control="hedgehog"] input').check();
+  await settle(page);
+  expect(await imageSum(page)).not.toBe(before);
+  await page.locator('[data-control="hedgehog"] input').uncheck();
+  // back faces of an open plane seen from below: lit (flipped normal) or culled
+  await select('mesh', 'plane');
+  await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { store: { update(f: (d: { camera: { eye: number[] } }) => void): void } } }).phongLab;
+    app.store.update((d) => { d.camera.eye = [0.5, -3, 2]; });
+  });
+  await settle(page);
+  const flipped = await imageSum(page);
+  await select('backFaces', 'cull');
+  await settle(page);
+  expect(await imageSum(page)).toBeLessThan(flipped);
+});
