@@ -66,7 +66,7 @@ export const presets: Record<PresetName, () => Scene> = {
       light('Grün', [-4, 3, 2], [0.1, 0.8, 0.2]),
       light('Blau', [0, -3, 4], [0.15, 0.25, 0.95]),
     ],
-    camera: { eye: [0, 1, 5], target: [0, 0, 0], up: [0, 1, 0] },
+    camera: { eye: [0, 0.9, 3.1], target: [0, 0, 0], up: [0, 1, 0] },
     model: [...identity],
     points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
     options: { specular: 'lecture', reflect: 'lecture' },

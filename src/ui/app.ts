@@ -152,6 +152,7 @@ export function startApp(doc: Document): App {
     }));
     fillPresets(s.lang);
   };
+  matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation($('equation'), store.state.lang));
   $('lang-toggle').addEventListener('click', () => {
     const next = store.state.lang === 'de' ? 'en' : 'de';
     storeLanguage(next);

@@ -16,10 +16,10 @@ const S = {
 };
 
 /** The lecture's equation in TeX, with the three parts labelled in the chosen language. */
-export function lectureEquationTeX(lang: Language): string {
+export function lectureEquationTeX(lang: Language, narrow = false): string {
   const label = (key: 'equation.ambient' | 'equation.diffuse' | 'equation.specular') => `\\text{${t(lang, key)}}`;
   return (
-    `\\begin{aligned}I = {}& \\underbrace{${S.Ia} \\cdot ${S.ka}}_{${label('equation.ambient')}}` +
+    `\\begin{aligned}I = {}& \\underbrace{${S.Ia} \\cdot ${S.ka}}_{${label('equation.ambient')}}${narrow ? ' \\\\ &' : ''}` +
     ` + \\sum_{i=1}^{m} ${S.fatt('i')} \\cdot \\Big(` +
     `\\underbrace{${S.Id('i')} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L('i')})}_{${label('equation.diffuse')}}\\\\` +
     ` &+ \\underbrace{${S.Is('i')} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R('i')} \\cdot ${S.V})^{${S.n}}}_{${label('equation.specular')}}\\Big)\\end{aligned}`
@@ -33,8 +33,10 @@ const katexOptions = {
   strict: false as const,
 };
 
+/** Renders the equation; on narrow screens in three lines instead of two. */
 export function renderEquation(el: HTMLElement, lang: Language): void {
-  katex.render(lectureEquationTeX(lang), el, { ...katexOptions, displayMode: true });
+  const narrow = typeof matchMedia === 'function' && matchMedia('(max-width: 700px)').matches;
+  katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 
 function v3(v: readonly number[], lang: Language, digits = 3): string {
@@ -60,8 +62,8 @@ export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, ligh
     const [c1, c2, c3] = light.attenuation;
     lines.push(
       `${S.fatt(i)} = \\min\\!\\Big(1,\\, \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} \\cdot ${v3(m.kd, lang)} \\cdot \\max(0,\\, ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} \\cdot ${v3(m.ks, lang)} \\cdot \\max(0,\\, ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} @@ \\cdot ${v3(m.kd, lang)} \\cdot \\max(0,\\, ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} \\cdot \\max(0,\\, ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
     );
   }
   lines.push(`I = ${S.Ia} \\cdot ${S.ka} + \\textstyle\\sum_i (\\text{${t(lang, 'equation.diffuse')}}_i + \\text{${t(lang, 'equation.specular')}}_i) = ${v3(p.I, lang)}`);
@@ -76,7 +78,8 @@ export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: 
       div.className = 'live-line';
       // one row per "=", so long lines stay readable in a narrow column
       const parts = splitTopLevel(tex);
-      const aligned = parts.length > 1 ? `\\begin{aligned}${parts[0]} &= ${parts.slice(1).join(' \\\\ &= ')}\\end{aligned}` : tex;
+      const aligned = (parts.length > 1 ? `\\begin{aligned}${parts[0]} &= ${parts.slice(1).join(' \\\\ &= ')}\\end{aligned}` : tex)
+        .replace(/@@/g, ' \\\\ &\\quad ');
       katex.render(aligned, div, { ...katexOptions, displayMode: false });
       return div;
     }),

@@ -1,0 +1,71 @@
+import { expect, test } from '@playwright/test';
+import { choosePreset, settle } from './helpers';
+
+const sizes: Array<[string, number, number]> = [
+  ['projector-1280x720', 1280, 720],
+  ['projector-1920x1080', 1920, 1080],
+  ['phone-390x844', 390, 844],
+];
+
+for (const [name, width, height] of sizes) {
+  test(`layout at ${width}×${height}: panels do not overlap, nothing is cut off`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await page.goto('/');
+    await settle(page);
+    await choosePreset(page, 'shinyThree');
+    // click a point on the teapot so the vectors are drawn
+    const canvas = page.locator('.view3d-canvas');
+    await canvas.scrollIntoViewIfNeeded();
+    const b = (await canvas.boundingBox())!;
+    await page.mouse.click(b.x + b.width * 0.42, b.y + b.height * 0.45);
+    await settle(page);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await settle(page);
+    const boxes = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('main > .panel, header.topbar')].map((el) => {
+        const r = el.getBoundingClientRect();
+        return { id: el.className, left: r.left, right: r.right, top: r.top + scrollY, bottom: r.bottom + scrollY };
+      }),
+    );
+    // no two panels overlap
+    for (let i = 0; i < boxes.length; i++) {
+      for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i], c = boxes[j];
+        const overlap = a.left < c.right - 1 && c.left < a.right - 1 && a.top < c.bottom - 1 && c.top < a.bottom - 1;
+        expect(overlap, `${a.id} overlaps ${c.id}`).toBe(false);
+      }
+    }
+    // nothing wider than the window: no horizontal scrolling of the page, every panel inside
+    const widths = await page.evaluate(() => ({ doc: document.documentElement.scrollWidth, win: innerWidth }));
+    expect(widths.doc).toBeLessThanOrEqual(widths.win);
+    for (const box of boxes) {
+      expect(box.left).toBeGreaterThanOrEqual(0);
+      expect(box.right).toBeLessThanOrEqual(width + 0.5);
+    }
+    // the 3D canvas follows its element, at the device pixel ratio (capped at 2)
+    const canvasSize = await page.evaluate(() => {
+      const c = document.querySelector<HTMLCanvasElement>('.view3d-canvas')!;
+      return { w: c.width, cw: c.clientWidth, dpr: devicePixelRatio };
+    });
+    expect(canvasSize.w).toBe(Math.round(canvasSize.cw * Math.min(2, canvasSize.dpr)));
+    // text stays readable: nothing smaller than 12 px in the panels
+    const smallest = await page.evaluate(() => {
+      let min = Infinity;
+      for (const el of document.querySelectorAll<HTMLElement>('main p, main label, main td, main th, main li, main dd, main dt')) {
+        if (el.offsetParent === null || !el.textContent?.trim()) continue;
+        min = Math.min(min, parseFloat(getComputedStyle(el).fontSize));
+      }
+      return min;
+    });
+    expect(smallest).toBeGreaterThanOrEqual(12);
+    // the first screen shows the view and the equation at projector sizes
+    if (width >= 1280) {
+      const eq = boxes.find((x) => x.id.includes('panel-equation'))!;
+      const view = boxes.find((x) => x.id.includes('panel-view'))!;
+      expect(eq.top).toBeLessThan(height);
+      expect(view.bottom).toBeLessThanOrEqual(height + 1);
+    }
+    await page.screenshot({ path: `docs/screenshots/${name}.png`, fullPage: false });
+    if (width < 700) await page.screenshot({ path: `docs/screenshots/${name}-full.png`, fullPage: true });
+  });
+}
