@@ -3,8 +3,9 @@
  * Sliders and number fields stay in sync; a field with an unusable entry is
  * marked and explained, and the state keeps its last good value.
  */
+import { lookAtProblem } from '../math/mat4';
 import { formatNumber, t, type Language, type MessageKey } from './i18n';
-import { lightParams, logToValue, modeParams, sceneParams, valueToLog, type Param } from './params';
+import { lightParams, logToValue, modeParams, pointParams, sceneParams, valueToLog, type Param } from './params';
 import { lightName, type AppState, type Store } from './state';
 
 const channelNames = { de: ['R', 'G', 'B'], en: ['R', 'G', 'B'] };
@@ -55,6 +56,8 @@ export class Controls {
     lights.append(this.lightList, this.lightBody);
     this.buildLights(s);
     this.sink = this.syncers;
+    const point = section('controls.point', 'point');
+    for (const p of pointParams) point.append(this.control(p, lang, () => 0));
     const modes = section('controls.modes', 'modes');
     for (const p of modeParams) modes.append(this.control(p, lang, () => 0));
     this.sync(s);
@@ -248,7 +251,7 @@ export class Controls {
     label.removeAttribute('for');
     label.id = `${id}-label`;
     group.setAttribute('aria-labelledby', label.id);
-    const isPosition = p.id === 'pos';
+    const isPosition = p.id === 'pos' || p.id === 'normal' || p.id === 'eye';
     const names = isPosition ? ['x', 'y', 'z'] : channelNames[lang];
     const long = isPosition ? ['x', 'y', 'z'] : channelLong[lang];
     const inputs = [0, 1, 2].map((c) => {
@@ -267,11 +270,17 @@ export class Controls {
       num.setAttribute('aria-label', `${p.symbol}${owner()} ${long[c]}`);
       const apply = (v: number) => {
         if (lightParams.includes(p) && !this.store.state.lights[light()]) return;
-        this.store.update((d) => {
-          const cur = [...p.get(d, light())] as [number, number, number];
-          cur[c] = v;
-          p.set(d, cur, light());
-        });
+        const cur = [...p.get(this.store.state, light())] as [number, number, number];
+        cur[c] = v;
+        if (p.id === 'eye') {
+          const cam = this.store.state.camera;
+          if (lookAtProblem(cur, cam.target, cam.up)) {
+            num.setAttribute('aria-invalid', 'true');
+            this.onMessage(t(lang, 'controls.badCamera'), 'error');
+            return;
+          }
+        }
+        this.store.update((d) => p.set(d, cur, light()));
       };
       range.addEventListener('input', () => apply(Number(range.value)));
       num.addEventListener('change', () => {

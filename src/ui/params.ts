@@ -76,6 +76,12 @@ export const lightParams: readonly Param[] = [
   { id: 'pos', kind: 'rgb', tex: '\\vec{p}', symbol: 'position', colour: 'light', label: { de: 'Position (Welt)', en: 'Position (world)' }, min: -20, max: 20, step: 0.05, get: (s, i) => L(s, i).position, set: (s, v, i) => { L(s, i).position = v; } },
 ];
 
+/** The selected point's normal and the camera, "by numbers" (the 3D and 2D views drag them too). */
+export const pointParams: readonly Param[] = [
+  { id: 'normal', kind: 'rgb', tex: 'N', symbol: 'N', colour: 'N', label: { de: 'Normale am Punkt (Objektkoordinaten)', en: 'Normal at the point (object coordinates)' }, min: -1, max: 1, step: 0.01, get: (s) => s.point.normal, set: (s, v) => { s.point.normal = v; } },
+  { id: 'eye', kind: 'rgb', tex: 'V', symbol: 'eye', colour: 'V', label: { de: 'Kameraposition (Welt), bestimmt V', en: 'Camera position (world), gives V' }, min: -20, max: 20, step: 0.05, get: (s) => s.camera.eye, set: (s, v) => { s.camera.eye = v; } },
+];
+
 /** How the equation is read and drawn. */
 export const modeParams: readonly Param[] = [
   { id: 'specular', kind: 'choice', tex: '', symbol: 'specular mode', label: { de: 'Glanz hinter der Fläche', en: 'Specular behind the surface' },

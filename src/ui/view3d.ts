@@ -51,9 +51,10 @@ export class View3D {
   private meshKey = '';
   private objMesh: Mesh | null = null;
   private unsubscribe: () => void;
-  private drag: { mode: 'orbit' | 'light'; x: number; y: number; moved: boolean; light: number; axis: boolean; start: XYZ } | null = null;
+  private drag: { mode: 'orbit' | 'light' | 'vector'; x: number; y: number; moved: boolean; light: number; axis: boolean; start: XYZ; vector?: 'N' | 'L' } | null = null;
   private pointers = new Map<number, { x: number; y: number }>();
   private pinch = 0;
+  private arrowScale = 1;
 
   constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void) {
     this.element = container;
@@ -183,10 +184,11 @@ export class View3D {
     const V: Vec3 = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
     normalize(V, V);
     const scale = 0.45 * Math.hypot(eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]) / 3;
-    const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string }> = [
-      { dir: N, label: 'N', cls: 'sym-N' },
+    const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string; handle?: 'N' | 'L' }> = [
+      { dir: N, label: 'N', cls: 'sym-N', handle: 'N' },
       { dir: V, label: 'V', cls: 'sym-V', dash: '2 3' },
     ];
+    this.arrowScale = scale;
     // L_i and R_i of every enabled light, computed by the reference in world coordinates
     const lights = s.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
     const sh = createPointShading(lights.length);
@@ -195,7 +197,7 @@ export class View3D {
     lights.forEach(({ i }, k) => {
       const term = sh.lights[k];
       const sub = lights.length > 1 ? String(i + 1) : '';
-      arrows.push({ dir: [term.L[0], term.L[1], term.L[2]], label: `L${sub}`, cls: 'sym-L' });
+      arrows.push({ dir: [term.L[0], term.L[1], term.L[2]], label: `L${sub}`, cls: 'sym-L', handle: i === s.selectedLight ? 'L' : undefined });
       arrows.push({ dir: [term.R[0], term.R[1], term.R[2]], label: `R${sub}`, cls: 'sym-R', dash: '6 3' });
     });
     const p0 = this.project(P);
@@ -226,6 +228,23 @@ export class View3D {
       label.classList.add('arrow-label', a.cls);
       label.textContent = a.label;
       svg.append(line, label);
+      if (a.handle) {
+        // the tip is a handle: drag it over the sphere of directions around the point
+        const h = document.createElementNS(SVG, 'circle');
+        h.setAttribute('cx', String(tip[0]));
+        h.setAttribute('cy', String(tip[1]));
+        h.setAttribute('r', '9');
+        h.classList.add('tip-handle', a.cls);
+        h.dataset.vector = a.handle;
+        h.addEventListener('pointerdown', (e) => {
+          e.preventDefault();
+          e.stopPropagation();
+          this.canvas.setPointerCapture(e.pointerId);
+          this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+          this.drag = { mode: 'vector', vector: a.handle, x: e.clientX, y: e.clientY, moved: false, light: s.selectedLight, axis: false, start: [0, 0, 0] };
+        });
+        svg.append(h);
+      }
     }
     const defs = document.createElementNS(SVG, 'defs');
     defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
@@ -282,6 +301,8 @@ export class View3D {
         drag.x = e.clientX;
         drag.y = e.clientY;
         this.orbit(-dx * 0.01, dy * 0.01);
+      } else if (drag.mode === 'vector') {
+        this.dragVector(drag.vector!, e.clientX, e.clientY);
       } else {
         this.moveLight(drag.light, drag.start, dx, dy, e.shiftKey);
       }
@@ -373,6 +394,56 @@ export class View3D {
       const r = Math.hypot(off[0], off[1], off[2]);
       const next = Math.max(0.2, Math.min(200, r * factor));
       for (let k = 0; k < 3; k++) eye[k] = target[k] + (off[k] * next) / r;
+    });
+  }
+
+  /** The selected point and its unit normal in world coordinates. */
+  private worldPoint(s: AppState): { P: Vec3; N: Vec3 } {
+    const P = transformPoint([0, 0, 0], s.model, s.point.position) as Vec3;
+    const nm = new Array<number>(9).fill(0);
+    normalMatrixDirection(nm, s.model);
+    const N: Vec3 = [0, 0, 0];
+    mat3TransformVec3(N, nm, s.point.normal);
+    normalize(N, N);
+    return { P, N };
+  }
+
+  /**
+   * Points N or the selected light's L at the direction under the pointer:
+   * the pointer's ray meets the sphere of directions around the point (front
+   * side), or, beside it, its outline.
+   */
+  dragVector(which: 'N' | 'L', clientX: number, clientY: number): void {
+    const s = this.store.state;
+    const r = this.canvas.getBoundingClientRect();
+    if (!this.renderer) return;
+    const { P } = this.worldPoint(s);
+    const xn = ((clientX - r.left) / r.width) * 2 - 1, yn = 1 - ((clientY - r.top) / r.height) * 2;
+    const tan = Math.tan(this.renderer.options.fovY / 2);
+    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    // camera-space direction to world: the transpose of View's rotation
+    const dc = [xn * tan * (this.canvas.width / this.canvas.height), yn * tan, -1];
+    const d: Vec3 = [view[0] * dc[0] + view[1] * dc[1] + view[2] * dc[2], view[4] * dc[0] + view[5] * dc[1] + view[6] * dc[2], view[8] * dc[0] + view[9] * dc[1] + view[10] * dc[2]];
+    normalize(d, d);
+    const o = s.camera.eye;
+    const oc = [o[0] - P[0], o[1] - P[1], o[2] - P[2]];
+    const b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
+    const c = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - this.arrowScale * this.arrowScale;
+    const disc = b * b - c;
+    const tHit = disc >= 0 ? -b - Math.sqrt(disc) : -b;
+    const q: Vec3 = [o[0] + tHit * d[0] - P[0], o[1] + tHit * d[1] - P[1], o[2] + tHit * d[2] - P[2]];
+    if (!(normalize(q, q) > 0)) return;
+    this.store.update((draft) => {
+      if (which === 'N') {
+        const m = draft.model;
+        // n_object ∝ M^T · N_world, so that (M^T)^-1 · n_object ∝ N_world
+        draft.point.normal = [m[0] * q[0] + m[1] * q[1] + m[2] * q[2], m[4] * q[0] + m[5] * q[1] + m[6] * q[2], m[8] * q[0] + m[9] * q[1] + m[10] * q[2]];
+      } else {
+        const l = draft.lights[draft.selectedLight];
+        if (!l) return;
+        const dist = Math.hypot(l.position[0] - P[0], l.position[1] - P[1], l.position[2] - P[2]) || 1;
+        l.position = [P[0] + q[0] * dist, P[1] + q[1] * dist, P[2] + q[2] * dist];
+      }
     });
   }
 

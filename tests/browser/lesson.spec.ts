@@ -229,3 +229,72 @@ test('a scene exported from the app is the solve format and loads back unchanged
   const after = await appState(page);
   expect(sceneOf(after)).toEqual(sceneOf(before));
 });
+
+test('3D vector mode: dragging the tips of N and L over their sphere of directions updates R and every factor', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  const before = await appState(page);
+  const tip = page.locator('.view3d-overlay .tip-handle[data-vector="L"]');
+  const tb = (await tip.boundingBox())!;
+  await page.mouse.move(tb.x + tb.width / 2, tb.y + tb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(tb.x - 30, tb.y + 25, { steps: 5 });
+  await page.mouse.up();
+  await settle(page);
+  const afterL = await appState(page);
+  expect(afterL.lights[0].position).not.toEqual(before.lights[0].position);
+  expect(afterL.camera).toEqual(before.camera);
+  // the light keeps its distance to the point; the numbers follow the core
+  const P = afterL.point.position;
+  const dist = (l: number[]) => Math.hypot(l[0] - P[0], l[1] - P[1], l[2] - P[2]);
+  expect(dist(afterL.lights[0].position)).toBeCloseTo(dist(before.lights[0].position), 9);
+  const expected = solveScene(sceneOf(afterL)).points[0].lights[0];
+  const row = page.locator('table.values tbody tr[data-light="0"]');
+  expect(Number(await row.locator('.col-NdotL').getAttribute('data-value'))).toBe(expected.NdotL);
+  expect(Number(await row.locator('.col-RdotV').getAttribute('data-value'))).toBe(expected.RdotV);
+  // N's tip
+  const nTip = page.locator('.view3d-overlay .tip-handle[data-vector="N"]');
+  const nb = (await nTip.boundingBox())!;
+  await page.mouse.move(nb.x + nb.width / 2, nb.y + nb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(nb.x + 40, nb.y - 10, { steps: 5 });
+  await page.mouse.up();
+  await settle(page);
+  const afterN = await appState(page);
+  expect(afterN.point.normal).not.toEqual(afterL.point.normal);
+  expect(afterN.point.position).toEqual(afterL.point.position);
+  const e2 = solveScene(sceneOf(afterN)).points[0].lights[0];
+  expect(Number(await row.locator('.col-diffuseFactor').getAttribute('data-value'))).toBe(e2.diffuseFactor);
+  void b;
+});
+
+test('hovering or focusing a symbol highlights it in the equation, the lab and the controls', async ({ page }) => {
+  const chip = page.locator('.sym-chip.sym-N');
+  await chip.focus();
+  await expect(page.locator('body')).toHaveClass(/hl-N/);
+  const weight = await page.locator('#equation .sym-N').first().evaluate((el) => getComputedStyle(el).fontWeight);
+  expect(Number(weight)).toBeGreaterThanOrEqual(800);
+  const dimmed = await page.locator('#equation .sym-L').first().evaluate((el) => getComputedStyle(el).opacity);
+  expect(Number(dimmed)).toBeLessThan(1);
+  await chip.blur();
+  await expect(page.locator('body')).not.toHaveClass(/hl-N/);
+  await page.locator('svg.lab2d .arrow-label.sym-R').hover();
+  await expect(page.locator('body')).toHaveClass(/hl-R/);
+});
+
+test('the camera position by numbers, refusing a degenerate camera', async ({ page }) => {
+  const eyeX = page.locator('[data-param="eye-0-value"]');
+  await eyeX.fill('1,5');
+  await eyeX.press('Enter');
+  await settle(page);
+  expect((await appState(page)).camera.eye[0]).toBe(1.5);
+  // eye straight above the target (parallel to up): refused with a message, old value kept
+  await page.locator('[data-param="eye-0-value"]').fill('0');
+  await page.locator('[data-param="eye-0-value"]').press('Enter');
+  await page.locator('[data-param="eye-2-value"]').fill('0');
+  await page.locator('[data-param="eye-2-value"]').press('Enter');
+  await expect(page.locator('.message-error')).toContainText('Kameraposition');
+  const eye = (await appState(page)).camera.eye;
+  expect(eye[2]).not.toBe(0);
+});
