@@ -15,6 +15,7 @@ in vec3 v_color;
 #endif
 
 uniform bool u_flipBackFaces;
+uniform bool u_renormalize;
 uniform bool u_overexposure;
 
 layout(location = 0) out vec4 o_color;
@@ -26,7 +27,7 @@ layout(location = 2) out vec4 o_normal;
 void main() {
   vec3 N = v_normal;
   float len = length(N);
-  N = len > 0.0 ? N / len : vec3(0.0);
+  if (u_renormalize) N = len > 0.0 ? N / len : vec3(0.0);
   if (u_flipBackFaces && !gl_FrontFacing) N = -N;
 #if SHADING == 2
   vec3 I = lighting(v_position, N);

@@ -13,6 +13,9 @@ in vec3 a_center;   // flat: the face is lit once, at its centre, with its face 
 uniform mat4 u_modelView;
 uniform mat4 u_projection;
 uniform mat3 u_normalMatrix;
+#if SHADING != 2
+uniform bool u_renormalize;
+#endif
 
 #if SHADING == 2
 out vec3 v_position;
@@ -39,7 +42,8 @@ void main() {
 #else
   vec3 Plit = P.xyz;
 #endif
-  v_color = lighting(Plit, len > 0.0 ? v_normal / len : vec3(0.0));
+  vec3 Nlit = u_renormalize ? (len > 0.0 ? v_normal / len : vec3(0.0)) : v_normal;
+  v_color = lighting(Plit, Nlit);
 #endif
   gl_Position = u_projection * P;
 }

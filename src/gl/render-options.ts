@@ -20,6 +20,10 @@ export interface RenderOptions {
   gizmos: boolean;
   /** 'auto': the specialised variant once it is ready, the generic one meanwhile */
   program: 'auto' | 'specialised' | 'generic';
+  /** the lecture's pitfall switch: normals × (M^T)^-1 (right) or × M (wrong) */
+  normalMatrix: 'inverseTranspose' | 'model';
+  /** re-normalise normals after the transformation and the interpolation (switch off to see why it is needed) */
+  renormalize: boolean;
   /** vertical field of view, radians */
   fovY: number;
   background: [number, number, number];
@@ -36,6 +40,8 @@ export const defaultRenderOptions: Readonly<RenderOptions> = {
   hedgehog: false,
   gizmos: true,
   program: 'auto',
+  normalMatrix: 'inverseTranspose',
+  renormalize: true,
   fovY: (45 * Math.PI) / 180,
   background: [0.12, 0.13, 0.16],
 };

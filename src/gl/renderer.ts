@@ -9,7 +9,7 @@
  * identical pixels. Nothing is drawn unless something changed.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { lookAt, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lookAt, mat4Identity, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
 import type { Mesh } from '../mesh/types';
 import { bounds } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
@@ -310,7 +310,15 @@ export class Renderer {
     const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
     const mv = mat4Multiply(mat4Identity(), view, s.model);
     const nm: Mat3 = new Array<number>(9).fill(0);
-    normalMatrixDirection(nm, mv);
+    if (this.options.normalMatrix === 'model') {
+      // the pitfall: normals transformed like positions
+      nm[0] = mv[0]; nm[1] = mv[1]; nm[2] = mv[2]; nm[3] = mv[4]; nm[4] = mv[5]; nm[5] = mv[6]; nm[6] = mv[8]; nm[7] = mv[9]; nm[8] = mv[10];
+    } else if (!this.options.renormalize) {
+      // without re-normalisation the length matters: the exact (T^T)^-1
+      if (normalMatrix(nm, mv) === 0) normalMatrixDirection(nm, mv);
+    } else {
+      normalMatrixDirection(nm, mv);
+    }
     // near and far planes around the mesh's bounding sphere in camera coordinates
     const c = transformPoint([0, 0, 0], mv, this.meshCenter);
     const scale = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));
@@ -404,6 +412,8 @@ export class Renderer {
     setArray('u_attenuation', lights.map((l) => l.attenuation));
     const flip = u.get('u_flipBackFaces');
     if (flip) gl.uniform1i(flip, o.backFaces === 'flip' ? 1 : 0);
+    const renorm = u.get('u_renormalize');
+    if (renorm) gl.uniform1i(renorm, o.renormalize ? 1 : 0);
     const over = u.get('u_overexposure');
     if (over) gl.uniform1i(over, o.overexposure ? 1 : 0);
     if (generic) {

@@ -12,6 +12,9 @@ import { Lab2D } from './lab2d';
 import { renderTable } from './table';
 import { enabledIndex, presetState, sceneOf, stateFromScene, Store, type AppState } from './state';
 import { View3D } from './view3d';
+import { Stepper } from './stepper';
+import { NormalLab } from './normal-lab';
+import { modelParams, normalModeParams } from './params';
 
 const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
@@ -23,6 +26,8 @@ export interface App {
   lab: Lab2D;
   /** the float64 solution for the selected point, as last shown */
   solution: () => SolvedPoint | null;
+  stepper: Stepper;
+  normalLab: NormalLab;
 }
 
 export function startApp(doc: Document): App {
@@ -50,6 +55,12 @@ export function startApp(doc: Document): App {
   const view = new View3D($('view3d'), store, showMessage);
   const lab = new Lab2D($('lab2d'), store);
   new Controls($('controls'), store, showMessage);
+  new Controls($('model-controls'), store, showMessage, [{ title: 'stepper.model', params: modelParams }]);
+  new Controls($('normal-controls'), store, showMessage, [{ title: 'normals.mode', params: normalModeParams }]);
+  const stepper = new Stepper($('stepper'), store);
+  const normalLab = new NormalLab($('normal-lab'), showMessage);
+  const axesSelect = $('axes') as HTMLSelectElement;
+  axesSelect.addEventListener('change', () => store.update((d) => { d.render.axes = axesSelect.value as AppState['render']['axes']; }));
 
   // presets
   const presetSelect = $('preset') as HTMLSelectElement;
@@ -151,6 +162,14 @@ export function startApp(doc: Document): App {
       return p;
     }));
     fillPresets(s.lang);
+    axesSelect.replaceChildren(...(['none', 'object', 'world', 'camera'] as const).map((a) => {
+      const o = doc.createElement('option');
+      o.value = a;
+      o.textContent = t(s.lang, `axes.${a}`);
+      return o;
+    }));
+    axesSelect.value = s.render.axes;
+    normalLab.render(s.lang);
   };
   matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation($('equation'), store.state.lang));
   $('lang-toggle').addEventListener('click', () => {
@@ -178,12 +197,14 @@ export function startApp(doc: Document): App {
     }
     renderTable($('table'), s, solved);
     lab.render(s, solved);
+    stepper.render(s);
+    if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
   };
   store.subscribe(() => {
     if (!frame) frame = requestAnimationFrame(refresh);
   });
   refresh();
-  const app: App = { store, view, lab, solution: () => solved };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab };
   (window as unknown as { phongLab: App }).phongLab = app;
   return app;
 }

@@ -6,6 +6,8 @@
 import { lookAtProblem } from '../math/mat4';
 import { formatNumber, t, type Language, type MessageKey } from './i18n';
 import { lightParams, logToValue, modeParams, pointParams, sceneParams, valueToLog, type Param } from './params';
+
+export interface ControlGroup { title: MessageKey; params: readonly Param[] }
 import { lightName, type AppState, type Store } from './state';
 
 const channelNames = { de: ['R', 'G', 'B'], en: ['R', 'G', 'B'] };
@@ -25,7 +27,8 @@ export class Controls {
   private lastLightKey = '';
   private lastLang: Language | null = null;
 
-  constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+  /** `groups`: build only these groups (e.g. the model transform in its own panel); default: the main panel */
+  constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void, private groups?: ControlGroup[]) {
     this.root = container;
     this.lightList = document.createElement('div');
     this.lightBody = document.createElement('div');
@@ -48,6 +51,14 @@ export class Controls {
       this.root.append(f);
       return f;
     };
+    if (this.groups) {
+      for (const g of this.groups) {
+        const f = section(g.title, 'group');
+        for (const p of g.params) f.append(this.control(p, lang, () => 0));
+      }
+      for (const f of this.syncers) f(s);
+      return;
+    }
     const material = section('controls.material', 'material');
     for (const p of sceneParams) material.append(this.control(p, lang, () => 0));
     const lights = section('controls.lights', 'lights');
@@ -127,7 +138,7 @@ export class Controls {
       return;
     }
     const key = `${s.lights.length}|${s.selectedLight}|${s.lang}|${s.lights.map((l) => l.name).join()}`;
-    if (key !== this.lastLightKey) {
+    if (!this.groups && key !== this.lastLightKey) {
       const focused = document.activeElement as HTMLElement | null;
       const focusId = focused?.dataset.param;
       this.buildLights(s);
@@ -251,7 +262,7 @@ export class Controls {
     label.removeAttribute('for');
     label.id = `${id}-label`;
     group.setAttribute('aria-labelledby', label.id);
-    const isPosition = p.id === 'pos' || p.id === 'normal' || p.id === 'eye';
+    const isPosition = ['pos', 'normal', 'eye', 'translate', 'rotate', 'scale'].includes(p.id);
     const names = isPosition ? ['x', 'y', 'z'] : channelNames[lang];
     const long = isPosition ? ['x', 'y', 'z'] : channelLong[lang];
     const inputs = [0, 1, 2].map((c) => {

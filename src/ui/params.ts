@@ -4,6 +4,7 @@
  * controls, the URL encoding and the equation's live values are all built
  * from this list; the renderer's uniforms come from the same state fields.
  */
+import { composeTRS, identityTRS, type TRS } from '../math/transform';
 import type { AppState } from './state';
 
 export type Text = { de: string; en: string };
@@ -133,3 +134,26 @@ export function valueToLog(v: number, max: number): number {
   if (v <= 0) return 0;
   return Math.log(v + 1) / Math.log(max + 1);
 }
+
+/** The model transform M = T·Rz·Ry·Rx·S; setting any part rebuilds the model matrix. */
+function setTRS(s: AppState, part: keyof TRS, v: [number, number, number]): void {
+  const trs: TRS = s.transform ? structuredClone(s.transform) : structuredClone(identityTRS) as TRS;
+  trs[part] = v;
+  s.transform = trs;
+  s.model = composeTRS(new Array<number>(16), trs) as number[];
+}
+const trsOf = (s: AppState): TRS => s.transform ?? (identityTRS as TRS);
+
+export const modelParams: readonly Param[] = [
+  { id: 'translate', kind: 'rgb', tex: '', symbol: 'translate', label: { de: 'Verschiebung', en: 'Translation' }, min: -3, max: 3, step: 0.05, get: (s) => trsOf(s).translate, set: (s, v) => setTRS(s, 'translate', v) },
+  { id: 'rotate', kind: 'rgb', tex: '', symbol: 'rotate', label: { de: 'Drehung (Grad um x, y, z)', en: 'Rotation (degrees about x, y, z)' }, min: -180, max: 180, step: 1, get: (s) => trsOf(s).rotate, set: (s, v) => setTRS(s, 'rotate', v) },
+  { id: 'scale', kind: 'rgb', tex: '', symbol: 'scale', label: { de: 'Skalierung (negativ spiegelt, 0 ist singulär)', en: 'Scale (negative mirrors, 0 is singular)' }, min: -3, max: 3, step: 0.05, get: (s) => trsOf(s).scale, set: (s, v) => setTRS(s, 'scale', v) },
+];
+
+export const normalModeParams: readonly Param[] = [
+  { id: 'normalMatrix', kind: 'choice', tex: '', symbol: 'normal matrix', label: { de: 'Normalen transformieren mit', en: 'Transform normals by' },
+    choices: [{ value: 'inverseTranspose', label: { de: '(Mᵀ)⁻¹ – richtig', en: '(Mᵀ)⁻¹ – right' } }, { value: 'model', label: { de: 'M – falsch', en: 'M – wrong' } }],
+    get: (s) => s.render.normalMatrix, set: (s, v) => { s.render.normalMatrix = v as AppState['render']['normalMatrix']; } },
+  { id: 'renormalize', kind: 'bool', tex: '', symbol: 'renormalize', label: { de: 'Normalen nach der Transformation normieren', en: 'Normalise normals after the transformation' }, get: (s) => s.render.renormalize, set: (s, v) => { s.render.renormalize = v; } },
+  { id: 'hedgehog2', kind: 'bool', tex: '', symbol: 'normals', label: { de: 'Normalen zeigen', en: 'Show normals' }, get: (s) => s.render.hedgehog, set: (s, v) => { s.render.hedgehog = v; } },
+];

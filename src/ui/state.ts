@@ -7,6 +7,7 @@ import { defaultRenderOptions, type RenderOptions } from '../gl/render-options';
 import { presets, type PresetName } from '../scene/presets';
 import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
 import type { Language } from './i18n';
+import { trsOfScaleTranslate, type TRS } from '../math/transform';
 
 export interface AppLight extends SceneLight {
   name: string;
@@ -24,6 +25,10 @@ export interface RenderSettings {
   specularPower: RenderOptions['specularPower'];
   hedgehog: boolean;
   gizmos: boolean;
+  normalMatrix: RenderOptions['normalMatrix'];
+  renormalize: boolean;
+  /** coordinate axes drawn in the 3D view */
+  axes: 'none' | 'object' | 'world' | 'camera';
 }
 
 export interface AppState {
@@ -41,6 +46,8 @@ export interface AppState {
   point: { position: XYZ; normal: XYZ };
   selectedLight: number;
   lang: Language;
+  /** the model matrix as translate/rotate/scale, when it was made that way (null: a matrix from a file) */
+  transform: TRS | null;
 }
 
 /** Light colours for the swatches and gizmos: the light's own I_d, never the only cue (each light is numbered). */
@@ -66,6 +73,9 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     specularPower: 'stable',
     hedgehog: false,
     gizmos: true,
+    normalMatrix: 'inverseTranspose',
+    renormalize: true,
+    axes: 'none',
   };
   const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];
   return {
@@ -88,6 +98,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     point: { position: copy3(scene.points[0].position), normal: copy3(scene.points[0].normal) },
     selectedLight: 0,
     lang,
+    transform: trsOfScaleTranslate(scene.model),
   };
 }
 

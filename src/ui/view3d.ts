@@ -38,7 +38,9 @@ export function renderSceneOf(state: AppState): RenderScene {
 }
 
 export function renderOptionsOf(state: AppState): Partial<RenderOptions> {
-  return { ...state.render, soloLight: Math.max(0, enabledIndex(state, state.selectedLight)) };
+  const { axes: _axes, ...render } = state.render;
+  void _axes;
+  return { ...render, soloLight: Math.max(0, enabledIndex(state, state.selectedLight)) };
 }
 
 export class View3D {
@@ -249,6 +251,7 @@ export class View3D {
     const defs = document.createElementNS(SVG, 'defs');
     defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
     svg.prepend(defs);
+    this.drawAxes(s);
     // light labels beside the gizmos (numbers, so colour is not the only cue)
     if (s.render.gizmos) {
       s.lights.forEach((l, i) => {
@@ -263,6 +266,46 @@ export class View3D {
         svg.append(text);
       });
     }
+  }
+
+  /** Axes of the chosen space: object (M's columns at M·0), world, or camera (drawn at the target). */
+  private drawAxes(s: AppState): void {
+    if (s.render.axes === 'none') return;
+    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    let origin: number[] = [0, 0, 0];
+    let axes: number[][] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    let names = ['x', 'y', 'z'];
+    if (s.render.axes === 'object') {
+      origin = transformPoint([0, 0, 0], s.model, [0, 0, 0]) as number[];
+      axes = [0, 1, 2].map((c) => [s.model[c * 4], s.model[c * 4 + 1], s.model[c * 4 + 2]]);
+      names = ['x_obj', 'y_obj', 'z_obj'];
+    } else if (s.render.axes === 'camera') {
+      origin = [...s.camera.target];
+      // the rows of View's rotation are the camera axes in world coordinates
+      axes = [0, 1, 2].map((r) => [view[r], view[4 + r], view[8 + r]]);
+      names = ['x_cam', 'y_cam', 'z_cam'];
+    } else names = ['x_welt', 'y_welt', 'z_welt'];
+    const o = this.project(origin);
+    if (!o) return;
+    const colours = ['#e53935', '#43a047', '#1e88e5'];
+    axes.forEach((a, i) => {
+      const tip = this.project([origin[0] + a[0], origin[1] + a[1], origin[2] + a[2]]);
+      if (!tip) return;
+      const line = document.createElementNS(SVG, 'line');
+      line.setAttribute('x1', String(o[0]));
+      line.setAttribute('y1', String(o[1]));
+      line.setAttribute('x2', String(tip[0]));
+      line.setAttribute('y2', String(tip[1]));
+      line.setAttribute('stroke', colours[i]);
+      line.setAttribute('stroke-width', '2.5');
+      line.classList.add('axis-line');
+      const text = document.createElementNS(SVG, 'text');
+      text.setAttribute('x', String(tip[0] + 4));
+      text.setAttribute('y', String(tip[1] - 4));
+      text.classList.add('axis-label');
+      text.textContent = names[i];
+      this.overlay.append(line, text);
+    });
   }
 
   // --- input ------------------------------------------------------------------

@@ -1,0 +1,232 @@
+/**
+ * The lecture's "Implementierung" part as a stepper: given the light
+ * positions (world), the vertex and its normal (object), Model and View,
+ * find N, L, R and V in camera coordinates, one step at a time.
+ */
+import katex from 'katex';
+import { createPointShading, shade, type CameraLight } from '../math/lighting';
+import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint } from '../math/mat4';
+import { reflectLecture } from '../math/reflect';
+import { normalize, type Vec3 } from '../math/vec3';
+import { formatNumber, t, type Language, type MessageKey } from './i18n';
+import type { AppState, Store } from './state';
+
+const steps = ['given', 'vertex', 'light', 'L', 'N', 'V', 'R', 'result'] as const;
+type Step = (typeof steps)[number];
+
+function num(x: number, lang: Language, digits = 3): string {
+  return formatNumber(x, lang, digits).replace(',', '{,}');
+}
+function col(v: readonly number[], lang: Language): string {
+  return `\\begin{pmatrix}${v.map((x) => num(x, lang)).join('\\\\')}\\end{pmatrix}`;
+}
+function mat(m: ArrayLike<number>, n: 3 | 4, lang: Language): string {
+  const rows: string[] = [];
+  for (let r = 0; r < n; r++) {
+    const cells: string[] = [];
+    for (let c = 0; c < n; c++) cells.push(num(m[c * n + r], lang, 2));
+    rows.push(cells.join(' & '));
+  }
+  return `\\begin{bmatrix}${rows.join('\\\\')}\\end{bmatrix}`;
+}
+
+export interface StepperResult {
+  P: number[];
+  N: number[];
+  V: number[];
+  lights: Array<{ position: number[]; L: number[]; R: number[]; d: number; NdotL: number; RdotV: number }>;
+  singular: boolean;
+  determinant: number;
+}
+
+/** The stepper's numbers, from src/math (the same as phong-lab solve). */
+export function stepperResult(s: AppState): StepperResult {
+  const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+  const mv = mat4Multiply(mat4Identity(), view, s.model);
+  const P = transformPoint([0, 0, 0], mv, s.point.position);
+  const nmDir = new Array<number>(9).fill(0);
+  const detScaled = normalMatrixDirection(nmDir, mv);
+  const nm = new Array<number>(9).fill(0);
+  const determinant = normalMatrix(nm, mv);
+  const Nraw = mat3TransformVec3([0, 0, 0], nmDir, s.point.normal);
+  const lights: CameraLight[] = s.lights.filter((l) => l.enabled).map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
+  const sh = createPointShading(lights.length);
+  const singular = !(detScaled !== 0 && Number.isFinite(detScaled));
+  shade(sh, P, Nraw, s.ambient, s.material, lights, s.options, singular ? 1 : 0);
+  return {
+    P: [...P], N: [...sh.N], V: [...sh.V], singular, determinant,
+    lights: sh.lights.map((term, i) => ({ position: [...lights[i].position], L: [...term.L], R: [...term.R], d: term.d, NdotL: term.NdotL, RdotV: term.RdotV })),
+  };
+}
+
+/** N·L and R·V computed in world coordinates instead (for the rigid-View check), or with a stretched View. */
+export function worldCheck(s: AppState, stretch: number): { world: number[][]; stretched: number[][] } {
+  const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+  const compute = (A: number[] | null) => {
+    // A = null: world coordinates (eye at s.camera.eye); otherwise camera coordinates of View' = A
+    const toSpace = A ?? mat4Identity();
+    const m = mat4Multiply(mat4Identity(), toSpace, s.model);
+    const P = transformPoint([0, 0, 0], m, s.point.position);
+    const nm = new Array<number>(9).fill(0);
+    normalMatrixDirection(nm, m);
+    const N = mat3TransformVec3([0, 0, 0], nm, s.point.normal);
+    normalize(N, N);
+    const eye = A ? [0, 0, 0] : s.camera.eye;
+    const V: Vec3 = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
+    normalize(V, V);
+    return s.lights.filter((l) => l.enabled).map((l) => {
+      const lp = transformPoint([0, 0, 0], toSpace, l.position);
+      const L: Vec3 = [lp[0] - P[0], lp[1] - P[1], lp[2] - P[2]];
+      normalize(L, L);
+      const R = reflectLecture([0, 0, 0], N, L);
+      return [N[0] * L[0] + N[1] * L[1] + N[2] * L[2], R[0] * V[0] + R[1] * V[1] + R[2] * V[2]];
+    });
+  };
+  const stretchMatrix = [1, 0, 0, 0, 0, stretch, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  return { world: compute(null), stretched: compute(mat4Multiply(mat4Identity(), stretchMatrix, view) as number[]) };
+}
+
+export class Stepper {
+  private revealed = 1;
+  private guess: 'none' | 'right' | 'wrong' = 'none';
+  private guessValues = ['', '', ''];
+  private body: HTMLElement;
+  private nav: HTMLElement;
+
+  constructor(container: HTMLElement, private store: Store) {
+    this.nav = document.createElement('div');
+    this.nav.className = 'stepper-nav';
+    this.body = document.createElement('div');
+    this.body.className = 'stepper-body';
+    container.append(this.nav, this.body);
+  }
+
+  render(s: AppState): void {
+    const lang = s.lang;
+    const r = stepperResult(s);
+    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const mv = mat4Multiply(mat4Identity(), view, s.model);
+    const nm = new Array<number>(9).fill(0);
+    normalMatrix(nm, mv);
+    this.nav.replaceChildren();
+    const button = (key: MessageKey, fn: () => void, disabled = false) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = t(lang, key);
+      b.disabled = disabled;
+      b.addEventListener('click', () => {
+        fn();
+        this.render(this.store.state);
+      });
+      this.nav.append(b);
+      return b;
+    };
+    button('stepper.back', () => { this.revealed = Math.max(1, this.revealed - 1); }, this.revealed <= 1);
+    button('stepper.next', () => { this.revealed = Math.min(steps.length, this.revealed + 1); }, this.revealed >= steps.length).dataset.action = 'next';
+    button('stepper.all', () => { this.revealed = steps.length; this.guess = this.guess === 'none' ? 'wrong' : this.guess; });
+    const progress = document.createElement('span');
+    progress.className = 'stepper-progress';
+    progress.textContent = `${this.revealed} / ${steps.length}`;
+    this.nav.append(progress);
+
+    this.body.replaceChildren();
+    const lights = s.lights.filter((l) => l.enabled);
+    const tex = (el: HTMLElement, src: string) => katex.render(src, el, { throwOnError: false, displayMode: false, output: 'htmlAndMathml' });
+    const add = (step: Step, build: (div: HTMLElement) => void) => {
+      const div = document.createElement('section');
+      div.className = `step step-${step}`;
+      div.dataset.step = step;
+      const h = document.createElement('h3');
+      h.textContent = t(lang, `stepper.${step}` as MessageKey);
+      div.append(h);
+      build(div);
+      this.body.append(div);
+    };
+    const line = (div: HTMLElement, src: string, data?: Record<string, string>) => {
+      const p = document.createElement('div');
+      p.className = 'step-line';
+      if (data) Object.assign(p.dataset, data);
+      tex(p, src);
+      div.append(p);
+    };
+    const text = (div: HTMLElement, key: MessageKey, vars: Record<string, string> = {}) => {
+      const p = document.createElement('p');
+      p.textContent = t(lang, key, vars);
+      div.append(p);
+    };
+    const shown = steps.slice(0, this.revealed);
+    if (shown.includes('given')) add('given', (div) => {
+      text(div, 'stepper.givenText');
+      line(div, `M = ${mat(s.model, 4, lang)},\\quad V_{\\text{View}} = ${mat(view, 4, lang)}`);
+      line(div, `v_{\\text{obj}} = ${col([...s.point.position, 1], lang)},\\quad n_{\\text{obj}} = ${col([...s.point.normal, 0], lang)}` +
+        lights.map((l, i) => `,\\quad p_{L_${i + 1}}^{\\text{Welt}} = ${col([...l.position, 1], lang)}`).join(''));
+    });
+    if (shown.includes('vertex')) add('vertex', (div) => {
+      line(div, `P = V_{\\text{View}} \\cdot M \\cdot v_{\\text{obj}} = ${mat(mv, 4, lang)} \\cdot ${col([...s.point.position, 1], lang)} = ${col(r.P, lang)}`, { vector: 'P', value: JSON.stringify(r.P) });
+    });
+    if (shown.includes('light')) add('light', (div) => {
+      r.lights.forEach((l, i) => line(div, `p_{L_${i + 1}} = V_{\\text{View}} \\cdot p_{L_${i + 1}}^{\\text{Welt}} = ${col(l.position, lang)}`, { vector: `light${i}`, value: JSON.stringify(l.position) }));
+      if (r.lights.length === 0) text(div, 'equation.noLight');
+    });
+    if (shown.includes('L')) add('L', (div) => {
+      r.lights.forEach((l, i) => line(div, `L_${i + 1} = \\frac{p_{L_${i + 1}} - P}{\\lVert p_{L_${i + 1}} - P \\rVert} = ${col(l.L, lang)},\\quad d_${i + 1} = ${num(l.d, lang)}`, { vector: `L${i}`, value: JSON.stringify(l.L) }));
+    });
+    if (shown.includes('N')) add('N', (div) => {
+      if (r.singular) {
+        text(div, 'stepper.singular');
+        line(div, `N = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
+        return;
+      }
+      line(div, `\\big((M_{3\\times3}^{\\text{MV}})^{T}\\big)^{-1} = ${mat(nm, 3, lang)},\\quad \\det = ${num(r.determinant, lang)}`);
+      line(div, `N = \\frac{(\\dots)^{-1} \\cdot n_{\\text{obj}}}{\\lVert\\dots\\rVert} = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
+      if (r.determinant < 0) text(div, 'stepper.mirror');
+    });
+    if (shown.includes('V')) add('V', (div) => {
+      text(div, 'stepper.question');
+      const form = document.createElement('form');
+      form.className = 'guess';
+      const inputs = ['x', 'y', 'z'].map((axis, i) => {
+        const input = document.createElement('input');
+        input.type = 'text';
+        input.inputMode = 'decimal';
+        input.value = this.guessValues[i];
+        input.setAttribute('aria-label', `${t(lang, 'stepper.camera')} ${axis}`);
+        input.dataset.guess = axis;
+        form.append(input);
+        return input;
+      });
+      const check = document.createElement('button');
+      check.type = 'submit';
+      check.textContent = t(lang, 'stepper.check');
+      form.append(check);
+      form.addEventListener('submit', (e) => {
+        e.preventDefault();
+        this.guessValues = inputs.map((x) => x.value);
+        const values = inputs.map((x) => Number(x.value.trim().replace(',', '.')));
+        this.guess = values.every((v, i) => inputs[i].value.trim() !== '' && Number.isFinite(v) && Math.abs(v) < 1e-9) ? 'right' : 'wrong';
+        this.render(this.store.state);
+      });
+      div.append(form);
+      if (this.guess !== 'none') {
+        const p = document.createElement('p');
+        p.className = `feedback feedback-${this.guess}`;
+        p.textContent = t(lang, this.guess === 'right' ? 'stepper.right' : 'stepper.wrong');
+        div.append(p);
+        line(div, `V = \\frac{0 - P}{\\lVert 0 - P \\rVert} = ${col(r.V, lang)}`, { vector: 'V', value: JSON.stringify(r.V) });
+      }
+    });
+    if (shown.includes('R')) add('R', (div) => {
+      r.lights.forEach((l, i) => line(div, `R_${i + 1} = 2 \\cdot N \\cdot (N \\cdot L_${i + 1}) - L_${i + 1} = ${col(l.R, lang)}`, { vector: `R${i}`, value: JSON.stringify(l.R) }));
+    });
+    if (shown.includes('result')) add('result', (div) => {
+      const check = worldCheck(s, 2);
+      r.lights.forEach((l, i) => {
+        line(div, `N \\cdot L_${i + 1} = ${num(l.NdotL, lang, 4)},\\quad R_${i + 1} \\cdot V = ${num(l.RdotV, lang, 4)}` +
+          `\\qquad \\text{${t(lang, 'stepper.inWorld')}}: ${num(check.world[i][0], lang, 4)},\\ ${num(check.world[i][1], lang, 4)}` +
+          `\\qquad \\text{${t(lang, 'stepper.stretched')}}: ${num(check.stretched[i][0], lang, 4)},\\ ${num(check.stretched[i][1], lang, 4)}`,
+        { check: String(i), value: JSON.stringify({ camera: [l.NdotL, l.RdotV], world: check.world[i], stretched: check.stretched[i] }) });
+      });
+      text(div, 'stepper.rigid');
+    });
+  }
+}

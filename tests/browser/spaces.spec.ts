@@ -1,0 +1,176 @@
+import { expect, test } from '@playwright/test';
+import { spawnSync } from 'node:child_process';
+import { normalLabNumbers } from '../../src/ui/normal-lab';
+import { sceneOf } from '../../src/ui/state';
+import { appState, choosePreset, settle } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+});
+
+const lineValue = async (page: import('@playwright/test').Page, key: string) =>
+  JSON.parse((await page.locator(`.normal-line[data-line="${key}"]`).getAttribute('data-value'))!);
+
+test("the normal lab shows the lecture's numbers for T = diag(2,1,1)", async ({ page }) => {
+  expect(await lineValue(page, 'V1')).toEqual([[2, 0, 0], [0, 1, 0]]);
+  expect(await lineValue(page, 'TN')).toEqual({ TN: [2, 1, 0], dot: -3 });
+  expect(await lineValue(page, 'correct')).toEqual({ correct: [0.5, 1, 0], dot: 0 });
+  await expect(page.locator('.normal-line[data-line="correct"]')).toContainText('0,500');
+  await expect(page.locator('.normal-note')).toHaveAttribute('data-note', 'normals.explain');
+});
+
+test('editing T updates every number to the float64 core, and singular or mirroring T are explained', async ({ page }) => {
+  const cell = (r: number, c: number) => page.locator(`.matrix-input input[data-t="${r}${c}"]`);
+  await cell(1, 1).fill('3');
+  await cell(1, 1).press('Enter');
+  await cell(0, 1).fill('0,5');
+  await cell(0, 1).press('Enter');
+  const T = [2, 0, 0, 0.5, 3, 0, 0, 0, 1];
+  const expected = normalLabNumbers(T);
+  expect(await lineValue(page, 'TN')).toEqual({ TN: expected.TN, dot: expected.dotWrong });
+  expect(await lineValue(page, 'correct')).toEqual({ correct: expected.correct, dot: expected.dotRight });
+  expect(Math.abs(expected.dotRight!)).toBeLessThan(1e-15);
+  expect(await lineValue(page, 'inverse')).toEqual(expected.inverseTranspose);
+  // singular: a zero scale
+  await cell(1, 1).fill('0');
+  await cell(1, 1).press('Enter');
+  await cell(0, 1).fill('0');
+  await cell(0, 1).press('Enter');
+  await expect(page.locator('.normal-note')).toHaveAttribute('data-note', 'normals.singular');
+  await expect(page.locator('.normal-note')).toContainText('singulär');
+  const singular = await lineValue(page, 'correct');
+  expect(singular.correct).toBeNull();
+  expect(JSON.stringify(await lineValue(page, 'TN'))).not.toContain('null');
+  await expect(page.locator('#normal-lab')).not.toContainText('NaN');
+  // mirroring
+  await cell(1, 1).fill('1');
+  await cell(1, 1).press('Enter');
+  await cell(0, 0).fill('-2');
+  await cell(0, 0).press('Enter');
+  await expect(page.locator('.normal-note')).toHaveAttribute('data-note', 'normals.mirror');
+  const mirrored = await lineValue(page, 'correct');
+  expect(mirrored.correct).toEqual([-0.5, 1, 0]);
+  expect(mirrored.dot).toBe(0);
+  // bad entry: message, old value kept
+  await cell(2, 2).fill('abc');
+  await cell(2, 2).press('Enter');
+  await expect(page.locator('.message-error')).toContainText('T[3][3]');
+  expect((await lineValue(page, 'correct')).correct).toEqual([-0.5, 1, 0]);
+});
+
+const canvasPixels = (page: import('@playwright/test').Page) => page.evaluate(() => {
+  const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+  return Array.from(r.readCanvas());
+});
+
+test('normals × M changes a non-uniformly scaled sphere and leaves a uniformly scaled one unchanged', async ({ page }) => {
+  await choosePreset(page, 'scaled');
+  const select = page.locator('#normal-controls select');
+  const right = await canvasPixels(page);
+  await select.selectOption('model');
+  await settle(page);
+  const wrong = await canvasPixels(page);
+  let changed = 0;
+  for (let i = 0; i < right.length; i++) if (right[i] !== wrong[i]) changed++;
+  expect(changed).toBeGreaterThan(1000);
+  // uniform scale 2: M·n and (M^T)^-1·n point the same way
+  await select.selectOption('inverseTranspose');
+  for (const axis of [0, 1, 2]) {
+    const f = page.locator(`#model-controls [data-param="scale-${axis}-value"]`);
+    await f.fill('2');
+    await f.press('Enter');
+  }
+  await settle(page);
+  expect((await appState(page)).model.slice(0, 11)).toEqual([2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2]);
+  const uniformRight = await canvasPixels(page);
+  await select.selectOption('model');
+  await settle(page);
+  const uniformWrong = await canvasPixels(page);
+  let diff = 0;
+  for (let i = 0; i < uniformRight.length; i++) diff = Math.max(diff, Math.abs(uniformRight[i] - uniformWrong[i]));
+  expect(diff).toBeLessThanOrEqual(1);
+  // the pitfall "not re-normalised" changes the image of the scaled one
+  await select.selectOption('inverseTranspose');
+  const x = page.locator('#model-controls [data-param="scale-0-value"]');
+  await x.fill('0,5');
+  await x.press('Enter');
+  await settle(page);
+  const normalised = await canvasPixels(page);
+  await page.locator('#normal-controls [data-control="renormalize"] input').uncheck();
+  await settle(page);
+  const raw = await canvasPixels(page);
+  expect(raw).not.toEqual(normalised);
+});
+
+test('the pipeline stepper reveals step by step, asks where the camera is, and matches phong-lab solve', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  const next = page.locator('.stepper-nav [data-action="next"]');
+  await expect(page.locator('.step')).toHaveCount(1);
+  for (let i = 0; i < 5; i++) await next.click();
+  await expect(page.locator('.step')).toHaveCount(6);
+  // V is only shown after the guess
+  await expect(page.locator('.step-line[data-vector="V"]')).toHaveCount(0);
+  await page.locator('.guess input[data-guess="x"]').fill('1');
+  await page.locator('.guess input[data-guess="y"]').fill('0');
+  await page.locator('.guess input[data-guess="z"]').fill('0');
+  await page.locator('.guess button').click();
+  await expect(page.locator('.feedback')).toHaveClass(/feedback-wrong/);
+  await page.locator('.guess input[data-guess="x"]').fill('0');
+  await page.locator('.guess button').click();
+  await expect(page.locator('.feedback')).toHaveClass(/feedback-right/);
+  await next.click();
+  await next.click();
+  await expect(page.locator('.step')).toHaveCount(8);
+
+  const state = await appState(page);
+  const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: JSON.stringify(sceneOf(state)), encoding: 'utf8' });
+  expect(cli.status, cli.stderr).toBe(0);
+  const solved = JSON.parse(cli.stdout).points[0];
+  const vector = async (name: string) => JSON.parse((await page.locator(`.step-line[data-vector="${name}"]`).first().getAttribute('data-value'))!);
+  const close = (a: number[], b: number[]) => a.forEach((x, i) => expect(Math.abs(x - b[i])).toBeLessThan(1e-9));
+  close(await vector('P'), solved.position);
+  close(await vector('N'), solved.N);
+  close(await vector('V'), solved.V);
+  for (let i = 0; i < 3; i++) {
+    close(await vector(`L${i}`), solved.lights[i].L);
+    close(await vector(`R${i}`), solved.lights[i].R);
+  }
+  // rigid View: world and camera coordinates agree; a stretched View does not
+  const check = JSON.parse((await page.locator('.step-line[data-check="0"]').getAttribute('data-value'))!);
+  expect(Math.abs(check.world[0] - check.camera[0])).toBeLessThan(1e-12);
+  expect(Math.abs(check.world[1] - check.camera[1])).toBeLessThan(1e-12);
+  expect(Math.abs(check.stretched[0] - check.camera[0]) + Math.abs(check.stretched[1] - check.camera[1])).toBeGreaterThan(1e-3);
+});
+
+test('a zero or negative model scale gives finite numbers and an explanation in the stepper', async ({ page }) => {
+  await page.locator('.stepper-nav button', { hasText: 'Alle Schritte' }).click();
+  const scale = (axis: number, v: string) => page.locator(`#model-controls [data-param="scale-${axis}-value"]`).fill(v).then(() => page.locator(`#model-controls [data-param="scale-${axis}-value"]`).press('Enter'));
+  await scale(1, '0');
+  await settle(page);
+  await expect(page.locator('.step-N')).toContainText('singulär');
+  await expect(page.locator('#stepper')).not.toContainText('NaN');
+  await expect(page.locator('table.values')).toContainText('Normale ohne Richtung');
+  await scale(1, '-1');
+  await settle(page);
+  await expect(page.locator('.step-N')).toContainText('spiegelt');
+  const N = JSON.parse((await page.locator('.step-line[data-vector="N"]').getAttribute('data-value'))!);
+  expect(N.every((x: number) => Number.isFinite(x))).toBe(true);
+  expect(Math.hypot(...N)).toBeCloseTo(1, 12);
+  // near-zero scale: still finite and unit
+  await scale(1, '0,000001');
+  await settle(page);
+  const N2 = JSON.parse((await page.locator('.step-line[data-vector="N"]').getAttribute('data-value'))!);
+  expect(Math.hypot(...N2)).toBeCloseTo(1, 12);
+});
+
+test('the axes of the chosen space are drawn in the 3D view', async ({ page }) => {
+  for (const [value, label] of [['world', 'x_welt'], ['object', 'x_obj'], ['camera', 'x_cam']] as const) {
+    await page.locator('#axes').selectOption(value);
+    await settle(page);
+    await expect(page.locator('.view3d-overlay .axis-label').first()).toHaveText(label);
+  }
+  await page.locator('#axes').selectOption('none');
+  await settle(page);
+  await expect(page.locator('.view3d-overlay .axis-label')).toHaveCount(0);
+});
