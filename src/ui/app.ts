@@ -15,6 +15,9 @@ import { View3D } from './view3d';
 import { Stepper } from './stepper';
 import { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
+import { ExercisePanel, QuizPanel } from './exercise-panel';
+import { Presenter } from './presenter';
+import { decodeState, encodeState } from './permalink';
 
 const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
@@ -28,11 +31,15 @@ export interface App {
   solution: () => SolvedPoint | null;
   stepper: Stepper;
   normalLab: NormalLab;
+  presenter: Presenter;
 }
 
 export function startApp(doc: Document): App {
   const lang: Language = storedLanguage();
   const store = new Store(presetState('sphere', null, lang));
+  // a permalink restores the whole state; a bad one is reported once the page is up
+  const fromLink = decodeState(location.hash, null);
+  if (fromLink?.ok) store.replace(fromLink.state);
   const $ = (id: string) => doc.getElementById(id)!;
   const messagesEl = $('messages');
 
@@ -52,6 +59,7 @@ export function startApp(doc: Document): App {
     messagesEl.replaceChildren(box);
   };
 
+  if (fromLink && !fromLink.ok) showMessage(t(store.state.lang, 'permalink.bad', { reason: fromLink.error }), 'error');
   const view = new View3D($('view3d'), store, showMessage);
   const lab = new Lab2D($('lab2d'), store);
   new Controls($('controls'), store, showMessage);
@@ -59,6 +67,22 @@ export function startApp(doc: Document): App {
   new Controls($('normal-controls'), store, showMessage, [{ title: 'normals.mode', params: normalModeParams }]);
   const stepper = new Stepper($('stepper'), store);
   const normalLab = new NormalLab($('normal-lab'), showMessage);
+  const exercise = new ExercisePanel($('exercise'), store, showMessage, () => store.update((d) => { d.task = exercise.taskId; }));
+  exercise.taskId = store.state.task;
+  exercise.setTask(store.state.task);
+  const quiz = new QuizPanel($('quiz'));
+  const presenter = new Presenter(doc, () => renderEquation($('equation'), store.state.lang));
+  $('presenter-toggle').addEventListener('click', () => presenter.toggle());
+  $('permalink').addEventListener('click', async () => {
+    const url = `${location.origin}${location.pathname}${location.search}${encodeState(store.state)}`;
+    history.replaceState(null, '', url);
+    try {
+      await navigator.clipboard.writeText(url);
+      showMessage(t(store.state.lang, 'permalink.copied'), 'info');
+    } catch {
+      showMessage(url, 'info');
+    }
+  });
   const axesSelect = $('axes') as HTMLSelectElement;
   axesSelect.addEventListener('change', () => store.update((d) => { d.render.axes = axesSelect.value as AppState['render']['axes']; }));
 
@@ -170,6 +194,9 @@ export function startApp(doc: Document): App {
     }));
     axesSelect.value = s.render.axes;
     normalLab.render(s.lang);
+    exercise.render(s.lang);
+    quiz.render(s.lang);
+    presenter.apply(s.lang);
   };
   matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation($('equation'), store.state.lang));
   $('lang-toggle').addEventListener('click', () => {
@@ -200,11 +227,16 @@ export function startApp(doc: Document): App {
     stepper.render(s);
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
   };
+  // the URL follows the state (debounced; replaceState adds no history entries)
+  let urlTimer = 0;
   store.subscribe(() => {
     if (!frame) frame = requestAnimationFrame(refresh);
+    clearTimeout(urlTimer);
+    urlTimer = window.setTimeout(() => history.replaceState(null, '', encodeState(store.state)), 300);
   });
+  if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter };
   (window as unknown as { phongLab: App }).phongLab = app;
   return app;
 }

@@ -35,7 +35,7 @@ const katexOptions = {
 
 /** Renders the equation; on narrow screens in three lines instead of two. */
 export function renderEquation(el: HTMLElement, lang: Language): void {
-  const narrow = typeof matchMedia === 'function' && matchMedia('(max-width: 700px)').matches;
+  const narrow = (typeof matchMedia === 'function' && matchMedia('(max-width: 700px)').matches) || document.body.classList.contains('presenter');
   katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 

@@ -132,7 +132,7 @@ export class Lab2D {
     const at = (v: [number, number], len = U): [number, number] => [CX + v[0] * len, CY - v[1] * len];
 
     const defs = el('defs', {}, svg);
-    defs.innerHTML = '<marker id="lab-head" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="6" markerHeight="6" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
+    defs.innerHTML = '<marker id="lab-head" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="14" markerHeight="14" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
     // unit circle: every drawn direction has length 1
     el('circle', { cx: CX, cy: CY, r: U, class: 'unit-circle' }, svg);
     // the surface, perpendicular to N

@@ -46,6 +46,8 @@ export interface AppState {
   point: { position: XYZ; normal: XYZ };
   selectedLight: number;
   lang: Language;
+  /** the exercise shown: the lecture's or a seed */
+  task: 'lecture' | number;
   /** the model matrix as translate/rotate/scale, when it was made that way (null: a matrix from a file) */
   transform: TRS | null;
 }
@@ -99,6 +101,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     selectedLight: 0,
     lang,
     transform: trsOfScaleTranslate(scene.model),
+    task: base?.task ?? 'lecture',
   };
 }
 

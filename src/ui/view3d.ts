@@ -249,7 +249,7 @@ export class View3D {
       }
     }
     const defs = document.createElementNS(SVG, 'defs');
-    defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
+    defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
     svg.prepend(defs);
     this.drawAxes(s);
     // light labels beside the gizmos (numbers, so colour is not the only cue)

@@ -1,0 +1,124 @@
+/**
+ * The whole state in the URL fragment, versioned: `#v1.<base64url JSON>`.
+ * Decoding validates everything (the scene with the scene-file validator);
+ * a malformed link gives a message and the caller keeps the default scene.
+ * Nothing from the URL is ever inserted as HTML.
+ */
+import { composeTRS, type TRS } from '../math/transform';
+import type { Scene } from '../scene/types';
+import { validateScene, formatProblem } from '../scene/validate';
+import type { TaskId } from '../lesson/exercise';
+import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
+
+export const permalinkVersion = 1;
+export const maxPermalinkLength = 100_000;
+
+interface Encoded {
+  v: number;
+  scene: Scene;
+  enabled: boolean[];
+  render: RenderSettings;
+  mesh: MeshKind;
+  detail: number;
+  selectedLight: number;
+  lang: 'de' | 'en';
+  task: TaskId;
+  transform: TRS | null;
+}
+
+function toBase64Url(text: string): string {
+  const bytes = new TextEncoder().encode(text);
+  let bin = '';
+  for (const b of bytes) bin += String.fromCharCode(b);
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64Url(s: string): string {
+  if (!/^[A-Za-z0-9_-]*$/.test(s)) throw new Error('the link contains characters that base64url does not use');
+  const bin = atob(s.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (s.length % 4)) % 4));
+  const bytes = Uint8Array.from(bin, (c) => c.charCodeAt(0));
+  return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+}
+
+export function encodeState(s: AppState, task: TaskId = s.task): string {
+  const scene: Scene = {
+    ambient: s.ambient, material: s.material,
+    lights: s.lights.map(({ name, position, Id, Is, attenuation }) => ({ name, position, Id, Is, attenuation })),
+    camera: s.camera, model: s.model, points: [s.point], options: s.options,
+  };
+  const data: Encoded = {
+    v: permalinkVersion, scene, enabled: s.lights.map((l) => l.enabled), render: s.render, mesh: s.mesh === 'obj' ? 'uvSphere' : s.mesh,
+    detail: s.detail, selectedLight: s.selectedLight, lang: s.lang, task, transform: s.transform,
+  };
+  return `#v${permalinkVersion}.${toBase64Url(JSON.stringify(data))}`;
+}
+
+export type Decoded = { ok: true; state: AppState; task: TaskId } | { ok: false; error: string };
+
+const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', 'plane', 'teapot'];
+const renderChoices: Record<string, readonly (string | boolean)[]> = {
+  shading: ['flat', 'gouraud', 'phong'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
+  overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
+  normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], axes: ['none', 'object', 'world', 'camera'],
+};
+
+/** Decodes a URL fragment; `null` when the fragment holds no state at all. */
+export function decodeState(hash: string, base: AppState | null): Decoded | null {
+  if (!hash || hash === '#') return null;
+  if (hash.length > maxPermalinkLength) return { ok: false, error: `the link is too long (${hash.length} characters; at most ${maxPermalinkLength})` };
+  const m = /^#v(\d+)\.(.*)$/s.exec(hash);
+  if (!m) return { ok: false, error: 'the link is not a Phong Lab link (expected #v1.…)' };
+  if (Number(m[1]) !== permalinkVersion) return { ok: false, error: `the link has version ${m[1].slice(0, 10)}; this app reads version ${permalinkVersion}` };
+  let data: unknown;
+  try {
+    data = JSON.parse(fromBase64Url(m[2]));
+  } catch (e) {
+    return { ok: false, error: `the link is damaged (${e instanceof Error ? e.message.slice(0, 120) : 'unreadable'}); was it cut off?` };
+  }
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) return { ok: false, error: 'the link holds no state object' };
+  const d = data as Record<string, unknown>;
+  if (d.v !== permalinkVersion) return { ok: false, error: 'the link\'s version field does not match' };
+  const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform'];
+  const unknown = Object.keys(d).filter((k) => !known.includes(k));
+  if (unknown.length) return { ok: false, error: `the link has unknown fields: ${unknown.slice(0, 5).map((k) => JSON.stringify(k.slice(0, 30))).join(', ')}` };
+  const v = validateScene(d.scene);
+  if (!v.ok) return { ok: false, error: `the link's scene is invalid: ${v.problems.slice(0, 3).map(formatProblem).join('; ')}` };
+  if (v.scene.points.length !== 1) return { ok: false, error: 'the link must hold exactly one point' };
+  const scene = v.scene;
+  const enabled = d.enabled;
+  if (!Array.isArray(enabled) || enabled.length !== scene.lights.length || !enabled.every((x) => typeof x === 'boolean')) {
+    return { ok: false, error: 'the link\'s "enabled" must list one true/false per light' };
+  }
+  const render = d.render as Record<string, unknown> | null;
+  if (typeof render !== 'object' || render === null || Array.isArray(render)) return { ok: false, error: 'the link\'s "render" settings are missing' };
+  for (const [key, allowed] of Object.entries(renderChoices)) {
+    if (!allowed.includes(render[key] as string | boolean)) return { ok: false, error: `the link's render.${key} is not one of ${allowed.join(', ')}` };
+  }
+  if (Object.keys(render).some((k) => !(k in renderChoices))) return { ok: false, error: 'the link\'s render settings have unknown fields' };
+  if (!meshes.includes(d.mesh as MeshKind)) return { ok: false, error: `the link's mesh must be one of ${meshes.join(', ')}` };
+  if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return { ok: false, error: 'the link\'s detail must be 1 to 4' };
+  if (!Number.isInteger(d.selectedLight) || (d.selectedLight as number) < 0 || (d.selectedLight as number) >= Math.max(1, scene.lights.length)) {
+    return { ok: false, error: 'the link\'s selected light does not exist' };
+  }
+  if (d.lang !== 'de' && d.lang !== 'en') return { ok: false, error: 'the link\'s language must be de or en' };
+  const task = d.task;
+  if (task !== 'lecture' && !(Number.isInteger(task) && (task as number) >= 0 && (task as number) <= 2 ** 31)) return { ok: false, error: 'the link\'s exercise must be "lecture" or a seed from 0 to 2^31' };
+  let transform: TRS | null = null;
+  if (d.transform !== null) {
+    const t = d.transform as Record<string, unknown>;
+    const ok = typeof t === 'object' && t !== null && ['translate', 'rotate', 'scale'].every((k) => Array.isArray(t[k]) && (t[k] as unknown[]).length === 3 && (t[k] as unknown[]).every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e6))
+      && Object.keys(t).length === 3;
+    if (!ok) return { ok: false, error: 'the link\'s model transform is invalid' };
+    transform = { translate: t.translate as TRS['translate'], rotate: t.rotate as TRS['rotate'], scale: t.scale as TRS['scale'] };
+    const m = composeTRS(new Array<number>(16), transform);
+    if (m.some((x, i) => Math.abs(x - scene.model[i]) > 1e-9 * Math.max(1, Math.abs(x)))) return { ok: false, error: 'the link\'s model transform does not match its model matrix' };
+  }
+  const state = stateFromScene(scene, base, d.lang as 'de' | 'en', d.mesh as MeshKind);
+  state.lights.forEach((l, i) => { l.enabled = enabled[i] as boolean; });
+  state.render = { ...(render as unknown as RenderSettings) };
+  state.detail = d.detail as number;
+  state.selectedLight = d.selectedLight as number;
+  state.transform = transform;
+  state.task = task as TaskId;
+  return { ok: true, state, task: task as TaskId };
+}

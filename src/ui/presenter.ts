@@ -1,0 +1,95 @@
+/**
+ * Presenter mode for the lecture hall: one panel at a time in large type,
+ * high contrast, side panels hidden, stepped by keyboard (PageDown/PageUp, as
+ * presentation remotes send, or . and ,) in the lecture's order. The key P
+ * toggles it; the mode and the step survive a reload.
+ */
+import { t, type Language, type MessageKey } from './i18n';
+
+export const presenterSteps: ReadonlyArray<{ id: string; panel: string; title: MessageKey; note: MessageKey }> = [
+  { id: 'equation', panel: 'panel-equation', title: 'presenter.equation', note: 'presenter.equationNote' },
+  { id: 'coefficients', panel: 'panel-quiz', title: 'presenter.coefficients', note: 'presenter.coefficientsNote' },
+  { id: 'discussion', panel: 'panel-view', title: 'presenter.discussion', note: 'presenter.discussionNote' },
+  { id: 'reflection', panel: 'panel-lab', title: 'presenter.reflection', note: 'presenter.reflectionNote' },
+  { id: 'examples', panel: 'panel-exercise', title: 'presenter.examples', note: 'presenter.examplesNote' },
+  { id: 'implementation', panel: 'panel-spaces', title: 'presenter.implementation', note: 'presenter.implementationNote' },
+  { id: 'normals', panel: 'panel-normals', title: 'presenter.normals', note: 'presenter.normalsNote' },
+];
+
+const key = 'phong-lab.presenter.v1';
+
+export class Presenter {
+  on = false;
+  step = 0;
+  private caption: HTMLElement;
+  private lang: Language = 'de';
+
+  constructor(private doc: Document, private onChange: () => void) {
+    this.caption = doc.createElement('div');
+    this.caption.className = 'presenter-caption';
+    this.caption.setAttribute('role', 'status');
+    this.caption.hidden = true;
+    doc.body.prepend(this.caption);
+    try {
+      const saved = JSON.parse(localStorage.getItem(key) ?? 'null') as unknown;
+      if (saved && typeof saved === 'object' && typeof (saved as { on: unknown }).on === 'boolean' && Number.isInteger((saved as { step: unknown }).step)) {
+        this.on = (saved as { on: boolean }).on;
+        this.step = Math.max(0, Math.min(presenterSteps.length - 1, (saved as { step: number }).step));
+      }
+    } catch {
+      // no storage or a corrupt entry: start outside presenter mode
+    }
+    doc.addEventListener('keydown', (e) => this.onKey(e));
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    const target = e.target as HTMLElement | null;
+    const typing = target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA' || target.isContentEditable);
+    if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.key === 'p' || e.key === 'P') {
+      e.preventDefault();
+      this.toggle();
+      return;
+    }
+    if (!this.on) return;
+    if (e.key === 'PageDown' || e.key === '.') {
+      e.preventDefault();
+      this.go(this.step + 1);
+    } else if (e.key === 'PageUp' || e.key === ',') {
+      e.preventDefault();
+      this.go(this.step - 1);
+    } else if (e.key === 'Escape') {
+      this.toggle();
+    }
+  }
+
+  toggle(): void {
+    this.on = !this.on;
+    this.apply();
+  }
+
+  go(step: number): void {
+    this.step = Math.max(0, Math.min(presenterSteps.length - 1, step));
+    this.apply();
+  }
+
+  apply(lang: Language = this.lang): void {
+    this.lang = lang;
+    const body = this.doc.body;
+    body.classList.toggle('presenter', this.on);
+    const current = presenterSteps[this.step];
+    for (const s of presenterSteps) this.doc.querySelector(`.${s.panel}`)?.classList.toggle('presenter-current', this.on && s === current);
+    body.dataset.presenterStep = this.on ? current.id : '';
+    this.caption.hidden = !this.on;
+    if (this.on) {
+      this.caption.textContent = `${this.step + 1}/${presenterSteps.length} · ${t(lang, current.title)} — ${t(lang, current.note)} (${t(lang, 'presenter.keys')})`;
+      window.scrollTo(0, 0);
+    }
+    try {
+      localStorage.setItem(key, JSON.stringify({ on: this.on, step: this.step }));
+    } catch {
+      // private mode: the mode lasts for this page only
+    }
+    this.onChange();
+  }
+}

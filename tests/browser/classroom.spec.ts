@@ -1,0 +1,189 @@
+import { expect, test } from '@playwright/test';
+import { spawnSync } from 'node:child_process';
+import { lectureTask } from '../../src/lesson/exercise';
+import { appState, choosePreset, settle } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+});
+
+test('the five-light exercise: right answers are graded right, wrong ones say which and why; the solution matches phong-lab solve', async ({ page }) => {
+  const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: JSON.stringify(lectureTask().scene), encoding: 'utf8' });
+  expect(cli.status, cli.stderr).toBe(0);
+  const solved = JSON.parse(cli.stdout).points[0].lights as Array<{ diffuseFactor: number; specularFactor: number; NdotL: number; RdotV: number; fatt: number }>;
+  const rows = page.locator('.exercise-table tbody tr[data-light]');
+  await expect(rows).toHaveCount(5);
+  for (let i = 0; i < 5; i++) {
+    await rows.nth(i).locator('[data-answer="diffuse"]').fill(solved[i].diffuseFactor.toFixed(3).replace('.', ','));
+    await rows.nth(i).locator('[data-answer="specular"]').fill(solved[i].specularFactor.toFixed(3));
+  }
+  await page.locator('[data-action="check"]').click();
+  await expect(page.locator('.exercise-summary')).toHaveText('5 von 5 Lichtquellen vollständig richtig.');
+  await expect(page.locator('.exercise-table .result .wrong')).toHaveCount(0);
+  await expect(page.locator('.exercise-table .result .ok')).toHaveCount(10);
+  // wrong answers: the raw negative cosine for the light behind, R·V without the power for the mirror light
+  await rows.nth(2).locator('[data-answer="diffuse"]').fill(solved[2].NdotL.toFixed(3));
+  await rows.nth(3).locator('[data-answer="specular"]').fill(solved[3].RdotV.toFixed(3));
+  await page.locator('[data-action="check"]').click();
+  await expect(page.locator('.exercise-summary')).toHaveText('3 von 5 Lichtquellen vollständig richtig.');
+  await expect(rows.nth(2).locator('.wrong')).toHaveText('✗ diffus');
+  await expect(rows.nth(2).locator('[data-hint="hint.maxDiffuse"]')).toContainText('hinter der Fläche');
+  await expect(rows.nth(3).locator('[data-hint="hint.power"]')).toContainText('hoch n');
+  // the worked solution's numbers are the solver's
+  await rows.nth(3).locator('[data-action="solution"]').click();
+  const step = async (key: string) => JSON.parse((await page.locator(`[data-solution="3"] [data-step="${key}"]`).getAttribute('data-value'))!);
+  expect(Math.abs((await step('NdotL')) - solved[3].diffuseFactor)).toBeLessThan(1e-12);
+  expect(Math.abs((await step('RdotV')) - solved[3].specularFactor)).toBeLessThan(1e-12);
+  expect(Math.abs((await step('fatt')) - solved[3].fatt)).toBeLessThan(1e-12);
+  // progress survives a reload
+  await page.reload();
+  await settle(page);
+  const stored = await page.evaluate(() => JSON.parse(localStorage.getItem('phong-lab.progress.v1')!));
+  expect(stored.exercises.lecture).toEqual([[true, true], [true, true], [false, true], [true, false], [true, true]]);
+});
+
+test('a seed gives the same task every time, and the seed travels in the link', async ({ page }) => {
+  await page.locator('.exercise-bar [data-field="seed"]').fill('4711');
+  await page.locator('.exercise-bar [data-field="seed"]').press('Enter');
+  await expect(page.locator('.exercise-task')).toHaveAttribute('data-task', '4711');
+  const positions = await page.locator('.exercise-table tbody tr[data-light] td:nth-child(2)').allTextContents();
+  await page.waitForTimeout(400);
+  const url = page.url();
+  expect(url).toContain('#v1.');
+  await page.goto('about:blank');
+  await page.goto(url);
+  await settle(page);
+  await expect(page.locator('.exercise-task')).toHaveAttribute('data-task', '4711');
+  expect(await page.locator('.exercise-table tbody tr[data-light] td:nth-child(2)').allTextContents()).toEqual(positions);
+  await page.locator('.exercise-bar [data-field="seed"]').fill('4712');
+  await page.locator('.exercise-bar [data-field="seed"]').press('Enter');
+  expect(await page.locator('.exercise-table tbody tr[data-light] td:nth-child(2)').allTextContents()).not.toEqual(positions);
+  await page.locator('.exercise-bar [data-field="seed"]').fill('abc');
+  await page.locator('.exercise-bar [data-field="seed"]').press('Enter');
+  await expect(page.locator('.message-error')).toContainText('Aufgabe Nr.');
+});
+
+test('quizzes: predict, then reveal which choices are right and why', async ({ page }) => {
+  const q = page.locator('.quiz[data-question="products"]');
+  await q.getByLabel('als Skalarprodukt').check();
+  await q.getByRole('button', { name: 'Auflösen' }).click();
+  await expect(q.locator('.quiz-result')).toHaveAttribute('data-result', 'wrong');
+  await expect(q.locator('.quiz-explanation')).toContainText('Rot wird mit Rot multipliziert');
+  await expect(q.locator('.choice.is-right')).toContainText('komponentenweise');
+  await q.getByRole('button', { name: 'Noch einmal' }).click();
+  await q.getByLabel('komponentenweise').check();
+  await q.getByRole('button', { name: 'Auflösen' }).click();
+  await expect(q.locator('.quiz-result')).toHaveAttribute('data-result', 'right');
+  const r = page.locator('.quiz[data-question="reflect"]');
+  await r.getByLabel('R = 2·N·(N·L) − L').check();
+  await r.getByRole('button', { name: 'Auflösen' }).click();
+  await expect(r.locator('.quiz-result')).toHaveAttribute('data-result', 'wrong'); // reflect(−L, N) is right too
+});
+
+test('corrupt stored progress is ignored with a notice', async ({ page }) => {
+  await page.evaluate(() => localStorage.setItem('phong-lab.progress.v1', '{"version":1,"exercises":{"lecture":"oops"}}'));
+  await page.reload();
+  await expect(page.locator('.message-info')).toContainText('unlesbar');
+  await settle(page);
+  await page.locator('[data-action="check"]').click();
+  const stored = await page.evaluate(() => JSON.parse(localStorage.getItem('phong-lab.progress.v1')!));
+  expect(stored.version).toBe(1);
+  expect(Array.isArray(stored.exercises.lecture)).toBe(true);
+});
+
+test('presenter mode at 1280×720: large type, nothing cut off, every step by keyboard, survives a reload', async ({ page }) => {
+  await page.keyboard.press('p');
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  const seen: string[] = [];
+  for (let i = 0; i < 7; i++) {
+    await settle(page);
+    const step = await page.locator('body').getAttribute('data-presenter-step');
+    seen.push(step!);
+    const check = await page.evaluate(() => {
+      const panel = document.querySelector<HTMLElement>('.presenter-current')!;
+      let smallest = Infinity;
+      let small = '';
+      const walker = document.createTreeWalker(panel, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const el = n.parentElement!;
+        if (!n.textContent!.trim() || el.closest('.katex') || el.closest('svg') || el.offsetParent === null) continue;
+        const size = parseFloat(getComputedStyle(el).fontSize);
+        if (size < smallest) { smallest = size; small = n.textContent!.slice(0, 30); }
+      }
+      // KaTeX: the base size, so that first-level sub- and superscripts (70 %) stay above 24 px
+      const katexSizes = [...panel.querySelectorAll<HTMLElement>('.katex')].map((k) => parseFloat(getComputedStyle(k).fontSize));
+      const svgText = [...panel.querySelectorAll<SVGTextElement>('svg.lab2d text')].map((t) => t.getBoundingClientRect().height);
+      // anything visible reaching past the window's right edge (MathML is KaTeX's hidden copy for screen
+      // readers; the paths inside KaTeX's brace SVGs are clipped by their boxes)
+      const overflow = [...panel.querySelectorAll<HTMLElement>('*')]
+        .filter((e) => !e.closest('.katex-mathml') && !e.closest('.katex svg') && e.getBoundingClientRect().width > 0 && e.getBoundingClientRect().right > innerWidth + 1)
+        .map((e) => `${e.tagName}.${e.getAttribute('class') ?? ''} in ${e.parentElement?.closest('[class]')?.getAttribute('class')}`).slice(0, 3);
+      return { smallest, small, katexMin: Math.min(...katexSizes, Infinity), svgMin: Math.min(...svgText, Infinity), overflow, docWidth: document.documentElement.scrollWidth, win: innerWidth, caption: parseFloat(getComputedStyle(document.querySelector('.presenter-caption')!).fontSize) };
+    });
+    expect(check.smallest, `${step}: "${check.small}"`).toBeGreaterThanOrEqual(24);
+    expect(check.katexMin, step!).toBeGreaterThanOrEqual(34);
+    expect(check.caption).toBeGreaterThanOrEqual(24);
+    expect(check.overflow, step!).toEqual([]);
+    expect(check.docWidth).toBeLessThanOrEqual(check.win);
+    await page.screenshot({ path: `docs/screenshots/presenter-${i + 1}-${step}.png` });
+    await page.keyboard.press('PageDown');
+  }
+  expect(seen).toEqual(['equation', 'coefficients', 'discussion', 'reflection', 'examples', 'implementation', 'normals']);
+  await page.keyboard.press('PageUp');
+  await page.keyboard.press('PageUp');
+  await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'examples');
+  await page.reload();
+  await settle(page);
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'examples');
+  await page.keyboard.press('p');
+  await expect(page.locator('body')).not.toHaveClass(/presenter/);
+});
+
+test('a permalink restores the whole state exactly', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  await page.locator('[data-control="shading"] select').selectOption('gouraud');
+  await page.locator('.light-chip[data-light="2"]').click();
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  await page.mouse.click(b.x + b.width * 0.45, b.y + b.height * 0.5);
+  await settle(page);
+  await page.getByRole('button', { name: 'Switch to English' }).click();
+  await page.waitForTimeout(400);
+  const before = await appState(page);
+  const url = page.url();
+  const context = await page.context().browser()!.newContext();
+  const other = await context.newPage();
+  await other.goto(url);
+  await settle(other);
+  const after = await appState(other);
+  expect(after).toEqual(before);
+  await expect(other.locator('html')).toHaveAttribute('lang', 'en');
+  await context.close();
+});
+
+test('malformed links give a message and the default scene; nothing is inserted as HTML', async ({ page }) => {
+  const defaults = await appState(page);
+  const good = page.url().includes('#') ? page.url() : null;
+  void good;
+  const cases = [
+    '#v1.eyJ2IjoxLCJzY2VuZSI6',
+    '#v9.abc',
+    `#v1.${Buffer.from(JSON.stringify({ v: 1, scene: { ambient: [1e400, 0, 0] } })).toString('base64url')}`,
+    `#v1.${Buffer.from('{"v":1,"lang":"<img src=x onerror=window.__pwned=1>"}').toString('base64url')}`,
+    '#<script>window.__pwned=1</script>',
+    `#v1.${'A'.repeat(120_000)}`,
+  ];
+  for (const hash of cases) {
+    await page.goto('about:blank');
+    await page.goto(`/${hash}`);
+    await settle(page);
+    await expect(page.locator('.message-error')).toContainText('Link');
+    const s = await appState(page);
+    expect(s.material).toEqual(defaults.material);
+    expect(s.lights).toEqual(defaults.lights);
+    expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+    expect(await page.locator('.message-error img, .message-error script').count()).toBe(0);
+  }
+});

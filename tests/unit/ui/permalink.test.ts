@@ -1,0 +1,64 @@
+import { describe, expect, it } from 'vitest';
+import { decodeState, encodeState } from '../../../src/ui/permalink';
+import { presetState } from '../../../src/ui/state';
+
+describe('permalinks', () => {
+  it('round-trip the full state', () => {
+    const s = presetState('shinyThree', null, 'en');
+    s.lights[1].enabled = false;
+    s.selectedLight = 2;
+    s.render.shading = 'gouraud';
+    s.render.axes = 'camera';
+    s.point = { position: [0.1, 0.2, 0.3], normal: [0, 0, 1] };
+    s.camera.eye = [1, 2, 3];
+    s.lights[0].name = '<img src=x onerror=alert(1)>';
+    const hash = encodeState(s, 1234);
+    const d = decodeState(hash, null);
+    expect(d && d.ok).toBe(true);
+    if (!d || !d.ok) return;
+    expect(d.task).toBe(1234);
+    expect(d.state).toEqual(s);
+  });
+
+  it('answer null for an empty fragment', () => {
+    expect(decodeState('', null)).toBeNull();
+    expect(decodeState('#', null)).toBeNull();
+  });
+
+  it.each([
+    ['#hello', /not a Phong Lab link/],
+    ['#v2.abc', /version 2/],
+    ['#v1.%%%', /characters that base64url does not use/],
+    ['#v1.eyJ2IjoxLCJzY2VuZSI6', /damaged/],
+    [`#v1.${'A'.repeat(100_001)}`, /too long/],
+  ])('reject %s', (hash, message) => {
+    const d = decodeState(hash, null);
+    expect(d && !d.ok && d.error).toMatch(message);
+  });
+
+  it('reject tampered content: huge numbers, script text, unknown fields, a bad scene', () => {
+    const s = presetState('sphere', null, 'de');
+    const tamper = (f: (o: Record<string, unknown>) => void) => {
+      const hash = encodeState(s, 'lecture');
+      const json = JSON.parse(Buffer.from(hash.slice(4).replace(/-/g, '+').replace(/_/g, '/'), 'base64').toString('utf8'));
+      f(json);
+      return `#v1.${Buffer.from(JSON.stringify(json)).toString('base64url')}`;
+    };
+    const cases: Array<[(o: Record<string, unknown>) => void, RegExp]> = [
+      [(o) => { (o.scene as { material: { n: number } }).material.n = 1e300; }, /material\.n/],
+      [(o) => { o.lang = '<script>alert(1)</script>'; }, /language/],
+      [(o) => { o.extra = 1; }, /unknown fields/],
+      [(o) => { o.mesh = 'obj'; }, /mesh/],
+      [(o) => { o.selectedLight = 7; }, /selected light/],
+      [(o) => { o.task = -1; }, /exercise/],
+      [(o) => { (o.render as Record<string, unknown>).shading = 'toon'; }, /render\.shading/],
+      [(o) => { o.enabled = [true, true]; }, /enabled/],
+      [(o) => { o.transform = { translate: [0, 0, 0], rotate: [0, 0, 0], scale: [3, 1, 1] }; }, /does not match/],
+      [(o) => { (o.scene as { camera: { eye: number[] } }).camera.eye = [0, 0, 0]; }, /camera/],
+    ];
+    for (const [f, re] of cases) {
+      const d = decodeState(tamper(f), null);
+      expect(d && !d.ok && d.error).toMatch(re);
+    }
+  });
+});
