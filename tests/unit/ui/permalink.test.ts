@@ -12,7 +12,8 @@ describe('permalinks', () => {
     s.point = { position: [0.1, 0.2, 0.3], normal: [0, 0, 1] };
     s.camera.eye = [1, 2, 3];
     s.lights[0].name = '<img src=x onerror=alert(1)>';
-    const hash = encodeState(s, 1234);
+    s.task = 1234;
+    const hash = encodeState(s);
     const d = decodeState(hash, null);
     expect(d && d.ok).toBe(true);
     if (!d || !d.ok) return;
