@@ -22,6 +22,8 @@ export interface RenderOptions {
   program: 'auto' | 'specialised' | 'generic';
   /** the lecture's pitfall switch: normals × (M^T)^-1 (right) or × M (wrong) */
   normalMatrix: 'inverseTranspose' | 'model';
+  /** left half with normals × M, right half with (M^T)^-1, for comparison */
+  splitNormals: boolean;
   /** re-normalise normals after the transformation and the interpolation (switch off to see why it is needed) */
   renormalize: boolean;
   /** vertical field of view, radians */
@@ -41,6 +43,7 @@ export const defaultRenderOptions: Readonly<RenderOptions> = {
   gizmos: true,
   program: 'auto',
   normalMatrix: 'inverseTranspose',
+  splitNormals: false,
   renormalize: true,
   fovY: (45 * Math.PI) / 180,
   background: [0.12, 0.13, 0.16],

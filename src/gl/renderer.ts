@@ -237,7 +237,22 @@ export class Renderer {
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const frame = this.frame(this.canvas.width / this.canvas.height);
-    this.drawMesh(program.program, program.lights, program.generic, frame);
+    if (this.options.splitNormals) {
+      // side by side: the left half with normals × M (wrong), the right half with (M^T)^-1
+      const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);
+      const saved = this.options.normalMatrix;
+      gl.enable(gl.SCISSOR_TEST);
+      this.options.normalMatrix = 'model';
+      gl.scissor(0, 0, half, h);
+      this.drawMesh(program.program, program.lights, program.generic, this.frame(w / h));
+      this.options.normalMatrix = 'inverseTranspose';
+      gl.scissor(half + 2, 0, w - half - 2, h);
+      this.drawMesh(program.program, program.lights, program.generic, this.frame(w / h));
+      this.options.normalMatrix = saved;
+      gl.disable(gl.SCISSOR_TEST);
+    } else {
+      this.drawMesh(program.program, program.lights, program.generic, frame);
+    }
     if (this.options.hedgehog) this.drawHedgehog(frame);
     if (this.options.gizmos) this.drawGizmos(frame);
     this.stats.frames++;

@@ -154,6 +154,7 @@ export const normalModeParams: readonly Param[] = [
   { id: 'normalMatrix', kind: 'choice', tex: '', symbol: 'normal matrix', label: { de: 'Normalen transformieren mit', en: 'Transform normals by' },
     choices: [{ value: 'inverseTranspose', label: { de: '(Mᵀ)⁻¹ – richtig', en: '(Mᵀ)⁻¹ – right' } }, { value: 'model', label: { de: 'M – falsch', en: 'M – wrong' } }],
     get: (s) => s.render.normalMatrix, set: (s, v) => { s.render.normalMatrix = v as AppState['render']['normalMatrix']; } },
+  { id: 'splitNormals', kind: 'bool', tex: '', symbol: 'side by side', label: { de: 'Nebeneinander: links × M, rechts × (Mᵀ)⁻¹', en: 'Side by side: left × M, right × (Mᵀ)⁻¹' }, get: (s) => s.render.splitNormals, set: (s, v) => { s.render.splitNormals = v; } },
   { id: 'renormalize', kind: 'bool', tex: '', symbol: 'renormalize', label: { de: 'Normalen nach der Transformation normieren', en: 'Normalise normals after the transformation' }, get: (s) => s.render.renormalize, set: (s, v) => { s.render.renormalize = v; } },
   { id: 'hedgehog2', kind: 'bool', tex: '', symbol: 'normals', label: { de: 'Normalen zeigen', en: 'Show normals' }, get: (s) => s.render.hedgehog, set: (s, v) => { s.render.hedgehog = v; } },
 ];

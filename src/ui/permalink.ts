@@ -59,7 +59,7 @@ const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', '
 const renderChoices: Record<string, readonly (string | boolean)[]> = {
   shading: ['flat', 'gouraud', 'phong'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
   overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
-  normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], axes: ['none', 'object', 'world', 'camera'],
+  normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], splitNormals: [true, false], axes: ['none', 'object', 'world', 'camera'],
 };
 
 /** Decodes a URL fragment; `null` when the fragment holds no state at all. */

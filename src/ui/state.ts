@@ -27,6 +27,7 @@ export interface RenderSettings {
   gizmos: boolean;
   normalMatrix: RenderOptions['normalMatrix'];
   renormalize: boolean;
+  splitNormals: boolean;
   /** coordinate axes drawn in the 3D view */
   axes: 'none' | 'object' | 'world' | 'camera';
 }
@@ -77,6 +78,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     gizmos: true,
     normalMatrix: 'inverseTranspose',
     renormalize: true,
+    splitNormals: false,
     axes: 'none',
   };
   const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];

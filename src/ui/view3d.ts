@@ -252,6 +252,25 @@ export class View3D {
     defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
     svg.prepend(defs);
     this.drawAxes(s);
+    if (s.render.splitNormals) {
+      // the split's two labels: words, not colour alone
+      for (const [x, text, anchor] of [[8, s.lang === 'de' ? 'Normalen × M (falsch)' : 'normals × M (wrong)', 'start'], [r.width - 8, s.lang === 'de' ? 'Normalen × (Mᵀ)⁻¹ (richtig)' : 'normals × (Mᵀ)⁻¹ (right)', 'end']] as const) {
+        const label = document.createElementNS(SVG, 'text');
+        label.setAttribute('x', String(x));
+        label.setAttribute('y', '22');
+        label.setAttribute('text-anchor', anchor);
+        label.classList.add('split-label');
+        label.textContent = text;
+        svg.append(label);
+      }
+      const divider = document.createElementNS(SVG, 'line');
+      divider.setAttribute('x1', String(r.width / 2));
+      divider.setAttribute('x2', String(r.width / 2));
+      divider.setAttribute('y1', '0');
+      divider.setAttribute('y2', String(r.height));
+      divider.classList.add('split-divider');
+      svg.append(divider);
+    }
     // light labels beside the gizmos (numbers, so colour is not the only cue)
     if (s.render.gizmos) {
       s.lights.forEach((l, i) => {

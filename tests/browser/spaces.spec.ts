@@ -174,3 +174,32 @@ test('the axes of the chosen space are drawn in the 3D view', async ({ page }) =
   await settle(page);
   await expect(page.locator('.view3d-overlay .axis-label')).toHaveCount(0);
 });
+
+test('side by side: the left half is lit with normals × M, the right half with (M^T)^-1', async ({ page }) => {
+  await choosePreset(page, 'scaled');
+  const halves = async () => page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    const w = r.canvas.width, h = r.canvas.height;
+    const left: number[] = [], right: number[] = [];
+    for (let y = 0; y < h; y += 3) for (let x = 0; x < w; x += 3) {
+      const i = (y * w + x) * 4;
+      if (x < w / 2 - 4) left.push(px[i], px[i + 1], px[i + 2]);
+      else if (x > w / 2 + 4) right.push(px[i], px[i + 1], px[i + 2]);
+    }
+    return { left, right };
+  });
+  const select = page.locator('#normal-controls select');
+  const right = await halves();
+  await select.selectOption('model');
+  await settle(page);
+  const wrong = await halves();
+  await select.selectOption('inverseTranspose');
+  await page.locator('#normal-controls [data-control="splitNormals"] input').check();
+  await settle(page);
+  const split = await halves();
+  expect(split.left).toEqual(wrong.left);
+  expect(split.right).toEqual(right.right);
+  expect(split.left).not.toEqual(right.left);
+  await expect(page.locator('.view3d-overlay .split-label').first()).toContainText('falsch');
+});
