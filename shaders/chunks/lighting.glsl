@@ -59,20 +59,17 @@ float attenuation(vec3 c, float d) {
 
 // (1 − s)^n for s = 1 − cos α in [0, 2], without pow's loss of precision:
 // for unit a and b, 1 − a·b = |a − b|²/2 keeps full precision where a·b
-// rounds to 1, and log(1 − s) comes from its series for small s.
-// n = 0 gives 1 (0^0 = 1); s ≥ 1 (cos α ≤ 0) gives 0.
+// rounds to 1, and for small s, log(1 − s) = −2·atanh(u) with
+// u = s/(2 − s) comes from a short series (u < 1/15, remainder < 1e-11).
+// n = 0 gives 1 (0^0 = 1); s ≥ 1 (cos α ≤ 0) gives 0. Written with selects
+// instead of branches: GPUs and SwiftShader run both sides anyway.
 float powOneMinus(float s, float n) {
-  if (n == 0.0) return 1.0;
-  if (s >= 1.0) return 0.0;
-  float logc;
-  if (s < 0.125) {
-    // log(1 − s) = −(s + s²/2 + s³/3 + …), ten terms: remainder below 1e-11
-    logc = -s * (1.0 + s * (1.0 / 2.0 + s * (1.0 / 3.0 + s * (1.0 / 4.0 + s * (1.0 / 5.0
-         + s * (1.0 / 6.0 + s * (1.0 / 7.0 + s * (1.0 / 8.0 + s * (1.0 / 9.0 + s * (1.0 / 10.0))))))))));
-  } else {
-    logc = log(1.0 - s);
-  }
-  return exp(n * logc);
+  float u = s / (2.0 - s);
+  float u2 = u * u;
+  float series = -2.0 * u * (1.0 + u2 * (1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (1.0 / 7.0))));
+  float logc = s < 0.125 ? series : log(max(1.0 - s, 1e-30));
+  float r = s >= 1.0 ? 0.0 : exp(n * logc);
+  return n == 0.0 ? 1.0 : r;
 }
 
 // max(0, a·b)^n for unit a, b; the naive form is kept to show the difference
@@ -92,16 +89,20 @@ vec3 lighting(vec3 P, vec3 N) {
   I += TERM_AMBIENT * u_Ia * u_ka;
 #endif
 #if MAX_LIGHTS > 0 && (HAS_DIFFUSE || HAS_SPECULAR)
-  vec3 V = normalize(-P);      // the eye is the origin of camera coordinates
-  bool eyeAtPoint = dot(P, P) == 0.0;
   // a zero normal (degenerate-normal) has no direction: no diffuse, no specular
-  int count = dot(N, N) == 0.0 ? 0 : LIGHT_COUNT;
+  if (dot(N, N) == 0.0) return I;
+  vec3 V = normalize(-P);      // the eye is the origin of camera coordinates
+  float eyeOff = dot(P, P) > 0.0 ? 1.0 : 0.0;   // 0 when the eye sits at the point
+  // a constant trip count in specialised programs, so the loop unrolls
   for (int i = 0; i < MAX_LIGHTS; ++i) {
-    if (i >= count) break;
+  #ifdef GENERIC
+    if (i >= LIGHT_COUNT) break;
+  #endif
     vec3 toLight = u_lightPosition[i] - P;
     float d = length(toLight);
-    if (d == 0.0) continue;    // light at the point: no direction, no contribution
-    vec3 L = toLight / d;
+    // a light at the point has no direction and contributes nothing
+    float lit = d > 0.0 ? 1.0 : 0.0;
+    vec3 L = toLight * (lit / max(d, 1e-38));
     float NdotL = dot(N, L);
     float fatt = attenuation(u_attenuation[i], d);
     vec3 term = vec3(0.0);
@@ -109,19 +110,19 @@ vec3 lighting(vec3 P, vec3 N) {
     term += TERM_DIFFUSE * u_Id[i] * u_kd * max(0.0, NdotL);
   #endif
   #if HAS_SPECULAR
-    if (!eyeAtPoint && !(USE_GATED && NdotL <= 0.0)) {
-      float factor;
-      if (USE_BLINN) {
-        vec3 H = normalize(L + V);
-        factor = specularPower(N, H, u_n);
-      } else {
-        vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) : 2.0 * N * NdotL - L;
-        factor = specularPower(R, V, u_n);
-      }
-      term += TERM_SPECULAR * u_Is[i] * u_ks * factor;
+    float factor;
+    if (USE_BLINN) {
+      vec3 H = normalize(L + V);
+      factor = specularPower(N, H, u_n);
+    } else {
+      vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) : 2.0 * N * NdotL - L;
+      factor = specularPower(R, V, u_n);
     }
+    // gated mode: no highlight where the light is behind the surface
+    float gate = (USE_GATED && NdotL <= 0.0) ? 0.0 : 1.0;
+    term += (TERM_SPECULAR * gate * eyeOff * factor) * u_Is[i] * u_ks;
   #endif
-    I += fatt * term;
+    I += (lit * fatt) * term;
   }
 #endif
   return I;

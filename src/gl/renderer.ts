@@ -9,9 +9,9 @@
  * identical pixels. Nothing is drawn unless something changed.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { lookAt, mat4Identity, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lookAt, mat4Identity, mat4Invert, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
 import type { Mesh } from '../mesh/types';
-import { bounds } from '../mesh/types';
+import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
 import { deleteGeometry, drawGeometry, flatGeometry, hedgehogGeometry, smoothGeometry, type Geometry } from './geometry';
 import { ProgramCache, type Program } from './program';
@@ -137,6 +137,7 @@ export class Renderer {
   private programs: ProgramCache;
   private mesh: Mesh | null = null;
   private meshRadius = 1;
+  private meshClosed = false;
   private meshCenter: [number, number, number] = [0, 0, 0];
   private smooth: Geometry | null = null;
   private flat: Geometry | null = null;
@@ -198,6 +199,7 @@ export class Renderer {
     const b = bounds(mesh);
     this.meshCenter = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as [number, number, number];
     this.meshRadius = Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) / 2);
+    this.meshClosed = isClosed(mesh);
     this.releaseGeometry();
     this.requestDraw();
   }
@@ -401,8 +403,11 @@ export class Renderer {
     const o = this.options;
     gl.useProgram(p.program);
     gl.enable(gl.DEPTH_TEST);
-    if (o.backFaces === 'cull') gl.enable(gl.CULL_FACE);
+    // a closed mesh seen from outside shows no back faces, so culling them changes no
+    // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
+    if (o.backFaces === 'cull' || (this.meshClosed && this.eyeOutsideMesh())) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
     const u = p.uniforms;
     const set3 = (name: string, v: readonly number[]) => {
       const loc = u.get(name);
@@ -444,6 +449,16 @@ export class Renderer {
       );
     }
     drawGeometry(gl, this.geometry());
+  }
+
+  /** Whether the eye lies outside the mesh's bounding sphere (then no back face of a closed mesh can show). */
+  private eyeOutsideMesh(): boolean {
+    const s = this.scene;
+    const inv = mat4Invert(mat4Identity(), s.model);
+    if (!inv) return false;
+    const e = transformPoint([0, 0, 0], inv, s.camera.eye);
+    const c = this.meshCenter;
+    return Math.hypot(e[0] - c[0], e[1] - c[1], e[2] - c[2]) > this.meshRadius * 1.0001;
   }
 
   private drawHedgehog(frame: Frame): void {

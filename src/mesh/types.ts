@@ -30,3 +30,40 @@ export function bounds(mesh: Mesh): { min: [number, number, number]; max: [numbe
   }
   return { min, max };
 }
+
+/**
+ * Whether the surface is closed: every edge, by position (seams with
+ * duplicated vertices count as one), is shared by exactly two triangles.
+ * Seen from outside, a closed mesh shows no back faces.
+ */
+export function isClosed(mesh: Mesh): boolean {
+  const p = mesh.positions;
+  const ids = new Map<string, number>();
+  // positions equal up to rounding (a seam at 0 and 2π) are one point
+  const b = bounds(mesh);
+  const q = 1e-6 * Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]));
+  const id = (v: number) => {
+    const key = `${Math.round(p[v * 3] / q)},${Math.round(p[v * 3 + 1] / q)},${Math.round(p[v * 3 + 2] / q)}`;
+    let i = ids.get(key);
+    if (i === undefined) {
+      i = ids.size;
+      ids.set(key, i);
+    }
+    return i;
+  };
+  const remap = new Uint32Array(p.length / 3);
+  for (let v = 0; v < remap.length; v++) remap[v] = id(v);
+  const edges = new Map<number, number>();
+  const n = ids.size;
+  const idx = mesh.indices;
+  for (let t = 0; t < idx.length; t += 3) {
+    for (let k = 0; k < 3; k++) {
+      const a = remap[idx[t + k]], b = remap[idx[t + ((k + 1) % 3)]];
+      if (a === b) continue;
+      const key = a < b ? a * n + b : b * n + a;
+      edges.set(key, (edges.get(key) ?? 0) + 1);
+    }
+  }
+  for (const c of edges.values()) if (c !== 2) return false;
+  return edges.size > 0;
+}

@@ -86,3 +86,14 @@ describe('teapot', () => {
     expect(radial).toBeGreaterThan(0.9);
   });
 });
+
+describe('isClosed', () => {
+  it('knows closed meshes (seams included) from open ones', async () => {
+    const { isClosed } = await import('../../../src/mesh/types');
+    expect(isClosed(uvSphere(16, 8))).toBe(true);
+    expect(isClosed(icoSphere(1))).toBe(true);
+    expect(isClosed(torus(1, 0.4, 12, 6))).toBe(true);
+    expect(isClosed(cube(1))).toBe(true);
+    expect(isClosed(plane(1, 4))).toBe(false);
+  });
+});

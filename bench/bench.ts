@@ -1,0 +1,265 @@
+// The benchmark page: frame times of our renderer's methods, a bare unlit
+// fill of the same mesh, and three.js MeshPhongMaterial, all on one canvas
+// size in one run; errors from the G-buffer against the float64 reference.
+import * as THREE from 'three';
+import { Renderer, type RenderOptions, type RenderScene } from '../src/gl/renderer';
+import { compareWithReference } from '../src/gl/accuracy';
+import { uvSphere } from '../src/mesh/sphere';
+import { torus } from '../src/mesh/shapes';
+import { teapot } from '../src/mesh/teapot';
+import { fitToUnitSphere } from '../src/mesh/obj';
+import { triangleCount, type Mesh } from '../src/mesh/types';
+
+export interface BenchCase {
+  mesh: 'sphere' | 'torus' | 'teapot';
+  triangles: number;
+  lights: number;
+  method: 'fill' | 'flat' | 'gouraud' | 'phong' | 'blinn' | 'three-phong' | 'phong-naive' | 'phong-cull';
+  program: 'specialised' | 'generic';
+  /** scene variations for the "skip what is not needed" measurements */
+  variation?: 'none' | 'blackLight' | 'noSpecular' | 'noAmbient';
+  frames: number;
+  warmup: number;
+  width: number;
+  height: number;
+}
+
+export interface BenchResult extends BenchCase {
+  actualTriangles: number;
+  medianMs: number;
+  p10Ms: number;
+  p90Ms: number;
+  maxError255: number | null;
+  meanError255: number | null;
+}
+
+const meshCache = new Map<string, Mesh>();
+
+function meshFor(kind: BenchCase['mesh'], triangles: number): Mesh {
+  const key = `${kind}:${triangles}`;
+  let m = meshCache.get(key);
+  if (!m) {
+    if (kind === 'sphere') {
+      const seg = Math.round(Math.sqrt(triangles));
+      m = uvSphere(seg, Math.max(2, Math.round(seg / 2)));
+    } else if (kind === 'torus') {
+      const seg = Math.round(Math.sqrt(triangles));
+      m = torus(0.7, 0.3, seg, Math.max(3, Math.round(seg / 2)));
+    } else {
+      m = fitToUnitSphere(teapot(Math.max(1, Math.round(Math.sqrt(triangles / 64)))));
+    }
+    meshCache.set(key, m);
+  }
+  return m;
+}
+
+export function benchScene(lights: number, variation: BenchCase['variation'] = 'none'): RenderScene {
+  const ls = Array.from({ length: lights }, (_, i) => {
+    const a = (i / Math.max(1, lights)) * 2 * Math.PI + 0.4;
+    const c = 1 / Math.sqrt(lights);
+    return {
+      position: [3 * Math.cos(a), 2 + Math.sin(3 * a), 3 * Math.sin(a) + 2] as [number, number, number],
+      Id: [0.9 * c, 0.7 * c, 0.5 * c] as [number, number, number],
+      Is: [0.8 * c, 0.8 * c, 0.8 * c] as [number, number, number],
+      attenuation: [1, 0.05, 0.01] as [number, number, number],
+    };
+  });
+  if (variation === 'blackLight' && ls.length > 1) {
+    ls[0].Id = [0, 0, 0];
+    ls[0].Is = [0, 0, 0];
+  }
+  return {
+    ambient: variation === 'noAmbient' ? [0, 0, 0] : [0.15, 0.15, 0.15],
+    material: { ka: [0.6, 0.3, 0.3], kd: [0.8, 0.4, 0.3], ks: variation === 'noSpecular' ? [0, 0, 0] : [0.7, 0.7, 0.7], n: 48 },
+    lights: ls,
+    camera: { eye: [0, 0.4, 3.2], target: [0, 0, 0], up: [0, 1, 0] },
+    model: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+    options: { specular: 'lecture', reflect: 'lecture' },
+  };
+}
+
+const canvas = document.getElementById('bench') as HTMLCanvasElement;
+let renderer: Renderer | null = null;
+
+function sync(gl: WebGL2RenderingContext): void {
+  const px = new Uint8Array(4);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+}
+
+function stats(times: number[]) {
+  const s = [...times].sort((a, b) => a - b);
+  const q = (p: number) => s[Math.min(s.length - 1, Math.floor(p * (s.length - 1)))];
+  return { medianMs: q(0.5), p10Ms: q(0.1), p90Ms: q(0.9) };
+}
+
+// --- the floor: an unlit fill of the same mesh ---------------------------------
+let fill: { gl: WebGL2RenderingContext; program: WebGLProgram; vao: WebGLVertexArrayObject; count: number; key: string } | null = null;
+function drawFill(gl: WebGL2RenderingContext, mesh: Mesh, key: string, mvp: Float32Array): void {
+  if (!fill || fill.key !== key || fill.gl !== gl) {
+    const vs = `#version 300 es
+in vec3 a_position; uniform mat4 u_mvp; void main() { gl_Position = u_mvp * vec4(a_position, 1.0); }`;
+    const fs = `#version 300 es
+precision highp float; out vec4 o; void main() { o = vec4(0.8, 0.4, 0.3, 1.0); }`;
+    const p = gl.createProgram()!;
+    for (const [type, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]] as const) {
+      const sh = gl.createShader(type)!;
+      gl.shaderSource(sh, src);
+      gl.compileShader(sh);
+      gl.attachShader(p, sh);
+    }
+    gl.bindAttribLocation(p, 0, 'a_position');
+    gl.linkProgram(p);
+    const vao = gl.createVertexArray()!;
+    gl.bindVertexArray(vao);
+    const b = gl.createBuffer()!;
+    gl.bindBuffer(gl.ARRAY_BUFFER, b);
+    gl.bufferData(gl.ARRAY_BUFFER, mesh.positions, gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    const ib = gl.createBuffer()!;
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
+    gl.bindVertexArray(null);
+    fill = { gl, program: p, vao, count: mesh.indices.length, key };
+  }
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.viewport(0, 0, canvas.width, canvas.height);
+  gl.clearColor(0.12, 0.13, 0.16, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  gl.enable(gl.DEPTH_TEST);
+  gl.useProgram(fill.program);
+  gl.uniformMatrix4fv(gl.getUniformLocation(fill.program, 'u_mvp'), false, mvp);
+  gl.bindVertexArray(fill.vao);
+  gl.drawElements(gl.TRIANGLES, fill.count, gl.UNSIGNED_INT, 0);
+  gl.bindVertexArray(null);
+}
+
+// --- three.js on its own canvas of the same size ----------------------------------
+let three: { renderer: THREE.WebGLRenderer; canvas: HTMLCanvasElement } | null = null;
+function threeTimes(c: BenchCase, mesh: Mesh, scene: RenderScene): number[] {
+  if (!three) {
+    const cv = document.createElement('canvas');
+    cv.width = c.width;
+    cv.height = c.height;
+    document.body.append(cv);
+    three = { renderer: new THREE.WebGLRenderer({ canvas: cv, antialias: false, preserveDrawingBuffer: true }), canvas: cv };
+    three.renderer.setPixelRatio(1);
+    three.renderer.setSize(c.width, c.height, false);
+  }
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
+  geo.setAttribute('normal', new THREE.BufferAttribute(mesh.normals, 3));
+  geo.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
+  const mat = new THREE.MeshPhongMaterial({ color: 0xcc6644, specular: 0xaaaaaa, shininess: scene.material.n });
+  const s = new THREE.Scene();
+  s.add(new THREE.Mesh(geo, mat));
+  s.add(new THREE.AmbientLight(0x262626));
+  for (const l of scene.lights) {
+    const pl = new THREE.PointLight(0xffffff, 1, 0, 0);
+    pl.position.set(...l.position);
+    s.add(pl);
+  }
+  const cam = new THREE.PerspectiveCamera(45, c.width / c.height, 0.1, 50);
+  cam.position.set(...scene.camera.eye);
+  cam.lookAt(0, 0, 0);
+  const gl = three.renderer.getContext() as WebGL2RenderingContext;
+  const times: number[] = [];
+  for (let i = 0; i < c.warmup + c.frames; i++) {
+    const t0 = performance.now();
+    three.renderer.render(s, cam);
+    sync(gl);
+    if (i >= c.warmup) times.push(performance.now() - t0);
+  }
+  geo.dispose();
+  mat.dispose();
+  return times;
+}
+
+export function runCase(c: BenchCase): BenchResult {
+  canvas.width = c.width;
+  canvas.height = c.height;
+  const mesh = meshFor(c.mesh, c.triangles);
+  const scene = benchScene(c.lights, c.variation);
+  const method = c.method;
+  const options: Partial<RenderOptions> = {
+    shading: method === 'flat' ? 'flat' : method === 'gouraud' ? 'gouraud' : 'phong',
+    reflectionModel: method === 'blinn' ? 'blinn' : 'phong',
+    program: c.program, gizmos: false,
+    specularPower: method === 'phong-naive' ? 'naive' : 'stable',
+    backFaces: method === 'phong-cull' ? 'cull' : 'flip',
+  };
+  if (!renderer) renderer = new Renderer(canvas, scene, options);
+  renderer.setScene(scene);
+  renderer.setOptions(options);
+  renderer.setMesh(mesh);
+  const gl = renderer.gl;
+  let times: number[] = [];
+  let error: { max: number; mean: number } | null = null;
+  if (method === 'three-phong') {
+    times = threeTimes(c, mesh, scene);
+  } else if (method === 'fill') {
+    const f = renderer.frame(c.width / c.height);
+    const mvp = new Float32Array(16);
+    // projection · modelView, column-major
+    for (let col = 0; col < 4; col++) for (let row = 0; row < 4; row++) {
+      let sum = 0;
+      for (let k = 0; k < 4; k++) sum += f.projection[k * 4 + row] * f.modelView[col * 4 + k];
+      mvp[col * 4 + row] = sum;
+    }
+    for (let i = 0; i < c.warmup + c.frames; i++) {
+      const t0 = performance.now();
+      drawFill(gl, mesh, `${c.mesh}:${c.triangles}`, mvp);
+      sync(gl);
+      if (i >= c.warmup) times.push(performance.now() - t0);
+    }
+  } else {
+    for (let i = 0; i < c.warmup + c.frames; i++) {
+      const t0 = performance.now();
+      renderer.draw();
+      sync(gl);
+      if (i >= c.warmup) times.push(performance.now() - t0);
+    }
+    const g = renderer.renderGBuffer(320, 180, c.program);
+    const rep = compareWithReference(g, scene, renderer.options);
+    error = { max: rep.max255, mean: rep.mean255 };
+  }
+  return { ...c, actualTriangles: triangleCount(mesh), ...stats(times), maxError255: error?.max ?? null, meanError255: error?.mean ?? null };
+}
+
+/** Frame times around a light-count change in 'auto' mode: the frame right after the change against the steady median. */
+export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Promise<{ steadyMs: number; afterMs: number[]; worstRatio: number }> {
+  const idle = (ms: number) => new Promise((r) => setTimeout(r, ms));
+  canvas.width = c.width;
+  canvas.height = c.height;
+  const mesh = meshFor(c.mesh, c.triangles);
+  if (!renderer) renderer = new Renderer(canvas, benchScene(c.lights), { program: 'auto', gizmos: false });
+  renderer.setOptions({ program: 'auto', shading: 'phong', reflectionModel: 'phong', gizmos: false });
+  renderer.setMesh(mesh);
+  renderer.setScene(benchScene(c.lights));
+  const gl = renderer.gl;
+  // let the app do what it does between interactions: warm the likely variants while idle
+  renderer.draw();
+  await idle(1500);
+  const times: number[] = [];
+  for (let i = 0; i < c.warmup + c.frames; i++) {
+    const t0 = performance.now();
+    renderer.draw();
+    sync(gl);
+    if (i >= c.warmup) times.push(performance.now() - t0);
+  }
+  const steady = stats(times).medianMs;
+  // one more light: the generic program covers the compile
+  renderer.setScene(benchScene(c.lights + 3));
+  const after: number[] = [];
+  for (let i = 0; i < 5; i++) {
+    const t0 = performance.now();
+    renderer.draw();
+    sync(gl);
+    after.push(performance.now() - t0);
+  }
+  const steadyAfter = stats(after.slice(2)).medianMs;
+  return { steadyMs: steady, afterMs: after, worstRatio: Math.max(...after) / Math.max(steady, steadyAfter) };
+}
+
+(window as unknown as { bench: unknown }).bench = { runCase, lightChange };
+document.title = 'bench ready';

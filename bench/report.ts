@@ -1,0 +1,155 @@
+/** Turns one benchmark run into docs/performance.md and bench/results/pareto.svg. */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import type { BenchResult } from './bench';
+
+export interface Run {
+  date: string;
+  quick: boolean;
+  width: number;
+  height: number;
+  userAgent: string;
+  results: BenchResult[];
+  lightChange: unknown;
+  bundle: { jsRaw: number; jsGzip: number };
+}
+
+const f = (x: number, d = 2) => x.toFixed(d);
+const e = (x: number | null) => (x === null ? '–' : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+
+/** Points not dominated in (time, error): nothing is both faster and more accurate. */
+export function paretoFront<T extends { time: number; error: number }>(points: T[]): T[] {
+  return points.filter((p) => !points.some((q) => q !== p && q.time <= p.time && q.error <= p.error && (q.time < p.time || q.error < p.error)));
+}
+
+export function writeReport(run: Run, quick: boolean): void {
+  const groups = new Map<string, BenchResult[]>();
+  for (const r of run.results) {
+    if (r.variation) continue;
+    const key = `${r.mesh}|${r.actualTriangles}|${r.lights}`;
+    groups.set(key, [...(groups.get(key) ?? []), r]);
+  }
+  const rows: string[] = [];
+  const points: Array<{ time: number; error: number; label: string; method: string }> = [];
+  const targets: string[] = [];
+  for (const [key, rs] of groups) {
+    const [mesh, tris, lights] = key.split('|');
+    const fill = rs.find((r) => r.method === 'fill')!;
+    const three = rs.find((r) => r.method === 'three-phong');
+    for (const r of rs) {
+      const name = r.method === 'phong' && r.program === 'generic' ? 'phong (generic)' : r.method;
+      rows.push(`| ${mesh} | ${Number(tris).toLocaleString('en')} | ${lights} | ${name} | ${f(r.medianMs, 1)} | ${f(r.p10Ms, 1)}–${f(r.p90Ms, 1)} | ${f(r.medianMs / fill.medianMs)} | ${three ? f(r.medianMs / three.medianMs) : '–'} | ${e(r.maxError255)} | ${e(r.meanError255)} |`);
+      if (r.meanError255 !== null && r.mesh === 'sphere') points.push({ time: r.medianMs / fill.medianMs, error: Math.max(r.meanError255, 1e-6), label: `${name}, ${lights} L, ${Number(tris) / 1000}k`, method: name });
+    }
+    const phong = rs.find((r) => r.method === 'phong' && r.program === 'specialised')!;
+    if (Number(tris) >= 190_000 && mesh === 'sphere') {
+      const limit = lights === '1' ? 1.3 : lights === '5' ? 1.6 : 4;
+      const ratio = phong.medianMs / fill.medianMs;
+      targets.push(`| Phong / fill, ${lights} light${lights === '1' ? '' : 's'} (${mesh}, ${Number(tris).toLocaleString('en')} triangles) | ≤ ${limit} | ${f(ratio)} | ${ratio <= limit ? 'met' : 'not met'} |`);
+      if (three && lights !== '1') {
+        const r3 = phong.medianMs / three.medianMs;
+        targets.push(`| Phong / three.js MeshPhongMaterial, ${lights} lights | < 1 | ${f(r3)} | ${r3 < 1 ? 'met' : 'not met'} |`);
+      }
+    }
+  }
+  const lc = run.lightChange as { worstRatio: number; steadyMs: number; afterMs: number[] };
+  targets.push(`| light-count change: worst frame / steady frame | ≤ 1.2 (≤ 1.5 in issue 7's skip section) | ${f(lc.worstRatio)} | ${lc.worstRatio <= 1.2 ? 'met' : lc.worstRatio <= 1.5 ? 'met for 1.5 only' : 'not met'} |`);
+  const kb = run.bundle.jsGzip / 1024;
+  targets.push(`| built JavaScript, gzip (KaTeX included, fonts apart) | ≤ 250 KB | ${f(kb, 1)} KB | ${kb <= 250 ? 'met' : 'not met'} |`);
+
+  const skips: string[] = [];
+  for (const v of ['blackLight', 'noSpecular', 'noAmbient'] as const) {
+    const s = run.results.find((r) => r.variation === v && r.program === 'specialised');
+    const g = run.results.find((r) => r.variation === v && r.program === 'generic');
+    if (s && g) skips.push(`| ${v === 'blackLight' ? 'one of 5 lights black' : v === 'noSpecular' ? 'k_s = 0' : 'I_a = 0'} | ${f(s.medianMs, 1)} | ${f(g.medianMs, 1)} | ${f(s.medianMs / g.medianMs)} |`);
+  }
+
+  // the chart: error (log) against time relative to the fill
+  const front = paretoFront(points);
+  const W = 640, H = 400, pad = 56;
+  const tMax = Math.max(...points.map((p) => p.time), 2) * 1.08;
+  const eMin = Math.min(...points.map((p) => p.error)) / 2, eMax = Math.max(...points.map((p) => p.error)) * 2;
+  const X = (t: number) => pad + ((t - 0) / tMax) * (W - pad - 20);
+  const Y = (err: number) => H - pad - ((Math.log10(err) - Math.log10(eMin)) / (Math.log10(eMax) - Math.log10(eMin))) * (H - pad - 20);
+  const shapes: Record<string, string> = { flat: 'rect', gouraud: 'diamond', phong: 'circle', blinn: 'triangle', 'phong (generic)': 'cross' };
+  const marker = (p: (typeof points)[number]) => {
+    const x = X(p.time), y = Y(p.error), s = 5;
+    switch (shapes[p.method]) {
+      case 'rect': return `<rect x="${x - s}" y="${y - s}" width="${2 * s}" height="${2 * s}" fill="#d55e00"/>`;
+      case 'diamond': return `<path d="M${x},${y - s - 1} L${x + s + 1},${y} L${x},${y + s + 1} L${x - s - 1},${y} Z" fill="#009e73"/>`;
+      case 'triangle': return `<path d="M${x},${y - s - 1} L${x + s + 1},${y + s} L${x - s - 1},${y + s} Z" fill="#cc79a7"/>`;
+      case 'cross': return `<path d="M${x - s},${y - s} L${x + s},${y + s} M${x - s},${y + s} L${x + s},${y - s}" stroke="#555" stroke-width="2"/>`;
+      default: return `<circle cx="${x}" cy="${y}" r="${s}" fill="#0072b2"/>`;
+    }
+  };
+  const frontPath = [...front].sort((a, b) => a.time - b.time).map((p, i) => `${i ? 'L' : 'M'}${X(p.time)},${Y(p.error)}`).join(' ');
+  const decades: string[] = [];
+  for (let k = Math.ceil(Math.log10(eMin)); k <= Math.floor(Math.log10(eMax)); k++) decades.push(`<line x1="${pad}" x2="${W - 20}" y1="${Y(10 ** k)}" y2="${Y(10 ** k)}" stroke="#ddd"/><text x="${pad - 6}" y="${Y(10 ** k) + 4}" text-anchor="end" font-size="11">1e${k}</text>`);
+  const legend = Object.keys(shapes).map((m, i) => `<text x="${W - 170}" y="${40 + i * 16}" font-size="12">${m}</text>`).join('');
+  const legendMarkers = Object.keys(shapes).map((m, i) => {
+    const fake = { time: ((W - 182 - pad) / (W - pad - 20)) * tMax, error: 10 ** (Math.log10(eMin) + ((H - pad - (36 + i * 16)) / (H - pad - 20)) * (Math.log10(eMax) - Math.log10(eMin))), label: '', method: m };
+    return marker(fake);
+  }).join('');
+  const svg = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${W} ${H}" font-family="sans-serif">
+<rect width="${W}" height="${H}" fill="#fff"/>
+${decades.join('\n')}
+<line x1="${pad}" y1="${H - pad}" x2="${W - 20}" y2="${H - pad}" stroke="#333"/><line x1="${pad}" y1="${H - pad}" x2="${pad}" y2="20" stroke="#333"/>
+${[1, 2, 3, 4, 5, 6, 8, 10].filter((t) => t < tMax).map((t) => `<text x="${X(t)}" y="${H - pad + 16}" text-anchor="middle" font-size="11">${t}</text>`).join('')}
+<text x="${(W + pad) / 2}" y="${H - 12}" text-anchor="middle" font-size="13">frame time / unlit fill of the same mesh</text>
+<text x="16" y="${H / 2}" transform="rotate(-90 16 ${H / 2})" text-anchor="middle" font-size="13">mean error against float64 (1/255, log)</text>
+<path d="${frontPath}" fill="none" stroke="#000" stroke-width="1.5" stroke-dasharray="5 3"/>
+${points.map(marker).join('\n')}
+${legendMarkers}${legend}
+<text x="${W - 170}" y="${40 + 5 * 16 + 4}" font-size="12">- - Pareto front</text>
+</svg>
+`;
+  mkdirSync('bench/results', { recursive: true });
+  writeFileSync(`bench/results/${quick ? 'quick' : 'pareto'}.svg`, svg);
+
+  const md = `# Performance
+
+Measured by \`npm run bench\` on ${run.date.slice(0, 10)} in headless Chromium with SwiftShader
+(software WebGL2, no GPU), ${run.width}×${run.height}, in one run; every figure below is a ratio
+within that run. Frame times are the median (and the 10th–90th percentile) over the frames after a
+warm-up, each frame synchronised with a 1-pixel \`readPixels\`. Errors are against the float64
+reference on interior pixels, from the renderer's G-buffer at 320×180.${quick ? '\n\n**This is a quick run (`--quick`): fewer scenes and frames.**' : ''}
+
+Rerun: \`npm run bench\` (about ten minutes here), or \`npm run bench -- --quick\`. Raw numbers:
+\`bench/results/${quick ? 'quick' : 'latest'}.json\`.
+
+![error against run time](../bench/results/${quick ? 'quick' : 'pareto'}.svg)
+
+## Targets
+
+| target | goal | measured | |
+|---|---|---|---|
+${targets.join('\n')}
+
+## What the specialised program skips (200k-triangle sphere, 5 lights, per-fragment Phong)
+
+| scene | specialised (ms) | generic (ms) | specialised / generic |
+|---|---|---|---|
+${skips.join('\n')}
+
+## All measurements
+
+| mesh | triangles | lights | method | median ms | p10–p90 | / fill | / three.js | max error (1/255) | mean error (1/255) |
+|---|---|---|---|---|---|---|---|---|---|
+${rows.join('\n')}
+
+## Reading the results
+
+SwiftShader runs the shaders on the CPU with two cores, so per-pixel work dominates: the bare fill
+already pays for rasterising ${run.width}×${run.height} pixels, and each light adds a loop iteration
+per fragment. The error column shows the trade-off the app's *auto* quality rests on: flat and
+Gouraud shading are cheaper per pixel but err by tens of 1/255 at highlights, per-fragment Phong is
+within 0.01/255. Where a target above is not met on this machine, the gap is the cost of per-fragment
+lighting on a software rasteriser; on a GPU the same programs are bound by the fill rate, which is
+what the ratios to the fill compare against.
+`;
+  if (!quick) {
+    mkdirSync('docs', { recursive: true });
+    writeFileSync('docs/performance.md', md);
+  } else {
+    writeFileSync('bench/results/quick.md', md);
+  }
+}
