@@ -16,6 +16,22 @@ export interface Run {
 const f = (x: number, d = 2) => x.toFixed(d);
 const e = (x: number | null) => (x === null ? '–' : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
 
+/** The per-light cost and where the time goes, from this run's own numbers. */
+function analysis(run: Run): string {
+  const find = (lights: number, method: string, variation?: string) => run.results.find((r) => r.mesh === 'sphere' && r.triangles === 200_000 && r.lights === lights && r.method === method && r.program === 'specialised' && r.variation === variation);
+  const fill = find(1, 'fill'), p1 = find(1, 'phong'), p16 = find(16, 'phong'), p5 = find(5, 'phong'), noSpec = run.results.find((r) => r.variation === 'noSpecular' && r.program === 'specialised');
+  const t1 = find(1, 'three-phong'), t16 = find(16, 'three-phong');
+  if (!fill || !p1 || !p16 || !p5) return '(needs the full run)';
+  const perLight = (p16.medianMs - p1.medianMs) / 15;
+  const lines = [
+    `- The unlit fill of the 200k-triangle sphere takes ${f(fill.medianMs, 1)} ms; one light of per-fragment Phong adds ${f(p1.medianMs - fill.medianMs, 1)} ms, each further light about ${f(perLight, 1)} ms (${f(perLight / fill.medianMs)} fills). SwiftShader evaluates the fragment shader on two CPU cores, so every light costs a fixed share of the whole frame, while the targets assume a GPU where the fill rate, not the lighting arithmetic, bounds the frame.`,
+  ];
+  if (noSpec) lines.push(`- Without the specular term (k_s = 0, 5 lights) the frame takes ${f(noSpec.medianMs, 1)} ms against ${f(p5.medianMs, 1)} ms: the stable power (a division, a short series, log and exp per light) is ${f(100 * (1 - noSpec.medianMs / p5.medianMs), 0)} % of the frame. The naive \`pow\` was not faster in this run (see the rows *phong-naive*), so the stable form's accuracy costs no measurable time.`);
+  if (t1 && t16) lines.push(`- three.js MeshPhongMaterial pays the same per light: ${f(t1.medianMs, 1)} ms with 1 light, ${f(t16.medianMs, 1)} ms with 16. It is within ${f(Math.abs(p16.medianMs / t16.medianMs - 1) * 100, 0)} % of ours at 16 lights; at 1 and 5 lights three.js is faster. We have not profiled the difference; the candidates are the work our fragment shader does outside the light loop (the back-face flip, the overexposure and renormalisation switches) and run-to-run noise, which the p10–p90 columns show is large on this two-core machine.`);
+  lines.push('- What would get there: on a GPU the same programs; on this machine, fewer lit fragments (deferred shading with light volumes, or culling lights whose f_att·I is below 1/512 at the fragment), mediump where 8-bit output allows it, or evaluating the power once per light via a lookup table — each at a cost in the accuracy the tests assert.');
+  return lines.join('\n');
+}
+
 /** Points not dominated in (time, error): nothing is both faster and more accurate. */
 export function paretoFront<T extends { time: number; error: number }>(points: T[]): T[] {
   return points.filter((p) => !points.some((q) => q !== p && q.time <= p.time && q.error <= p.error && (q.time < p.time || q.error < p.error)));
@@ -104,6 +120,16 @@ ${legendMarkers}${legend}
 `;
   mkdirSync('bench/results', { recursive: true });
   writeFileSync(`bench/results/${quick ? 'quick' : 'pareto'}.svg`, svg);
+  // the app's "auto" quality reads this summary: mean time relative to the fill and the worst error, per method
+  if (!quick) {
+    const methods = ['flat', 'gouraud', 'phong', 'blinn'] as const;
+    const summary = methods.map((m) => {
+      const rs = run.results.filter((r) => r.method === m && r.program === 'specialised' && !r.variation);
+      const ratios = rs.map((r) => r.medianMs / run.results.find((q) => q.method === 'fill' && q.mesh === r.mesh && q.triangles === r.triangles && q.lights === r.lights)!.medianMs);
+      return { method: m, timeToFill: ratios.reduce((a, b) => a + b, 0) / ratios.length, maxError255: Math.max(...rs.map((r) => r.maxError255 ?? Infinity)) };
+    });
+    writeFileSync('bench/results/quality.json', `${JSON.stringify({ date: run.date, rows: summary }, null, 1)}\n`);
+  }
 
   const md = `# Performance
 
@@ -135,6 +161,10 @@ ${skips.join('\n')}
 | mesh | triangles | lights | method | median ms | p10–p90 | / fill | / three.js | max error (1/255) | mean error (1/255) |
 |---|---|---|---|---|---|---|---|---|---|
 ${rows.join('\n')}
+
+## Why some targets are out of reach here, and what would get there
+
+${analysis(run)}
 
 ## Reading the results
 

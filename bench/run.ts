@@ -19,7 +19,8 @@ const quick = process.argv.includes('--quick');
 const tiny = process.argv.includes('--tiny');
 const width = 1280, height = 720;
 
-const server = await createServer({ server: { port: 0, host: '127.0.0.1' }, logLevel: 'error' });
+// no reloads while measuring: editing files must not restart the page
+const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: { ignored: ['**/*'] } }, logLevel: 'error' });
 await server.listen();
 const address = server.httpServer!.address() as { port: number };
 const browser = await chromium.launch({ executablePath: findChromium(), args: [...chromiumArgs, '--enable-precise-memory-info'] });

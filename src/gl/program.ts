@@ -26,6 +26,8 @@ export class ProgramCache {
   private readonly parallel: boolean;
   /** how many programs were compiled since creation (for tests and benches) */
   compiled = 0;
+  /** at most this many programs are kept; the least recently used specialised ones go first */
+  maxPrograms = 24;
 
   constructor(private gl: WebGL2RenderingContext) {
     this.parallel = gl.getExtension('KHR_parallel_shader_compile') !== null;
@@ -35,12 +37,27 @@ export class ProgramCache {
   get(name: string, vertex: string, fragment: string, defines: Defines): Program {
     const key = `${name}|${definesKey(defines)}`;
     let p = this.programs.get(key);
-    if (!p) {
+    if (p) {
+      // most recently used last
+      this.programs.delete(key);
+      this.programs.set(key, p);
+    } else {
       p = this.compile(key, vertex, fragment, defines);
       this.programs.set(key, p);
+      this.evict();
     }
     if (!p.ready && !p.error) this.poll(p);
     return p;
+  }
+
+  /** Deletes the least recently used programs beyond maxPrograms (the generic ones stay). */
+  private evict(): void {
+    if (this.programs.size <= this.maxPrograms) return;
+    for (const [key, p] of this.programs) {
+      if (this.programs.size <= this.maxPrograms) break;
+      if (key.includes('GENERIC=1') || !key.startsWith('mesh|')) continue;
+      this.delete(p);
+    }
   }
 
   has(name: string, defines: Defines): boolean {

@@ -359,7 +359,7 @@ export class Renderer {
     const useGeneric = o.program === 'generic';
     if (!useGeneric) {
       const key = this.variantKey(spec.defines);
-      const ready = o.program === 'specialised' || gbuffer || this.warmed.has(key);
+      const ready = o.program === 'specialised' || gbuffer || (this.warmed.has(key) && this.programs.has('mesh', spec.defines));
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
         if (this.programs.poll(p)) {

@@ -13,7 +13,7 @@
 import { attenuation } from './attenuation';
 import { reflectGLSLFromL, reflectLecture } from './reflect';
 import { diffuseFactor, specularFactor } from './specular';
-import { direction, dot, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
+import { dot, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
 
 export type SpecularMode = 'lecture' | 'gated';
 export type ReflectFormula = 'lecture' | 'glsl';
@@ -133,8 +133,10 @@ export function createPointShading(lightCount: number): PointShading {
   return { N: [0, 0, 0], V: [0, 0, 0], ambient: [0, 0, 0], lights, I: [0, 0, 0], display: [0, 0, 0], flags: 0 };
 }
 
+// Math.min/max rather than ?: with literal 1 and −1, so the optimiser keeps a
+// plain float and does not box a mix of small integers and doubles per call
 function clampCosine(c: number): number {
-  return c > 1 ? 1 : c < -1 ? -1 : c;
+  return Number.isNaN(c) ? 0 : Math.min(1, Math.max(-1, c));
 }
 
 /**
@@ -154,10 +156,32 @@ export function evaluateLight(
   let flags = 0;
   set(out.H, 0, 0, 0);
   out.NdotH = 0;
-  const d = direction(out.L, P, light.position);
+  // L = (light − P)/d, written out here rather than calling direction(): a
+  // float returned from a call that is not inlined is boxed, and this loop
+  // must not allocate. Same scaling as vec3.normalize (no overflow or underflow).
+  let d: number;
+  {
+    const q = light.position, L = out.L;
+    let dx = q[0] - P[0], dy = q[1] - P[1], dz = q[2] - P[2];
+    let scaleUp = 1;
+    if (!(Number.isFinite(dx) && Number.isFinite(dy) && Number.isFinite(dz))) {
+      dx = q[0] / 2 - P[0] / 2; dy = q[1] / 2 - P[1] / 2; dz = q[2] / 2 - P[2] / 2;
+      scaleUp = 2;
+    }
+    const m = Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
+    if (m === 0 || !Number.isFinite(m)) {
+      L[0] = 0; L[1] = 0; L[2] = 0;
+      d = m === 0 ? 0 : NaN;
+    } else {
+      const x = dx / m, y = dy / m, z = dz / m;
+      const r = Math.sqrt(x * x + y * y + z * z);
+      L[0] = x / r; L[1] = y / r; L[2] = z / r;
+      d = scaleUp * m * r;
+    }
+  }
   // a distance beyond float64 (only for unvalidated input) saturates; a
   // non-finite light position has no direction and counts as light-at-point
-  out.d = d === Infinity ? Number.MAX_VALUE : d > 0 ? d : 0;
+  out.d = d > 0 ? Math.min(Number.MAX_VALUE, d) : 0 * 0.5;
   const c = light.attenuation;
   out.fatt = attenuation(c[0], c[1], c[2], out.d);
 

@@ -7,11 +7,12 @@
  */
 export function specularFactor(RdotV: number, n: number): number {
   if (n === 0) return 1;
-  const c = RdotV > 0 ? (RdotV < 1 ? RdotV : 1) : 0;
+  // Math.min/max keep the value a plain float in optimised code (no boxing)
+  const c = RdotV > 0 ? Math.min(RdotV, 1) : 0;
   return Math.pow(c, n);
 }
 
 /** The diffuse factor max(0, N·L), clamped to at most 1 against rounding. */
 export function diffuseFactor(NdotL: number): number {
-  return NdotL > 0 ? (NdotL < 1 ? NdotL : 1) : 0;
+  return NdotL > 0 ? Math.min(NdotL, 1) : 0;
 }

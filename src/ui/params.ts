@@ -92,7 +92,7 @@ export const modeParams: readonly Param[] = [
     choices: [{ value: 'lecture', label: { de: 'R = 2N(N·L) − L (Vorlesung)', en: 'R = 2N(N·L) − L (lecture)' } }, { value: 'glsl', label: { de: 'R = reflect(−L, N) (GLSL)', en: 'R = reflect(−L, N) (GLSL)' } }],
     get: (s) => s.options.reflect, set: (s, v) => { s.options.reflect = v as AppState['options']['reflect']; } },
   { id: 'shading', kind: 'choice', tex: '', symbol: 'shading', label: { de: 'Schattierung', en: 'Shading' },
-    choices: [{ value: 'phong', label: { de: 'Phong (pro Fragment)', en: 'Phong (per fragment)' } }, { value: 'gouraud', label: { de: 'Gouraud (pro Vertex)', en: 'Gouraud (per vertex)' } }, { value: 'flat', label: { de: 'Flach (pro Dreieck)', en: 'Flat (per triangle)' } }],
+    choices: [{ value: 'auto', label: { de: 'automatisch: am schnellsten mit Fehler ≤ 1/255', en: 'auto: fastest with error ≤ 1/255' } }, { value: 'phong', label: { de: 'Phong (pro Fragment)', en: 'Phong (per fragment)' } }, { value: 'gouraud', label: { de: 'Gouraud (pro Vertex)', en: 'Gouraud (per vertex)' } }, { value: 'flat', label: { de: 'Flach (pro Dreieck)', en: 'Flat (per triangle)' } }],
     get: (s) => s.render.shading, set: (s, v) => { s.render.shading = v as AppState['render']['shading']; } },
   { id: 'model', kind: 'choice', tex: '', symbol: 'highlight', label: { de: 'Glanzmodell', en: 'Highlight model' },
     choices: [{ value: 'phong', label: { de: 'Phong: R·V', en: 'Phong: R·V' } }, { value: 'blinn', label: { de: 'Blinn-Phong: N·H', en: 'Blinn-Phong: N·H' } }],

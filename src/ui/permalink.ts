@@ -57,7 +57,7 @@ export type Decoded = { ok: true; state: AppState; task: TaskId } | { ok: false;
 
 const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', 'plane', 'teapot'];
 const renderChoices: Record<string, readonly (string | boolean)[]> = {
-  shading: ['flat', 'gouraud', 'phong'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
+  shading: ['flat', 'gouraud', 'phong', 'auto'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
   overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
   normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], splitNormals: [true, false], axes: ['none', 'object', 'world', 'camera'],
 };

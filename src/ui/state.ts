@@ -17,7 +17,8 @@ export interface AppLight extends SceneLight {
 export type MeshKind = 'uvSphere' | 'icoSphere' | 'torus' | 'cube' | 'plane' | 'teapot' | 'obj';
 
 export interface RenderSettings {
-  shading: RenderOptions['shading'];
+  /** 'auto': the cheapest method within the error budget, from the benchmark's table */
+  shading: RenderOptions['shading'] | 'auto';
   reflectionModel: RenderOptions['reflectionModel'];
   terms: RenderOptions['terms'];
   overexposure: boolean;

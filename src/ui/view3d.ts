@@ -15,6 +15,7 @@ import { teapot } from '../mesh/teapot';
 import type { Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
 import { t } from './i18n';
+import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -40,7 +41,7 @@ export function renderSceneOf(state: AppState): RenderScene {
 export function renderOptionsOf(state: AppState): Partial<RenderOptions> {
   const { axes: _axes, ...render } = state.render;
   void _axes;
-  return { ...render, soloLight: Math.max(0, enabledIndex(state, state.selectedLight)) };
+  return { ...render, shading: render.shading === 'auto' ? autoShading() : render.shading, soloLight: Math.max(0, enabledIndex(state, state.selectedLight)) };
 }
 
 export class View3D {

@@ -198,3 +198,38 @@ test.describe('renderer behaviour', () => {
     expect(r.eyeOnSurface.nonFinite).toBe(0);
   });
 });
+
+test('replaced meshes and variants release their GPU buffers, vertex arrays and programs', async ({ page }) => {
+  await page.addInitScript(() => {
+    const live = { buffers: 0, vaos: 0, programs: 0 };
+    (window as unknown as { live: typeof live }).live = live;
+    const p = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+    const wrap = (create: string, del: string, key: keyof typeof live) => {
+      const c = p[create], d = p[del];
+      p[create] = function (this: unknown, ...a: unknown[]) { live[key]++; return c.apply(this, a); };
+      p[del] = function (this: unknown, ...a: unknown[]) { if (a[0]) live[key]--; return d.apply(this, a); };
+    };
+    wrap('createBuffer', 'deleteBuffer', 'buffers');
+    wrap('createVertexArray', 'deleteVertexArray', 'vaos');
+    wrap('createProgram', 'deleteProgram', 'programs');
+  });
+  await page.goto('/');
+  await page.waitForFunction(() => (window as unknown as { phongLab?: unknown }).phongLab !== undefined);
+  const counts = await page.evaluate(async () => {
+    const app = (window as unknown as { phongLab: { store: { update(f: (d: { mesh: string; detail: number; material: { ks: number[] }; lights: unknown[] }) => void): void } } }).phongLab;
+    const live = (window as unknown as { live: { buffers: number; vaos: number; programs: number } }).live;
+    const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    await frame();
+    const start = { ...live };
+    const meshes = ['uvSphere', 'torus', 'cube', 'icoSphere', 'plane'];
+    for (let i = 0; i < 50; i++) {
+      app.store.update((d) => { d.mesh = meshes[i % meshes.length]; d.detail = 1 + (i % 3); });
+      await frame();
+    }
+    return { start, end: { ...live } };
+  });
+  // the same mesh kinds as at the start: no growth beyond one mesh's buffers
+  expect(counts.end.buffers - counts.start.buffers).toBeLessThanOrEqual(3);
+  expect(counts.end.vaos - counts.start.vaos).toBeLessThanOrEqual(1);
+  expect(counts.end.programs).toBeLessThan(40);
+});
