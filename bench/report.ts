@@ -1,5 +1,5 @@
 /** Turns one benchmark run into docs/performance.md and bench/results/pareto.svg. */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import type { BenchResult } from './bench';
 
 export interface Run {
@@ -15,6 +15,19 @@ export interface Run {
 
 const f = (x: number, d = 2) => x.toFixed(d);
 const e = (x: number | null) => (x === null ? '–' : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+
+/** From \`npm run bench:memory\` (bench/results/memory.json), when it has been run. */
+function memorySection(): string {
+  if (!existsSync('bench/results/memory.json')) return '## Memory\n\nRun `npm run bench:memory`.';
+  const m = JSON.parse(readFileSync('bench/results/memory.json', 'utf8'));
+  return `## Memory (\`npm run bench:memory\`, ${m.date.slice(0, 10)})
+
+After a warm-up, 1000 slider changes and 50 mesh switches grow the JS heap by **${m.growthMB.toFixed(2)} MB**
+(target: less than 5 MB: ${m.growthMB < 5 ? 'met' : 'not met'}). Live GPU objects before and after: buffers
+${m.gpuBefore.buffers} → ${m.gpuAfter.buffers}, programs ${m.gpuBefore.programs} → ${m.gpuAfter.programs}, textures
+${m.gpuBefore.textures} → ${m.gpuAfter.textures}: a replaced mesh's buffers are deleted, and the program cache keeps at most
+24 variants (least recently used go first). \`tests/browser/renderer-behaviour.spec.ts\` asserts the release.`;
+}
 
 /** The per-light cost and where the time goes, from this run's own numbers. */
 function analysis(run: Run): string {
@@ -149,6 +162,8 @@ Rerun: \`npm run bench\` (about ten minutes here), or \`npm run bench -- --quick
 | target | goal | measured | |
 |---|---|---|---|
 ${targets.join('\n')}
+
+${memorySection()}
 
 ## What the specialised program skips (200k-triangle sphere, 5 lights, per-fragment Phong)
 
