@@ -18,6 +18,7 @@ import { modelParams, normalModeParams } from './params';
 import { ExercisePanel, QuizPanel } from './exercise-panel';
 import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
+import { ShaderLab } from './shader-lab';
 
 const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
@@ -32,6 +33,7 @@ export interface App {
   stepper: Stepper;
   normalLab: NormalLab;
   presenter: Presenter;
+  shaderLab: ShaderLab;
 }
 
 export function startApp(doc: Document): App {
@@ -71,6 +73,7 @@ export function startApp(doc: Document): App {
   exercise.taskId = store.state.task;
   exercise.setTask(store.state.task);
   const quiz = new QuizPanel($('quiz'));
+  const shaderLab = new ShaderLab($('shaderlab'), showMessage);
   const presenter = new Presenter(doc, () => renderEquation($('equation'), store.state.lang));
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
   $('permalink').addEventListener('click', async () => {
@@ -196,6 +199,7 @@ export function startApp(doc: Document): App {
     normalLab.render(s.lang);
     exercise.render(s.lang);
     quiz.render(s.lang);
+    shaderLab.render(s.lang);
     presenter.apply(s.lang);
   };
   matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation($('equation'), store.state.lang));
@@ -236,7 +240,9 @@ export function startApp(doc: Document): App {
   });
   if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab };
+  // the lab compiles its stage once the page is up (and not before the first frame)
+  requestAnimationFrame(() => shaderLab.compileNow());
   (window as unknown as { phongLab: App }).phongLab = app;
   return app;
 }

@@ -1,0 +1,161 @@
+/**
+ * Grading a student's shader pixel by pixel against the float64 reference
+ * (src/math), from the G-buffer the lab's template writes: the student's I,
+ * the camera-space position, the true interpolated normal and the object
+ * normal. Typical mistakes are recognised by re-rendering them in float64
+ * ("mistake models") and finding the one the student's image matches.
+ */
+import { createPointShading, shade, type CameraLight } from '../math/lighting';
+import { lookAt, mat4Identity, mat4Multiply, transformPoint } from '../math/mat4';
+import type { Stage } from './shader-stages';
+
+/** A stage passes when every interior pixel is within this of the reference. */
+export const passTolerance255 = 0.5;
+
+export interface LabImages {
+  width: number;
+  height: number;
+  color: Float32Array;
+  position: Float32Array;
+  normal: Float32Array;
+  object: Float32Array;
+}
+
+export interface Grade {
+  pixels: number;
+  max255: number;
+  mean255: number;
+  /** share of interior pixels within passTolerance255 */
+  within: number;
+  nonFinite: number;
+  passed: boolean;
+  /** message keys of recognised mistakes */
+  hints: string[];
+  /** reference I per pixel (rgb), NaN outside the mesh */
+  reference: Float32Array;
+}
+
+export const labEye: [number, number, number] = [0, 0.4, 4.4];
+
+export function labMatrices(stage: Stage) {
+  const view = lookAt(mat4Identity(), labEye, [0, 0, 0], [0, 1, 0]);
+  const [sx, sy, sz] = stage.scene.scale;
+  const model = [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, sz, 0, 0, 0, 0, 1];
+  const modelView = mat4Multiply(mat4Identity(), view, model);
+  return { view, model, modelView };
+}
+
+export function cameraLights(stage: Stage): CameraLight[] {
+  const { view } = labMatrices(stage);
+  return stage.scene.lights.map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
+}
+
+type Mistake = 'noNormalize' | 'reversedL' | 'noMaxDiffuse' | 'noMaxSpecular' | 'normalsByM' | 'lightWorld' | 'noAttenuation' | 'noSpecularPower';
+
+/** One pixel under a mistake model, float64 (the lecture's terms with one thing done wrong). */
+function mistakeColor(kind: Mistake, stage: Stage, P: number[], Nraw: number[], nObj: number[], lights: CameraLight[], mv: number[], out: number[]): void {
+  const s = stage.scene;
+  const t = stage.terms;
+  let N = Nraw;
+  if (kind === 'normalsByM') {
+    N = [0, 1, 2].map((r) => mv[r] * nObj[0] + mv[4 + r] * nObj[1] + mv[8 + r] * nObj[2]);
+  }
+  const len = Math.hypot(N[0], N[1], N[2]) || 1;
+  if (kind !== 'noNormalize') N = N.map((x) => x / len);
+  const lenP = Math.hypot(P[0], P[1], P[2]) || 1;
+  const V = P.map((x) => -x / lenP);
+  for (let c = 0; c < 3; c++) out[c] = t.ambient ? s.ambient[c] * s.ka[c] : 0;
+  lights.forEach((l, i) => {
+    const lp = kind === 'lightWorld' ? s.lights[i].position : l.position;
+    let toL = [lp[0] - P[0], lp[1] - P[1], lp[2] - P[2]];
+    if (kind === 'reversedL') toL = toL.map((x) => -x);
+    const d = Math.hypot(toL[0], toL[1], toL[2]) || 1;
+    const L = toL.map((x) => x / d);
+    const NdotL = N[0] * L[0] + N[1] * L[1] + N[2] * L[2];
+    const R = [0, 1, 2].map((k) => 2 * N[k] * NdotL - L[k]);
+    const RdotV = R[0] * V[0] + R[1] * V[1] + R[2] * V[2];
+    const c = l.attenuation;
+    const fatt = kind === 'noAttenuation' ? 1 : Math.min(1, 1 / (c[0] + c[1] * d + c[2] * d * d));
+    const diff = kind === 'noMaxDiffuse' ? NdotL : Math.max(0, NdotL);
+    // pow of a negative number is undefined in GLSL; some drivers give NaN, others |x|^n
+    const spec = kind === 'noSpecularPower' ? Math.max(0, RdotV) : kind === 'noMaxSpecular' ? Math.pow(Math.abs(RdotV), s.n) : s.n === 0 ? 1 : Math.pow(Math.max(0, RdotV), s.n);
+    for (let k = 0; k < 3; k++) {
+      out[k] += fatt * ((t.diffuse ? l.Id[k] * s.kd[k] * diff : 0) + (t.specular ? l.Is[k] * s.ks[k] * spec : 0));
+    }
+  });
+}
+
+const mistakesFor = (stage: Stage): Mistake[] => {
+  const m: Mistake[] = [];
+  if (stage.terms.diffuse) m.push('noNormalize', 'reversedL', 'noMaxDiffuse');
+  if (stage.terms.specular) m.push('noSpecularPower', 'noMaxSpecular');
+  if (stage.scene.lights.some((l) => l.attenuation[1] !== 0 || l.attenuation[2] !== 0 || l.attenuation[0] !== 1)) m.push('noAttenuation');
+  if (stage.vertexSide) m.push('normalsByM', 'lightWorld');
+  return m;
+};
+
+export function gradeImages(img: LabImages, stage: Stage): Grade {
+  const { width, height, color, position, normal, object } = img;
+  const lights = cameraLights(stage).slice(0, stage.terms.diffuse || stage.terms.specular ? undefined : 0);
+  const s = stage.scene;
+  const shading = createPointShading(lights.length);
+  const material = { ka: s.ka, kd: s.kd, ks: s.ks, n: s.n };
+  const reference = new Float32Array(width * height * 3).fill(NaN);
+  const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width && y < height && position[(y * width + x) * 4 + 3] === 1;
+  const interior: number[] = [];
+  for (let y = 1; y < height - 1; y++) for (let x = 1; x < width - 1; x++) {
+    let ok = true;
+    for (let dy = -1; dy <= 1 && ok; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(x + dx, y + dy)) { ok = false; break; }
+    if (ok) interior.push(y * width + x);
+  }
+  let max = 0, sum = 0, within = 0, nonFinite = 0;
+  const P = [0, 0, 0] as [number, number, number], N = [0, 0, 0] as [number, number, number];
+  for (let p = 0; p < width * height; p++) {
+    if (position[p * 4 + 3] !== 1) continue;
+    P[0] = position[p * 4]; P[1] = position[p * 4 + 1]; P[2] = position[p * 4 + 2];
+    N[0] = normal[p * 4]; N[1] = normal[p * 4 + 1]; N[2] = normal[p * 4 + 2];
+    shade(shading, P, N, s.ambient, material, lights, { specular: 'lecture', reflect: 'lecture' });
+    for (let c = 0; c < 3; c++) {
+      let v = stage.terms.ambient ? shading.ambient[c] : 0;
+      for (const tm of shading.lights) v += (stage.terms.diffuse ? tm.diffuse[c] : 0) + (stage.terms.specular ? tm.specular[c] : 0);
+      reference[p * 3 + c] = v;
+    }
+  }
+  for (const p of interior) {
+    let worst = 0;
+    for (let c = 0; c < 3; c++) {
+      const g = color[p * 4 + c];
+      if (!Number.isFinite(g)) { nonFinite++; worst = Infinity; break; }
+      worst = Math.max(worst, Math.abs(g - reference[p * 3 + c]) * 255);
+    }
+    if (Number.isFinite(worst)) sum += worst;
+    max = Math.max(max, worst);
+    if (worst <= passTolerance255) within++;
+  }
+  const pixels = interior.length;
+  const passed = pixels > 0 && max <= passTolerance255;
+  const hints: string[] = [];
+  if (!passed) {
+    if (nonFinite > 0) hints.push('lab.hint.nan');
+    // which mistake model does the student's image match?
+    const { modelView } = labMatrices(stage);
+    const out = [0, 0, 0];
+    let best: { kind: Mistake; max: number } | null = null;
+    for (const kind of mistakesFor(stage)) {
+      let m = 0;
+      for (const p of interior) {
+        const Pp = [position[p * 4], position[p * 4 + 1], position[p * 4 + 2]];
+        mistakeColor(kind, stage, Pp, [normal[p * 4], normal[p * 4 + 1], normal[p * 4 + 2]], [object[p * 4], object[p * 4 + 1], object[p * 4 + 2]], lights, modelView as number[], out);
+        for (let c = 0; c < 3; c++) {
+          const g = color[p * 4 + c];
+          if (Number.isFinite(g)) m = Math.max(m, Math.abs(g - out[c]) * 255);
+        }
+        if (m > 4) break;
+      }
+      if (m <= 1.5 && (!best || m < best.max)) best = { kind, max: m };
+    }
+    if (best) hints.push(`lab.hint.${best.kind}`);
+    if (hints.length === 0) hints.push('lab.hint.generic');
+  }
+  return { pixels, max255: max, mean255: pixels ? sum / pixels : 0, within: pixels ? within / pixels : 0, nonFinite, passed, hints, reference };
+}

@@ -1,0 +1,353 @@
+/**
+ * The shader lab: students write the lighting functions in GLSL (CodeMirror
+ * with GLSL highlighting); a short pause in typing compiles them in the lab's
+ * own WebGL2 context, and the image is graded pixel by pixel against the
+ * float64 reference, with a difference image and hints for typical mistakes.
+ */
+import { EditorView, minimalSetup } from 'codemirror';
+import { Decoration, lineNumbers, type DecorationSet } from '@codemirror/view';
+import { StateEffect, StateField } from '@codemirror/state';
+import { StreamLanguage } from '@codemirror/language';
+import { glsl } from './glsl-mode';
+import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
+import { gradeImages, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
+import { forbidden, stages, type Stage } from '../lesson/shader-stages';
+import { formatNumber, t, type Language, type MessageKey } from './i18n';
+
+const storageKey = 'phong-lab.shaderlab.v1';
+
+interface Stored {
+  version: 1;
+  code: Record<string, string>;
+}
+
+const setErrorLines = StateEffect.define<number[]>();
+const errorLines = StateField.define<DecorationSet>({
+  create: () => Decoration.none,
+  update(deco, tr) {
+    deco = deco.map(tr.changes);
+    for (const e of tr.effects) {
+      if (e.is(setErrorLines)) {
+        const marks = e.value
+          .filter((n) => n >= 1 && n <= tr.state.doc.lines)
+          .map((n) => Decoration.line({ class: 'cm-error-line', attributes: { 'data-error-line': String(n) } }).range(tr.state.doc.line(n).from));
+        deco = Decoration.set(marks, true);
+      }
+    }
+    return deco;
+  },
+  provide: (f) => EditorView.decorations.from(f),
+});
+
+/** The driver's words, and ours beside them. */
+export function explain(message: string, lang: Language): string {
+  const rules: Array<[RegExp, MessageKey]> = [
+    [/undeclared identifier/i, 'lab.err.undeclared'],
+    [/syntax error/i, 'lab.err.syntax'],
+    [/no matching overloaded function/i, 'lab.err.overload'],
+    [/(cannot convert|wrong operand types|type mismatch|dimension mismatch)/i, 'lab.err.types'],
+    [/(redefinition|already defined)/i, 'lab.err.redefinition'],
+    [/(missing return|function does not return|not all control paths)/i, 'lab.err.return'],
+    [/(no matching function|undefined function|used but not defined)/i, 'lab.err.missing'],
+  ];
+  for (const [re, key] of rules) if (re.test(message)) return t(lang, key);
+  return '';
+}
+
+export class ShaderLab {
+  stageIndex = 0;
+  private editor: EditorView;
+  private lab: ShaderLabGL | null = null;
+  private timer = 0;
+  private lang: Language = 'de';
+  private stored: Stored = { version: 1, code: {} };
+  private els: Record<string, HTMLElement> = {};
+  private canvases: HTMLCanvasElement[] = [];
+  /** the last grade (tests and the presenter read it) */
+  lastGrade: Grade | null = null;
+  private pendingNotice = false;
+  /** compiles so far (tests read it) */
+  compiles = 0;
+
+  constructor(root: HTMLElement, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+    try {
+      const raw = localStorage.getItem(storageKey);
+      if (raw !== null) {
+        const v = JSON.parse(raw) as unknown;
+        const ok = typeof v === 'object' && v !== null && (v as Stored).version === 1 && typeof (v as Stored).code === 'object' && (v as Stored).code !== null &&
+          Object.values((v as Stored).code).every((c) => typeof c === 'string' && c.length < 100_000);
+        if (ok) for (const [k, c] of Object.entries((v as Stored).code)) if (stages.some((s) => s.id === k)) this.stored.code[k] = c;
+        if (!ok) this.pendingNotice = true;
+      }
+    } catch {
+      this.pendingNotice = true;
+    }
+    const param = new URLSearchParams(location.search).get('stage');
+    if (param && /^[1-9]$/.test(param) && Number(param) <= stages.length) this.stageIndex = Number(param) - 1;
+    root.replaceChildren();
+    const mk = (tag: string, cls: string, key?: string) => {
+      const e = document.createElement(tag);
+      e.className = cls;
+      if (key) this.els[key] = e;
+      return e;
+    };
+    const bar = mk('div', 'lab-stages', 'stages');
+    const task = mk('p', 'lab-task', 'task');
+    const docs = mk('details', 'lab-docs', 'docs');
+    const editorBox = mk('div', 'lab-editor', 'editor');
+    const tools = mk('div', 'lab-tools', 'tools');
+    const status = mk('div', 'lab-status', 'status');
+    status.setAttribute('role', 'status');
+    const images = mk('div', 'lab-images', 'images');
+    const metrics = mk('div', 'lab-metrics', 'metrics');
+    const hints = mk('ul', 'lab-hints', 'hints');
+    root.append(bar, task, docs, editorBox, tools, status, images, metrics, hints);
+    for (let i = 0; i < 3; i++) {
+      const fig = document.createElement('figure');
+      const c = document.createElement('canvas');
+      c.width = c.height = 160;
+      c.dataset.image = ['student', 'reference', 'difference'][i];
+      const cap = document.createElement('figcaption');
+      fig.append(c, cap);
+      images.append(fig);
+      this.canvases.push(c);
+    }
+    this.editor = new EditorView({
+      doc: this.codeFor(this.stage),
+      extensions: [minimalSetup, lineNumbers(), StreamLanguage.define(glsl), errorLines, EditorView.updateListener.of((u) => {
+        if (u.docChanged) this.scheduleCompile();
+      })],
+      parent: editorBox,
+    });
+    try {
+      this.lab = new ShaderLabGL(160);
+    } catch {
+      this.lab = null;
+    }
+  }
+
+  get stage(): Stage {
+    return stages[this.stageIndex];
+  }
+
+  get code(): string {
+    return this.editor.state.doc.toString();
+  }
+
+  setCode(code: string): void {
+    this.editor.dispatch({ changes: { from: 0, to: this.editor.state.doc.length, insert: code } });
+  }
+
+  private codeFor(stage: Stage): string {
+    return this.stored.code[stage.id] ?? stage.start;
+  }
+
+  private save(): void {
+    this.stored.code[this.stage.id] = this.code;
+    try {
+      localStorage.setItem(storageKey, JSON.stringify(this.stored));
+    } catch {
+      // no storage: the code lasts for this page
+    }
+  }
+
+  selectStage(i: number): void {
+    this.save();
+    this.stageIndex = i;
+    this.editor.dispatch({ changes: { from: 0, to: this.editor.state.doc.length, insert: this.codeFor(this.stage) } });
+    this.render(this.lang);
+    this.compileNow();
+  }
+
+  private scheduleCompile(): void {
+    clearTimeout(this.timer);
+    // compile on a pause in typing, never on every keystroke
+    this.timer = window.setTimeout(() => this.compileNow(), 700);
+  }
+
+  /** Compiles and grades now; returns the grade (null when it did not compile). */
+  compileNow(): Grade | null {
+    clearTimeout(this.timer);
+    this.save();
+    const lang = this.lang;
+    const status = this.els.status;
+    this.editor.dispatch({ effects: setErrorLines.of([]) });
+    if (!this.lab) {
+      status.textContent = t(lang, 'view3d.noWebGL');
+      return null;
+    }
+    const bad = forbidden(this.code);
+    if (bad) {
+      this.showProblems([{ line: this.lineOf(bad), message: t(lang, 'lab.forbidden', { word: bad }) }]);
+      return null;
+    }
+    const stage = this.stage;
+    if (stage.requires && !this.code.replace(/\/\/[^\n]*/g, '').includes(stage.requires.token)) {
+      this.showProblems([{ line: null, message: stage.requires.message[lang] }]);
+      return null;
+    }
+    const result = this.lab.compile(this.code, stage);
+    this.compiles++;
+    if (!result.ok) {
+      this.showProblems(result.problems);
+      return null;
+    }
+    const images = this.lab.render(result.program, stage);
+    this.lab.gl.deleteProgram(result.program);
+    const grade = gradeImages(images, stage);
+    this.lastGrade = grade;
+    this.showGrade(images, grade);
+    return grade;
+  }
+
+  private lineOf(word: string): number | null {
+    const lines = this.code.split('\n');
+    const i = lines.findIndex((l) => new RegExp(`\\b${word.replace('#', '#\\s*')}`).test(l.replace(/\/\/.*$/, '')));
+    return i >= 0 ? i + 1 : null;
+  }
+
+  private showProblems(problems: CompileProblem[]): void {
+    const lang = this.lang;
+    const status = this.els.status;
+    status.replaceChildren();
+    status.className = 'lab-status lab-status-error';
+    const head = document.createElement('p');
+    head.textContent = t(lang, 'lab.notCompiled');
+    status.append(head);
+    for (const p of problems) {
+      const div = document.createElement('div');
+      div.className = 'lab-problem';
+      if (p.line !== null) div.dataset.line = String(p.line);
+      const where = p.line !== null ? `${t(lang, 'obj.line')} ${p.line}: ` : '';
+      const ours = explain(p.message, lang);
+      div.textContent = `${where}${p.message}${ours ? ` — ${ours}` : ''}`;
+      status.append(div);
+    }
+    this.editor.dispatch({ effects: setErrorLines.of(problems.map((p) => p.line ?? 0)) });
+    this.els.metrics.textContent = '';
+    this.els.hints.replaceChildren();
+  }
+
+  private showGrade(images: LabImages, g: Grade): void {
+    const lang = this.lang;
+    const status = this.els.status;
+    status.className = `lab-status ${g.passed ? 'lab-status-pass' : 'lab-status-fail'}`;
+    status.dataset.passed = String(g.passed);
+    status.textContent = g.passed ? `✓ ${t(lang, 'lab.passed')}` : `✗ ${t(lang, 'lab.failed', { tol: formatNumber(passTolerance255, lang, 1) })}`;
+    this.els.metrics.dataset.max = String(g.max255);
+    this.els.metrics.dataset.mean = String(g.mean255);
+    this.els.metrics.textContent = t(lang, 'lab.metrics', {
+      max: g.max255 < 0.01 ? g.max255.toExponential(1) : formatNumber(g.max255, lang, 2),
+      mean: g.mean255 < 0.01 ? g.mean255.toExponential(1) : formatNumber(g.mean255, lang, 3),
+      within: formatNumber(100 * g.within, lang, 1), tol: formatNumber(passTolerance255, lang, 1), nan: String(g.nonFinite),
+    });
+    this.els.hints.replaceChildren(...g.hints.map((h) => {
+      const li = document.createElement('li');
+      li.dataset.hint = h;
+      li.textContent = t(lang, h as MessageKey);
+      return li;
+    }));
+    // the three images: student, reference, signed difference (red: too bright, blue: too dark)
+    const n = images.width;
+    const scale = Math.max(1, Math.ceil(g.max255 > 50 ? 50 : g.max255));
+    const draw = (c: HTMLCanvasElement, f: (p: number) => [number, number, number] | null) => {
+      const ctx = c.getContext('2d')!;
+      const data = ctx.createImageData(n, n);
+      for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) {
+        const p = (n - 1 - y) * n + x; // WebGL rows are bottom first
+        const o = (y * n + x) * 4;
+        const v = images.position[p * 4 + 3] === 1 ? f(p) : null;
+        const rgb = v ?? [30, 33, 40];
+        data.data[o] = rgb[0]; data.data[o + 1] = rgb[1]; data.data[o + 2] = rgb[2]; data.data[o + 3] = 255;
+      }
+      ctx.putImageData(data, 0, 0);
+    };
+    const to8 = (x: number) => (Number.isFinite(x) ? Math.round(255 * Math.min(1, Math.max(0, x))) : 255);
+    draw(this.canvases[0], (p) => {
+      const c = images.color;
+      return Number.isFinite(c[p * 4]) && Number.isFinite(c[p * 4 + 1]) && Number.isFinite(c[p * 4 + 2]) ? [to8(c[p * 4]), to8(c[p * 4 + 1]), to8(c[p * 4 + 2])] : [255, 0, 255];
+    });
+    draw(this.canvases[1], (p) => [to8(g.reference[p * 3]), to8(g.reference[p * 3 + 1]), to8(g.reference[p * 3 + 2])]);
+    draw(this.canvases[2], (p) => {
+      let d = 0;
+      for (let c = 0; c < 3; c++) {
+        const e = (images.color[p * 4 + c] - g.reference[p * 3 + c]) * 255;
+        if (Math.abs(e) > Math.abs(d)) d = e;
+      }
+      if (!Number.isFinite(d)) return [255, 0, 255];
+      const k = Math.min(1, Math.abs(d) / scale);
+      return d > 0 ? [Math.round(255 * k), 0, 0] : [0, 0, Math.round(255 * k)];
+    });
+    const caps = this.canvases.map((c) => c.nextElementSibling as HTMLElement);
+    caps[0].textContent = t(lang, 'lab.imageStudent');
+    caps[1].textContent = t(lang, 'lab.imageReference');
+    caps[2].textContent = t(lang, 'lab.imageDifference', { scale: String(scale) });
+  }
+
+  render(lang: Language): void {
+    this.lang = lang;
+    if (this.pendingNotice) {
+      this.pendingNotice = false;
+      this.onMessage(t(lang, 'lab.corrupt'), 'info');
+    }
+    const bar = this.els.stages;
+    bar.replaceChildren(...stages.map((s, i) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = s.title[lang];
+      b.dataset.stage = String(i + 1);
+      b.setAttribute('aria-pressed', String(i === this.stageIndex));
+      b.addEventListener('click', () => this.selectStage(i));
+      return b;
+    }));
+    this.els.task.textContent = this.stage.task[lang];
+    this.els.docs.replaceChildren();
+    const summary = document.createElement('summary');
+    summary.textContent = t(lang, 'lab.docsTitle');
+    const pre = document.createElement('pre');
+    pre.textContent = t(lang, 'lab.docs');
+    this.els.docs.append(summary, pre);
+    const tools = this.els.tools;
+    tools.replaceChildren();
+    const button = (key: MessageKey, action: string, fn: () => void) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = t(lang, key);
+      b.dataset.action = action;
+      b.addEventListener('click', fn);
+      tools.append(b);
+    };
+    button('lab.compile', 'compile', () => this.compileNow());
+    button('lab.reset', 'reset', () => { this.setCode(this.stage.start); this.compileNow(); });
+    button('lab.export', 'export', () => {
+      const a = document.createElement('a');
+      a.href = URL.createObjectURL(new Blob([this.code], { type: 'text/plain' }));
+      a.download = `phong-lab-stage-${this.stageIndex + 1}.glsl`;
+      a.click();
+    });
+    const importLabel = document.createElement('label');
+    importLabel.className = 'file-button lab-import';
+    importLabel.textContent = t(lang, 'lab.import');
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = '.glsl,.frag,.txt,text/plain';
+    input.addEventListener('change', async () => {
+      const f = input.files?.[0];
+      input.value = '';
+      if (!f) return;
+      if (f.size > 100_000) {
+        this.onMessage(t(lang, 'lab.tooLarge', { file: f.name }), 'error');
+        return;
+      }
+      this.setCode(await f.text());
+      this.compileNow();
+    });
+    importLabel.append(input);
+    tools.append(importLabel);
+    const link = document.createElement('a');
+    link.href = `?stage=${this.stageIndex + 1}#shader-lab`;
+    link.textContent = t(lang, 'lab.link');
+    link.dataset.action = 'link';
+    tools.append(link);
+  }
+}

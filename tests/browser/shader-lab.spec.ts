@@ -1,0 +1,126 @@
+import { expect, test, type Page } from '@playwright/test';
+import { stages } from '../../src/lesson/shader-stages';
+import { settle } from './helpers';
+
+async function openStage(page: Page, n: number) {
+  await page.locator(`.lab-stages [data-stage="${n}"]`).click();
+  await expect(page.locator(`.lab-stages [data-stage="${n}"]`)).toHaveAttribute('aria-pressed', 'true');
+}
+
+/** Replaces the editor's text by typing it (real input events into CodeMirror), then compiles. */
+async function type(page: Page, code: string) {
+  const content = page.locator('.lab-editor .cm-content');
+  await content.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.press('Delete');
+  await page.keyboard.insertText(code);
+  await page.locator('.lab-tools [data-action="compile"]').click();
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+});
+
+test('the model solution of every stage passes', async ({ page }) => {
+  for (let i = 0; i < stages.length; i++) {
+    await openStage(page, i + 1);
+    await type(page, stages[i].solution);
+    await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+    const max = Number(await page.locator('.lab-metrics').getAttribute('data-max'));
+    expect(max).toBeLessThanOrEqual(0.5);
+  }
+});
+
+test('the starting code does not pass, and the typical mistakes fail with their own hints', async ({ page }) => {
+  await openStage(page, 1);
+  await page.locator('.lab-tools [data-action="compile"]').click();
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'false');
+  const cases: Array<[number, (s: string) => string, string]> = [
+    [2, (s) => s.replace('vec3 N = normalize(normal);', 'vec3 N = normal;'), 'lab.hint.noNormalize'],
+    [2, (s) => s.replace('normalize(u_lightPosition[i] - P)', 'normalize(P - u_lightPosition[i])'), 'lab.hint.reversedL'],
+    [2, (s) => s.replace('max(0.0, dot(N, L))', 'dot(N, L)'), 'lab.hint.noMaxDiffuse'],
+    // pow of a negative number: NaN on some drivers, |x|^n on others (SwiftShader)
+    [3, (s) => s.replace('pow(max(0.0, dot(R, V)), u_n)', 'pow(dot(R, V), u_n)'), 'lab.hint.noMaxSpecular|lab.hint.nan'],
+    [5, (s) => s.replace('return fatt * (diffuse + specular);', 'return diffuse + specular;'), 'lab.hint.noAttenuation'],
+    [6, (s) => s.replace('transpose(inverse(mat3(u_modelView))) * nObject', 'mat3(u_modelView) * nObject'), 'lab.hint.normalsByM'],
+    [6, (s) => s.replace('(u_view * vec4(u_lightWorld[i], 1.0)).xyz', 'u_lightWorld[i]'), 'lab.hint.lightWorld'],
+  ];
+  for (const [stage, mutate, hint] of cases) {
+    await openStage(page, stage);
+    const code = mutate(stages[stage - 1].solution);
+    expect(code).not.toBe(stages[stage - 1].solution);
+    await type(page, code);
+    await expect(page.locator('.lab-status'), hint).toHaveAttribute('data-passed', 'false');
+    const selector = hint.split('|').map((h) => `.lab-hints [data-hint="${h}"]`).join(', ');
+    await expect(page.locator(selector).first(), hint).toBeVisible();
+  }
+  // the stage that asks for reflect() refuses the lecture formula even though the image is right
+  await openStage(page, 4);
+  await type(page, stages[2].solution);
+  await expect(page.locator('.lab-status')).toContainText('reflect');
+});
+
+test('a syntax error is shown at its line, and the main view keeps working', async ({ page }) => {
+  await openStage(page, 2);
+  const code = stages[1].solution.replace('vec3 L = normalize(u_lightPosition[i] - P);', 'vec3 L = normalize(u_lightPosition[i] - P)');
+  const line = code.split('\n').findIndex((l) => l.includes('normalize(u_lightPosition[i] - P)')) + 1;
+  await type(page, code);
+  const problem = page.locator('.lab-problem').first();
+  await expect(problem).toBeVisible();
+  const reported = Number(await problem.getAttribute('data-line'));
+  expect([line, line + 1]).toContain(reported); // the missing ';' is reported on its line or the next
+  await expect(problem).toContainText('Syntaxfehler');
+  await expect(page.locator(`.cm-error-line[data-error-line="${reported}"]`)).toHaveCount(1);
+  // undeclared name: the right line and our explanation
+  await type(page, stages[1].solution.replace('u_kd * max', 'u_kdd * max'));
+  const l2 = stages[1].solution.split('\n').findIndex((l) => l.includes('u_kd * max')) + 1;
+  await expect(page.locator('.lab-problem').first()).toHaveAttribute('data-line', String(l2));
+  await expect(page.locator('.lab-problem').first()).toContainText('Unbekannter Name');
+  // loops are refused before they reach the compiler
+  await type(page, `${stages[1].solution}\nfloat spin() { float x = 0.0; for (int i = 0; i < 100000; i++) x += 1.0; return x; }`);
+  await expect(page.locator('.lab-problem').first()).toContainText('„for“ ist hier nicht erlaubt');
+  // the main 3D view still draws
+  const frames = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
+  await page.locator('[data-param="n-value"]').fill('9');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await settle(page);
+  const after = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number }; readCanvas(): Uint8Array } } } }).phongLab.view.renderer);
+  void after;
+  const state = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number }; readCanvas(): Uint8Array; lost: boolean } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    let lit = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] > 60) lit++;
+    return { frames: r.stats.frames, lit, lost: r.lost };
+  });
+  expect(state.frames).toBeGreaterThan(frames);
+  expect(state.lit).toBeGreaterThan(1000);
+  expect(state.lost).toBe(false);
+});
+
+test('code per stage survives a reload, can be reset, and a corrupt stored entry is ignored with a notice', async ({ page }) => {
+  await openStage(page, 2);
+  const mine = `${stages[1].solution}\n// my note`;
+  await type(page, mine);
+  await page.reload();
+  await settle(page);
+  await openStage(page, 2);
+  await expect(page.locator('.lab-editor .cm-content')).toContainText('// my note');
+  await page.locator('.lab-tools [data-action="reset"]').click();
+  await expect(page.locator('.lab-editor .cm-content')).not.toContainText('// my note');
+  await page.evaluate(() => localStorage.setItem('phong-lab.shaderlab.v1', '{"version":1,"code":{"diffuse":42}}'));
+  await page.reload();
+  await expect(page.locator('.message-info')).toContainText('Shader-Code');
+  await settle(page);
+  await openStage(page, 2);
+  await expect(page.locator('.lab-editor .cm-content')).toContainText('vec3 ambient()');
+});
+
+test('a link opens a stage, and a file can be imported', async ({ page }) => {
+  await page.goto('/?stage=3#shader-lab');
+  await settle(page);
+  await expect(page.locator('.lab-stages [data-stage="3"]')).toHaveAttribute('aria-pressed', 'true');
+  await page.locator('.lab-import input').setInputFiles({ name: 'mine.glsl', mimeType: 'text/plain', buffer: Buffer.from(stages[2].solution) });
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+});
