@@ -19,7 +19,7 @@ export type ObjResult =
   | { ok: true; mesh: Mesh; triangles: number; computedNormals: boolean }
   | { ok: false; problems: ObjProblem[] };
 
-export const objLimits = { maxTriangles: 2_000_000, maxProblems: 20 } as const;
+export const objLimits = { maxTriangles: 2_000_000, maxProblems: 20, maxCoordinate: 1e30 } as const;
 
 const numberToken = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/;
 const nonFiniteToken = /^[-+]?(inf(inity)?|nan)$/i;
@@ -77,6 +77,11 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
       const xyz = tokens.map(Number);
       if (xyz.some((x) => !Number.isFinite(x))) {
         report(lineNo, `"${keyword}" has a coordinate that is not finite: "${tokens.join(' ')}"`);
+        continue;
+      }
+      // the GPU stores coordinates as float32: keep well inside its range
+      if (xyz.some((x) => Math.abs(x) > objLimits.maxCoordinate)) {
+        report(lineNo, `"${keyword}" has a coordinate beyond ±${objLimits.maxCoordinate} (the GPU's float32 range): "${tokens.join(' ').slice(0, 60)}"`);
         continue;
       }
       (keyword === 'v' ? positions : normals).push(xyz[0], xyz[1], xyz[2]);

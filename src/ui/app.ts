@@ -24,6 +24,8 @@ const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
 ];
 
+const sceneKey = 'phong-lab.scene.v1';
+
 export interface App {
   store: Store;
   view: View3D;
@@ -40,7 +42,14 @@ export function startApp(doc: Document): App {
   const lang: Language = storedLanguage();
   const store = new Store(presetState('sphere', null, lang));
   // a permalink restores the whole state; a bad one is reported once the page is up
-  const fromLink = decodeState(location.hash, null);
+  // no link: the scene from the last visit (kept on every change, so a crash loses nothing)
+  let saved: string | null = null;
+  try {
+    saved = localStorage.getItem(sceneKey);
+  } catch {
+    saved = null;
+  }
+  const fromLink = decodeState(location.hash, null) ?? (saved ? decodeState(saved, null) : null);
   if (fromLink?.ok) store.replace(fromLink.state);
   const $ = (id: string) => doc.getElementById(id)!;
   const messagesEl = $('messages');
@@ -231,12 +240,44 @@ export function startApp(doc: Document): App {
     stepper.render(s);
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
   };
-  // the URL follows the state (debounced; replaceState adds no history entries)
+  // the URL and localStorage follow the state (debounced; replaceState adds no history entries)
   let urlTimer = 0;
+  const keep = () => {
+    const hash = encodeState(store.state);
+    history.replaceState(null, '', hash);
+    try {
+      localStorage.setItem(sceneKey, hash);
+    } catch {
+      // private mode: the URL still holds the scene
+    }
+  };
+  // the error boundary: an unexpected exception keeps the scene and offers a reload
+  const boundary = (detail: string) => {
+    clearTimeout(urlTimer);
+    try {
+      keep();
+    } catch {
+      // keeping the scene must not fail the boundary itself
+    }
+    const l = store.state.lang;
+    const box = doc.createElement('div');
+    box.className = 'message message-error error-boundary';
+    box.setAttribute('role', 'alert');
+    const p = doc.createElement('p');
+    p.textContent = t(l, 'error.unexpected', { detail: detail.slice(0, 200) });
+    const reload = doc.createElement('button');
+    reload.type = 'button';
+    reload.textContent = t(l, 'error.reload');
+    reload.addEventListener('click', () => location.reload());
+    box.append(p, reload);
+    messagesEl.replaceChildren(box);
+  };
+  window.addEventListener('error', (e) => boundary(e.message || String(e.error)));
+  window.addEventListener('unhandledrejection', (e) => boundary(String(e.reason)));
   store.subscribe(() => {
     if (!frame) frame = requestAnimationFrame(refresh);
     clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(() => history.replaceState(null, '', encodeState(store.state)), 300);
+    urlTimer = window.setTimeout(keep, 300);
   });
   if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();

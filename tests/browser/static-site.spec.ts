@@ -57,6 +57,11 @@ test('the built site works from a sub-path with no request to any other origin',
   page.on('requestfailed', (r) => failed.push(r.url()));
   page.on('response', (r) => { if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`); });
   const errors: string[] = [];
+  await page.addInitScript(() => {
+    const v: string[] = [];
+    (window as unknown as { cspViolations: string[] }).cspViolations = v;
+    document.addEventListener('securitypolicyviolation', (e) => v.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto(base);
@@ -75,6 +80,17 @@ test('the built site works from a sub-path with no request to any other origin',
     return px[i] + px[i + 1] + px[i + 2];
   });
   expect(lit).toBeGreaterThan(100);
+  // a tour under the Content Security Policy: the shader lab compiles, the exercise grades, presenter mode
+  await page.locator('.lab-tools [data-action="compile"]').click();
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', /true|false/);
+  await page.locator('[data-action="check"]').click();
+  await page.keyboard.press('p');
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  await page.keyboard.press('p');
+  const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
+  expect(csp).toContain("script-src 'self'");
+  expect(csp).not.toContain('unsafe-eval');
+  expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
   expect(blocked).toEqual([]);
   expect(failed).toEqual([]);
   expect(errors).toEqual([]);

@@ -58,6 +58,8 @@ describe('parseObj', () => {
     expect(problems('v 0 0 1e999\n')).toEqual(['line 1: "v" has a coordinate that is not finite: "0 0 1e999"']);
     expect(problems('v 0 0 inf\n')).toEqual(['line 1: "v" has a coordinate that is not finite: "0 0 inf"']);
     expect(problems('v 0 zero 0\n')).toEqual(['line 1: "v" needs 3 numbers, got "0 zero 0"']);
+    // found by the fuzzer: finite in float64, but infinite once stored as float32 for the GPU
+    expect(problems('v -3.4028235677973366e+38 0 0\n')).toEqual(['line 1: "v" has a coordinate beyond ±1e+30 (the GPU\'s float32 range): "-3.4028235677973366e+38 0 0"']);
     expect(problems('vn 0 0\n')).toEqual(['line 1: "vn" needs 3 numbers, got 2']);
   });
 

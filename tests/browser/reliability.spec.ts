@@ -1,0 +1,119 @@
+import { expect, test } from '@playwright/test';
+import { appState, settle } from './helpers';
+
+test('an unexpected exception shows the error boundary; reloading keeps the scene', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await page.locator('[data-param="n-value"]').fill('77');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await settle(page);
+  await page.evaluate(() => setTimeout(() => { throw new Error('boom from a test'); }, 0));
+  const banner = page.locator('.error-boundary');
+  await expect(banner).toContainText('boom from a test');
+  await expect(banner).toContainText('Die Szene ist gespeichert');
+  expect(await page.evaluate(() => localStorage.getItem('phong-lab.scene.v1'))).toMatch(/^#v1\./);
+  await banner.getByRole('button', { name: 'Szene neu laden' }).click();
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(77);
+  // without the link, the kept scene comes back too
+  await page.goto('/');
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(77);
+});
+
+test('hostile text in a scene file is shown as text, never as HTML', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const scene = {
+    ambient: [0.1, 0.1, 0.1],
+    material: { ka: [1, 1, 1], kd: [0.5, 0.5, 0.5], ks: [0.5, 0.5, 0.5], n: 8 },
+    lights: [{ name: '<img src=x onerror="window.__pwned=1">', position: [1, 2, 3], Id: [1, 1, 1], Is: [1, 1, 1] }],
+    camera: { eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] },
+    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
+  };
+  await page.locator('#scene-import').setInputFiles({ name: '<b>evil</b>.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  await settle(page);
+  await expect(page.locator('.light-chip[data-light="0"]')).toContainText('<img src=x');
+  await expect(page.locator('table.values tbody tr[data-light="0"] th')).toContainText('<img');
+  expect(await page.locator('main img, .messages img, .messages b').count()).toBe(0);
+  expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+  // deeply nested JSON and __proto__ keys are refused with a message
+  await page.locator('#scene-import').setInputFiles({ name: 'deep.json', mimeType: 'application/json', buffer: Buffer.from(`${'['.repeat(100_000)}${']'.repeat(100_000)}`) });
+  await expect(page.locator('.message-error')).toContainText('deep.json');
+  await page.locator('#scene-import').setInputFiles({ name: 'proto.json', mimeType: 'application/json', buffer: Buffer.from('{"__proto__": {"polluted": true}}') });
+  await expect(page.locator('.message-error')).toContainText('__proto__: unknown key');
+  expect(await page.evaluate(() => ({} as Record<string, unknown>).polluted)).toBeUndefined();
+});
+
+test('losing the WebGL context 20 times in a row leaks nothing and the image comes back', async ({ page }) => {
+  await page.addInitScript(() => {
+    const live = { buffers: 0, programs: 0 };
+    (window as unknown as { live: typeof live }).live = live;
+    const p = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+    for (const [c, d, k] of [['createBuffer', 'deleteBuffer', 'buffers'], ['createProgram', 'deleteProgram', 'programs']] as const) {
+      const create = p[c], del = p[d];
+      p[c] = function (this: WebGL2RenderingContext, ...a: unknown[]) { if ((this.canvas as HTMLCanvasElement).classList?.contains('view3d-canvas')) live[k]++; return create.apply(this, a); };
+      p[d] = function (this: WebGL2RenderingContext, ...a: unknown[]) { if (a[0] && (this.canvas as HTMLCanvasElement).classList?.contains('view3d-canvas')) live[k]--; return del.apply(this, a); };
+    }
+  });
+  await page.goto('/');
+  await settle(page);
+  const result = await page.evaluate(async () => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; readCanvas(): Uint8Array; pending: boolean } } } }).phongLab.view.renderer;
+    const live = (window as unknown as { live: { buffers: number; programs: number } }).live;
+    const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
+    const before = r.readCanvas();
+    const ext = r.gl.getExtension('WEBGL_lose_context')!;
+    const counts: Array<{ buffers: number; programs: number }> = [];
+    for (let i = 0; i < 20; i++) {
+      ext.loseContext();
+      await wait(30);
+      ext.restoreContext();
+      await wait(120);
+      counts.push({ ...live });
+    }
+    await wait(500);
+    const after = r.readCanvas();
+    let diff = 0;
+    for (let i = 0; i < before.length; i++) diff = Math.max(diff, Math.abs(before[i] - after[i]));
+    return { diff, counts };
+  });
+  expect(result.diff).toBe(0);
+  // a lost context takes its objects with it; each restore builds the same small set again
+  // (so nothing accumulates inside a context), the same number every time
+  const perRestore = result.counts.slice(1).map((c, i) => c.buffers - result.counts[i].buffers);
+  expect(new Set(perRestore.slice(5)).size).toBe(1);
+  expect(perRestore[perRestore.length - 1]).toBeLessThanOrEqual(6);
+});
+
+test('a flood of slider events queues at most one frame of work per animation frame', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const r = await page.evaluate(async () => {
+    const app = (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void }; view: { renderer: { stats: { frames: number } } } } }).phongLab;
+    const slider = document.querySelector<HTMLInputElement>('[data-param="n"]')!;
+    let rafs = 0;
+    let running = true;
+    const count = () => { rafs++; if (running) requestAnimationFrame(count); };
+    requestAnimationFrame(count);
+    const start = app.view.renderer.stats.frames;
+    const t0 = performance.now();
+    let events = 0;
+    // bursts of 100 input events every 100 ms for 2 s (1000 per second)
+    while (performance.now() - t0 < 2000) {
+      for (let k = 0; k < 100; k++) {
+        slider.value = String(Math.floor(Math.random() * 1000));
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+        events++;
+      }
+      await new Promise((res) => setTimeout(res, 100));
+    }
+    running = false;
+    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    void app.store;
+    return { frames: app.view.renderer.stats.frames - start, rafs, events };
+  });
+  expect(r.events).toBeGreaterThanOrEqual(1000);
+  // however many events, never more frames than animation frames
+  expect(r.frames).toBeLessThanOrEqual(r.rafs + 1);
+});
