@@ -30,6 +30,8 @@ export { defaultRenderOptions, type RenderOptions, type ShadingMethod, type Term
 export type RenderScene = Omit<Scene, 'points'>;
 
 export interface RenderStats {
+  /** time from the last draw() to the next animation frame, ms (how long a frame really took) */
+  lastFrameMs: number;
   /** frames drawn to the canvas */
   frames: number;
   /** frames drawn with the generic program */
@@ -129,7 +131,9 @@ export class Renderer {
   gl: WebGL2RenderingContext;
   scene: RenderScene;
   options: RenderOptions;
-  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0 };
+  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0, lastFrameMs: 0 };
+  /** called with each measured frame time */
+  onFrameTime: ((ms: number) => void) | null = null;
   /** the variant used by the last frame */
   lastVariant: VariantInfo | null = null;
   lost = false;
@@ -231,6 +235,7 @@ export class Renderer {
   /** Draws one frame now. */
   draw(): void {
     if (this.lost || !this.mesh) return;
+    const started = performance.now();
     const gl = this.gl;
     const program = this.chooseProgram(false);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -260,6 +265,10 @@ export class Renderer {
     this.stats.frames++;
     if (program.generic) this.stats.genericFrames++;
     this.onFrame?.();
+    requestAnimationFrame(() => {
+      this.stats.lastFrameMs = performance.now() - started;
+      this.onFrameTime?.(this.stats.lastFrameMs);
+    });
   }
 
   /**

@@ -28,6 +28,8 @@ export class ShaderLabGL {
   private count = 0;
   private targets: { fbo: WebGLFramebuffer; textures: WebGLTexture[]; depth: WebGLRenderbuffer } | null = null;
   lost = false;
+  /** float render targets (EXT_color_buffer_float): without them a shader compiles but cannot be graded */
+  floatTargets = true;
 
   constructor(readonly size = 160) {
     this.canvas = document.createElement('canvas');
@@ -36,7 +38,7 @@ export class ShaderLabGL {
     const gl = this.canvas.getContext('webgl2');
     if (!gl) throw new Error('WebGL2 is not available');
     this.gl = gl;
-    gl.getExtension('EXT_color_buffer_float');
+    this.floatTargets = gl.getExtension('EXT_color_buffer_float') !== null;
     this.canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
       this.lost = true;

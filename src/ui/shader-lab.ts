@@ -192,6 +192,12 @@ export class ShaderLab {
       this.showProblems(result.problems);
       return null;
     }
+    if (!this.lab.floatTargets) {
+      this.lab.gl.deleteProgram(result.program);
+      status.className = 'lab-status lab-status-error';
+      status.textContent = t(lang, 'lab.noFloat');
+      return null;
+    }
     const images = this.lab.render(result.program, stage);
     this.lab.gl.deleteProgram(result.program);
     const grade = gradeImages(images, stage);

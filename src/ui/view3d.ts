@@ -78,6 +78,15 @@ export class View3D {
       this.renderer.setMesh(this.mesh);
       this.renderer.observeSize();
       this.renderer.onFrame = () => this.drawOverlay();
+      // a very slow machine: say so once, with what helps
+      let slow = 0, told = false;
+      this.renderer.onFrameTime = (ms) => {
+        slow = ms > 400 ? slow + 1 : 0;
+        if (slow >= 3 && !told) {
+          told = true;
+          this.onMessage(t(this.store.state.lang, 'view3d.slow', { ms: String(Math.round(ms)) }), 'info');
+        }
+      };
     } catch {
       this.renderer = null;
       this.canvas.hidden = true;

@@ -5,6 +5,7 @@ const sizes: Array<[string, number, number]> = [
   ['projector-1280x720', 1280, 720],
   ['projector-1920x1080', 1920, 1080],
   ['phone-390x844', 390, 844],
+  ['tiny-320x480', 320, 480],
 ];
 
 for (const [name, width, height] of sizes) {
@@ -65,7 +66,7 @@ for (const [name, width, height] of sizes) {
       expect(eq.top).toBeLessThan(height);
       expect(view.bottom).toBeLessThanOrEqual(height + 1);
     }
-    await page.screenshot({ path: `docs/screenshots/${name}.png`, fullPage: false });
-    if (width < 700) await page.screenshot({ path: `docs/screenshots/${name}-full.png`, fullPage: true });
+    if (width > 320) await page.screenshot({ path: `docs/screenshots/${name}.png`, fullPage: false });
+    if (width < 700 && width > 320) await page.screenshot({ path: `docs/screenshots/${name}-full.png`, fullPage: true });
   });
 }

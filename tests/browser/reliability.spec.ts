@@ -117,3 +117,64 @@ test('a flood of slider events queues at most one frame of work per animation fr
   // however many events, never more frames than animation frames
   expect(r.frames).toBeLessThanOrEqual(r.rafs + 1);
 });
+
+test('context loss in the middle of a mesh switch and of a variant warm-up is recovered', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('/');
+  await settle(page);
+  const lit = await page.evaluate(async () => {
+    type Draft = { mesh: string; lights: unknown[] };
+    const app = (window as unknown as { phongLab: { store: { update(f: (d: Draft) => void): void }; view: { renderer: { gl: WebGL2RenderingContext; readCanvas(): Uint8Array; stats: { frames: number } } } } }).phongLab;
+    const r = app.view.renderer;
+    const ext = r.gl.getExtension('WEBGL_lose_context')!;
+    const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
+    // a mesh upload and a new light (a new variant to warm) in the same moment as the loss
+    app.store.update((d) => { d.mesh = 'teapot'; d.lights.push({ ...(d.lights[0] as object), name: 'extra' }); });
+    ext.loseContext();
+    await wait(100);
+    ext.restoreContext();
+    await wait(800);
+    const px = r.readCanvas();
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] + px[i + 1] + px[i + 2] > 120) n++;
+    return n;
+  });
+  expect(lit).toBeGreaterThan(1000);
+  expect(errors).toEqual([]);
+});
+
+test('without float render targets the shader lab compiles and says why it cannot grade', async ({ page }) => {
+  await page.addInitScript(() => {
+    const original = WebGL2RenderingContext.prototype.getExtension;
+    WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+      return name === 'EXT_color_buffer_float' ? null : (original as (n: string) => unknown).call(this, name);
+    } as typeof original;
+  });
+  await page.goto('/');
+  await settle(page);
+  await page.locator('.lab-tools [data-action="compile"]').click();
+  await expect(page.locator('.lab-status')).toContainText('EXT_color_buffer_float');
+  await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(1);
+});
+
+test('a very slow machine gets a notice with what helps', async ({ page }) => {
+  await page.addInitScript(() => {
+    // every draw call of the main view takes half a second
+    const original = WebGL2RenderingContext.prototype.drawElements;
+    WebGL2RenderingContext.prototype.drawElements = function (this: WebGL2RenderingContext, ...a: Parameters<typeof original>) {
+      if ((this.canvas as HTMLCanvasElement).classList?.contains('view3d-canvas')) {
+        const t0 = performance.now();
+        while (performance.now() - t0 < 450) { /* a slow machine */ }
+      }
+      return original.apply(this, a);
+    };
+  });
+  await page.goto('/');
+  await page.waitForFunction(() => (window as unknown as { phongLab?: unknown }).phongLab !== undefined);
+  for (let i = 0; i < 4; i++) {
+    await page.evaluate(() => (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void } } }).phongLab.store.update((d) => { d.material.n += 1; }));
+    await page.waitForTimeout(700);
+  }
+  await expect(page.locator('.message-info')).toContainText('ms pro Bild', { timeout: 15_000 });
+});
