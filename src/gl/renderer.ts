@@ -137,6 +137,8 @@ export class Renderer {
   /** the variant used by the last frame */
   lastVariant: VariantInfo | null = null;
   lost = false;
+  /** the scene's numbers do not fit the GPU's float32 (coordinates beyond about 3e38): nothing but the background is drawn */
+  outOfRange = false;
 
   private programs: ProgramCache;
   private mesh: Mesh | null = null;
@@ -244,6 +246,14 @@ export class Renderer {
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const frame = this.frame(this.canvas.width / this.canvas.height);
+    // float32 uniforms that overflow would make every pixel NaN: draw nothing rather than garbage
+    const lightsCam = this.cameraLightPositions(frame.view, this.scene.lights).flat();
+    this.outOfRange = ![...frame.modelView, ...frame.projection, ...frame.normalMatrix, ...Float32Array.from(lightsCam)].every(Number.isFinite);
+    if (this.outOfRange) {
+      this.stats.frames++;
+      this.onFrame?.();
+      return;
+    }
     if (this.options.splitNormals) {
       // side by side: the left half with normals × M (wrong), the right half with (M^T)^-1
       const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);

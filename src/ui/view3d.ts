@@ -77,7 +77,18 @@ export class View3D {
       this.renderer = new Renderer(this.canvas, renderSceneOf(store.state), renderOptionsOf(store.state));
       this.renderer.setMesh(this.mesh);
       this.renderer.observeSize();
-      this.renderer.onFrame = () => this.drawOverlay();
+      this.renderer.onFrame = () => {
+        this.drawOverlay();
+        // a scene beyond the GPU's float32 range: say so in the view's place
+        const out = this.renderer!.outOfRange;
+        if (out !== (this.message.dataset.i18n === 'view3d.outOfRange')) {
+          this.message.hidden = !out;
+          if (out) {
+            this.message.dataset.i18n = 'view3d.outOfRange';
+            this.message.textContent = t(this.store.state.lang, 'view3d.outOfRange');
+          } else delete this.message.dataset.i18n;
+        }
+      };
       // a very slow machine: say so once, with what helps
       let slow = 0, told = false;
       this.renderer.onFrameTime = (ms) => {
@@ -123,7 +134,7 @@ export class View3D {
 
   private update(s: AppState): void {
     this.canvas.setAttribute('aria-label', t(s.lang, 'view3d.label'));
-    if (this.message.dataset.i18n) this.message.textContent = t(s.lang, 'view3d.noWebGL');
+    if (this.message.dataset.i18n) this.message.textContent = t(s.lang, this.message.dataset.i18n as 'view3d.noWebGL');
     const key = `${s.mesh}:${s.detail}:${s.mesh === 'obj' ? (this.objMesh ? 'own' : 'none') : ''}`;
     if (key !== this.meshKey) {
       this.meshKey = key;

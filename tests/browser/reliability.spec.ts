@@ -178,3 +178,25 @@ test('a very slow machine gets a notice with what helps', async ({ page }) => {
   }
   await expect(page.locator('.message-info')).toContainText('ms pro Bild', { timeout: 15_000 });
 });
+
+test('a scene beyond the GPU float32 range gets a message in the view, and the numbers stay right', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const scene = {
+    ambient: [0.1, 0.1, 0.1],
+    material: { ka: [1, 1, 1], kd: [0.5, 0.5, 0.5], ks: [0.5, 0.5, 0.5], n: 8 },
+    lights: [{ position: [1e39, 2e39, 3e39], Id: [1, 1, 1], Is: [1, 1, 1] }],
+    camera: { eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] },
+    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
+  };
+  await page.locator('#scene-import').setInputFiles({ name: 'huge.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  await settle(page);
+  await expect(page.locator('.view3d-message')).toBeVisible();
+  await expect(page.locator('.view3d-message')).toContainText('zu groß');
+  const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
+  expect(NdotL).toBeCloseTo(3 / Math.hypot(1, 2, 3), 9);
+  // back to a normal scene: the view draws again
+  await page.locator('#preset').selectOption('sphere');
+  await settle(page);
+  await expect(page.locator('.view3d-message')).toBeHidden();
+});
