@@ -200,3 +200,38 @@ test('a scene beyond the GPU float32 range gets a message in the view, and the n
   await settle(page);
   await expect(page.locator('.view3d-message')).toBeHidden();
 });
+
+test('context loss during a drag: the drag goes on, the view comes back', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('/');
+  await settle(page);
+  const canvas = page.locator('.view3d-canvas');
+  const b = (await canvas.boundingBox())!;
+  const eye0 = (await appState(page)).camera.eye;
+  await page.mouse.move(b.x + b.width * 0.3, b.y + b.height * 0.6);
+  await page.mouse.down();
+  await page.mouse.move(b.x + b.width * 0.4, b.y + b.height * 0.6, { steps: 3 });
+  await page.evaluate(() => {
+    const w = window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext } } }; lose: WEBGL_lose_context };
+    w.lose = w.phongLab.view.renderer.gl.getExtension('WEBGL_lose_context')!;
+    w.lose.loseContext();
+  });
+  await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.5, { steps: 5 });
+  await page.mouse.up();
+  const eye1 = (await appState(page)).camera.eye;
+  expect(eye1).not.toEqual(eye0);
+  await page.evaluate(() => new Promise((res) => setTimeout(res, 50)));
+  await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext());
+  await page.waitForTimeout(600);
+  await settle(page);
+  const lit = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] > 60) n++;
+    return n;
+  });
+  expect(lit).toBeGreaterThan(1000);
+  expect(errors).toEqual([]);
+});
