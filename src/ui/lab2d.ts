@@ -5,7 +5,7 @@
  * construction on request, and both R formulas are shown with the numbers.
  */
 import { attenuation } from '../math/attenuation';
-import { mat3TransformVec3, normalMatrixDirection, transformPoint } from '../math/mat4';
+import { mat3TransformVec3, normalMatrixDirection, objectNormalFromWorld, transformPoint } from '../math/mat4';
 import { reflectGLSL, reflectLecture } from '../math/reflect';
 import { cross, dot, negate, normalize, scale, subtract, type Vec3 } from '../math/vec3';
 import { lookAt, mat4Identity } from '../math/mat4';
@@ -278,14 +278,7 @@ export class Lab2D {
     if (!b) return;
     const Nw: Vec3 = [0, 1, 2].map((k) => dir[0] * b.e1[k] + dir[1] * b.e2[k]) as Vec3;
     this.store.update((d) => {
-      const m = d.model;
-      // n_object ∝ M^T · N_world, so that (M^T)^-1 · n_object ∝ N_world
-      const n: XYZ = [
-        m[0] * Nw[0] + m[1] * Nw[1] + m[2] * Nw[2],
-        m[4] * Nw[0] + m[5] * Nw[1] + m[6] * Nw[2],
-        m[8] * Nw[0] + m[9] * Nw[1] + m[10] * Nw[2],
-      ];
-      d.point.normal = n;
+      d.point.normal = objectNormalFromWorld([0, 0, 0], d.model, Nw) as XYZ;
     });
   }
 

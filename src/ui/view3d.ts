@@ -5,7 +5,7 @@
  */
 import { Renderer, type RenderOptions, type RenderScene } from '../gl/renderer';
 import { createPointShading, shade } from '../math/lighting';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, transformDirection, transformPoint } from '../math/mat4';
+import { lookAt, mat3TransformVec3, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
 import { cross, normalize, type Vec3 } from '../math/vec3';
 import { fitToUnitSphere, parseObj } from '../mesh/obj';
 import { pickMesh } from '../mesh/pick';
@@ -196,13 +196,7 @@ export class View3D {
     const r = this.canvas.getBoundingClientRect();
     svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
     // the selected point in world coordinates, its normal by (M^T)^-1
-    const P = transformPoint([0, 0, 0], s.model, s.point.position);
-    const nm = new Array<number>(9).fill(0);
-    const model4 = s.model;
-    normalMatrixDirection(nm, model4);
-    const N: Vec3 = [0, 0, 0];
-    mat3TransformVec3(N, nm, s.point.normal);
-    normalize(N, N);
+    const { P, N } = this.worldPoint(s);
     const eye = s.camera.eye;
     const V: Vec3 = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
     normalize(V, V);
@@ -518,9 +512,7 @@ export class View3D {
     if (!(normalize(q, q) > 0)) return;
     this.store.update((draft) => {
       if (which === 'N') {
-        const m = draft.model;
-        // n_object ∝ M^T · N_world, so that (M^T)^-1 · n_object ∝ N_world
-        draft.point.normal = [m[0] * q[0] + m[1] * q[1] + m[2] * q[2], m[4] * q[0] + m[5] * q[1] + m[6] * q[2], m[8] * q[0] + m[9] * q[1] + m[10] * q[2]];
+        draft.point.normal = objectNormalFromWorld([0, 0, 0], draft.model, q) as XYZ;
       } else {
         const l = draft.lights[draft.selectedLight];
         if (!l) return;

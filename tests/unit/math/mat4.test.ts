@@ -139,3 +139,16 @@ describe('mat4', () => {
     expect(lookAt(new Array<number>(16).fill(3), [1, 1, 1], [1, 1, 1], [0, 1, 0])).toEqual(mat4Identity());
   });
 });
+
+describe('objectNormalFromWorld', () => {
+  it('undoes the normal matrix: (M^T)^-1 · (M^T · N) points along N', async () => {
+    const { objectNormalFromWorld } = await import('../../../src/math/mat4');
+    const M = [2, 0.5, 0, 0, -1, 3, 0.25, 0, 0, 1, -1, 0, 4, -2, 7, 1];
+    const N = [0.3, -0.5, 0.8];
+    const n = objectNormalFromWorld(vec3(), M, N as [number, number, number]);
+    const nm = new Array<number>(9);
+    normalMatrix(nm, M);
+    const back = mat3TransformVec3(vec3(), nm, n);
+    for (let i = 0; i < 3; i++) expect(back[i]).toBeCloseTo(N[i], 12);
+  });
+});
