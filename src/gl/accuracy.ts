@@ -42,6 +42,7 @@ export function referenceSetup(scene: RenderScene, options: RenderOptions) {
 export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array): AccuracyReport {
   const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
   const { width, height, color, position, normal } = g;
+  const k = g.positionScale;
   const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width && y < height && position[(y * width + x) * 4 + 3] === 1;
   let pixels = 0, sum = 0, max = 0, nonFinite = 0, max8 = 0;
   let worst: AccuracyReport['worst'] = null;
@@ -56,7 +57,7 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
       for (let dy = -1; dy <= 1 && interior; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(x + dx, y + dy)) { interior = false; break; }
       if (!interior) continue;
       const i = (y * width + x) * 4;
-      P[0] = position[i]; P[1] = position[i + 1]; P[2] = position[i + 2];
+      P[0] = position[i] * k; P[1] = position[i + 1] * k; P[2] = position[i + 2] * k;
       N[0] = normal[i]; N[1] = normal[i + 1]; N[2] = normal[i + 2];
       shade(shading, P, N, scene.ambient, scene.material, lights, lighting);
       const ref = [0, 0, 0];

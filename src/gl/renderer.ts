@@ -15,6 +15,7 @@ import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
 import { deleteGeometry, drawGeometry, flatGeometry, hedgehogGeometry, smoothGeometry, type Geometry } from './geometry';
 import { ProgramCache, type Program } from './program';
+import { cameraScale, fitsFloat32, gpuLight, type GpuLight } from './conditioning';
 import type { Defines } from './shader-source';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
@@ -54,8 +55,10 @@ export interface GBuffer {
   height: number;
   /** RGBA float: I in rgb */
   color: Float32Array;
-  /** camera-space position in rgb, 1 in alpha where the mesh covers the pixel */
+  /** camera-space position divided by `positionScale` in rgb, 1 in alpha where the mesh covers the pixel */
   position: Float32Array;
+  /** the power of two the positions are to be multiplied by (conditioning.ts) */
+  positionScale: number;
   /** unit normal used for lighting, camera coordinates */
   normal: Float32Array;
 }
@@ -121,9 +124,18 @@ export function genericVariant(options: RenderOptions, gbuffer = false): Defines
 
 interface Frame {
   view: Mat4;
+  /** Model·View with camera space divided by `scale` (see conditioning.ts) */
   modelView: Float32Array;
   normalMatrix: Float32Array;
   projection: Float32Array;
+  /** the power of two camera space is divided by for the GPU */
+  scale: number;
+  /** the mesh's bounding-sphere centre, float64 camera coordinates, and its camera-space extent |centre| + radius */
+  center: number[];
+  extent: number;
+  /** near and far planes, in scaled camera coordinates */
+  near: number;
+  far: number;
 }
 
 export class Renderer {
@@ -246,9 +258,8 @@ export class Renderer {
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const frame = this.frame(this.canvas.width / this.canvas.height);
-    // float32 uniforms that overflow would make every pixel NaN: draw nothing rather than garbage
-    const lightsCam = this.cameraLightPositions(frame.view, this.scene.lights).flat();
-    this.outOfRange = ![...frame.modelView, ...frame.projection, ...frame.normalMatrix, ...Float32Array.from(lightsCam)].every(Number.isFinite);
+    // what conditioning cannot bring into float32 would make every pixel NaN: draw nothing rather than garbage
+    this.outOfRange = !fitsFloat32([...frame.modelView, ...frame.projection, ...frame.normalMatrix]);
     if (this.outOfRange) {
       this.stats.frames++;
       this.onFrame?.();
@@ -316,14 +327,15 @@ export class Renderer {
     gl.clearBufferfv(gl.COLOR, 1, [0, 0, 0, 0]);
     gl.clearBufferfv(gl.COLOR, 2, [0, 0, 0, 0]);
     gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
-    this.drawMesh(chosen.program, chosen.lights, chosen.generic, this.frame(width / height));
+    const frame = this.frame(width / height);
+    this.drawMesh(chosen.program, chosen.lights, chosen.generic, frame);
     const read = (i: number) => {
       const out = new Float32Array(width * height * 4);
       gl.readBuffer(gl.COLOR_ATTACHMENT0 + i);
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
       return out;
     };
-    const result = { width, height, color: read(0), position: read(1), normal: read(2) };
+    const result = { width, height, color: read(0), position: read(1), normal: read(2), positionScale: frame.scale };
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     for (const t of textures) gl.deleteTexture(t);
     gl.deleteRenderbuffer(depth);
@@ -340,14 +352,14 @@ export class Renderer {
     return out;
   }
 
-  /** Camera-space matrices, in float64 until the upload. */
+  /** Camera-space matrices, in float64 until the upload, conditioned for float32 (conditioning.ts). */
   frame(aspect: number): Frame {
     const s = this.scene;
     const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
     const mv = mat4Multiply(mat4Identity(), view, s.model);
     const nm: Mat3 = new Array<number>(9).fill(0);
     if (this.options.normalMatrix === 'model') {
-      // the pitfall: normals transformed like positions
+      // the pitfall: normals transformed like positions (the direction is what is shown; scale does not matter)
       nm[0] = mv[0]; nm[1] = mv[1]; nm[2] = mv[2]; nm[3] = mv[4]; nm[4] = mv[5]; nm[5] = mv[6]; nm[6] = mv[8]; nm[7] = mv[9]; nm[8] = mv[10];
     } else if (!this.options.renormalize) {
       // without re-normalisation the length matters: the exact (T^T)^-1
@@ -355,21 +367,39 @@ export class Renderer {
     } else {
       normalMatrixDirection(nm, mv);
     }
-    // near and far planes around the mesh's bounding sphere in camera coordinates
-    const c = transformPoint([0, 0, 0], mv, this.meshCenter);
-    const scale = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));
-    const r = this.meshRadius * scale;
-    const dist = -c[2];
-    const lightDepths = s.lights.map((l) => -transformPoint([0, 0, 0], view, l.position)[2]);
-    const far = Math.max(dist + r, ...lightDepths) * 1.05 + r * 0.01;
-    const near = Math.max(far * 1e-4, Math.min(dist - r, ...lightDepths.filter((z) => z > 0)) * 0.95);
+    // the mesh's bounding sphere in camera coordinates decides the scale and the near and far planes
+    const center = transformPoint([0, 0, 0], mv, this.meshCenter) as number[];
+    const size = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));
+    const r = this.meshRadius * size;
+    const extent = Math.hypot(center[0], center[1], center[2]) + r;
+    const scale = cameraScale(extent);
+    if (scale !== 1) {
+      // the normal matrix is not scaled: its length is part of what it shows when normals are not re-normalised
+      for (let i = 0; i < 15; i++) if (i % 4 !== 3) mv[i] /= scale;
+    }
+    // near and far from the mesh alone: light gizmos are drawn along their eye ray inside (gizmoPosition)
+    const dist = -center[2] / scale, rs = r / scale;
+    const far = (dist + rs) * 1.05 + rs * 0.01;
+    const near = Math.max(far * 1e-4, (dist - rs) * 0.95);
     const projection = glMat4.perspective(new Float32Array(16), this.options.fovY, aspect, near, far) as Float32Array;
-    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection };
+    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection, scale, center, extent, near, far };
   }
 
-  /** Lights in camera coordinates, float64. */
-  cameraLightPositions(view: Mat4, lights: readonly SceneLight[]): number[][] {
-    return lights.map((l) => transformPoint([0, 0, 0], view, l.position) as number[]);
+  /** Lights as the GPU gets them: scaled camera coordinates, attenuation for scaled distances, far lights brought closer. */
+  gpuLights(frame: Frame, lights: readonly SceneLight[]): GpuLight[] {
+    return lights.map((l) => {
+      const p = transformPoint([0, 0, 0], frame.view, l.position) as number[];
+      return gpuLight({ position: [0, 0, 0], attenuation: [0, 0, 0], moved: false }, p, l.attenuation, frame.center, frame.extent, frame.scale);
+    });
+  }
+
+  /** A light's gizmo: on the light's eye ray (so at the light's place on screen), with its depth inside the frustum. */
+  private gizmoPosition(frame: Frame, light: SceneLight): number[] {
+    const p = (transformPoint([0, 0, 0], frame.view, light.position) as number[]).map((x) => x / frame.scale);
+    const depth = -p[2];
+    if (!(depth > 0)) return p;
+    const clamped = Math.min(frame.far * 0.999, Math.max(frame.near * 1.001, depth));
+    return p.map((x) => x * (clamped / depth));
   }
 
   private chooseProgram(gbuffer: boolean): { program: Program; lights: SceneLight[]; generic: boolean } {
@@ -445,10 +475,11 @@ export class Renderer {
     set3('u_ks', s.material.ks);
     const n = u.get('u_n');
     if (n) gl.uniform1f(n, s.material.n);
-    setArray('u_lightPosition', this.cameraLightPositions(frame.view, lights));
+    const gpu = this.gpuLights(frame, lights);
+    setArray('u_lightPosition', gpu.map((l) => l.position));
     setArray('u_Id', lights.map((l) => l.Id));
     setArray('u_Is', lights.map((l) => l.Is));
-    setArray('u_attenuation', lights.map((l) => l.attenuation));
+    setArray('u_attenuation', gpu.map((l) => l.attenuation));
     const flip = u.get('u_flipBackFaces');
     if (flip) gl.uniform1i(flip, o.backFaces === 'flip' ? 1 : 0);
     const renorm = u.get('u_renormalize');
@@ -504,9 +535,8 @@ export class Renderer {
     gl.uniform1f(p.uniforms.get('u_size') ?? null, 14 * Math.min(2, window.devicePixelRatio || 1));
     gl.uniform1i(p.uniforms.get('u_round') ?? null, 1);
     gl.disable(gl.DEPTH_TEST);
-    const positions = this.cameraLightPositions(frame.view, this.scene.lights);
-    this.scene.lights.forEach((l, i) => {
-      const pos = positions[i];
+    this.scene.lights.forEach((l) => {
+      const pos = this.gizmoPosition(frame, l);
       gl.uniform3f(p.uniforms.get('u_lightPosition') ?? null, pos[0], pos[1], pos[2]);
       const m = Math.max(l.Id[0], l.Id[1], l.Id[2], 1e-6);
       gl.uniform3f(p.uniforms.get('u_color') ?? null, Math.min(1, l.Id[0] / m), Math.min(1, l.Id[1] / m), Math.min(1, l.Id[2] / m));

@@ -26,6 +26,10 @@ export interface MeasureConfig {
   attenuated?: boolean;
   size?: number;
   mesh?: 'sphere' | 'torus' | 'cube' | 'plane';
+  /** adds an unattenuated light this far away (times scale), up and to the right of the camera */
+  farLight?: number;
+  /** its direction from the sphere's centre (default up and to the right of the camera) */
+  farDirection?: [number, number, number];
 }
 
 /** A sphere scene with `lights` lights spread over the front, scaled by `scale` throughout. */
@@ -45,6 +49,13 @@ export function makeScene(cfg: MeasureConfig) {
       attenuation: (cfg.attenuated ? [0.5, 0.1 / k, 0.05 / (k * k)] : [1, 0, 0]) as [number, number, number],
     };
   });
+  if (cfg.farLight) {
+    const d = cfg.farDirection ?? [0.3, 0.5, 0.8], len = Math.hypot(...d);
+    lights.push({
+      position: d.map((x) => (x / len) * cfg.farLight! * k) as [number, number, number],
+      Id: [0.5, 0.6, 0.7], Is: [1, 1, 1], attenuation: [1, 0, 0],
+    });
+  }
   const ks = cfg.ks ?? 0.8;
   return {
     ambient: [0.2, 0.2, 0.2] as [number, number, number],

@@ -1,4 +1,4 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { appState, settle } from './helpers';
 
 test('an unexpected exception shows the error boundary; reloading keeps the scene', async ({ page }) => {
@@ -179,22 +179,70 @@ test('a very slow machine gets a notice with what helps', async ({ page }) => {
   await expect(page.locator('.message-info')).toContainText('ms pro Bild', { timeout: 15_000 });
 });
 
-test('a scene beyond the GPU float32 range gets a message in the view, and the numbers stay right', async ({ page }) => {
+/** The same sphere scene with every length multiplied by k (attenuation per length and per length², when on). */
+function scaledScene(k: number, attenuated = true) {
+  return {
+    ambient: [0.1, 0.1, 0.1],
+    material: { ka: [1, 1, 1], kd: [0.6, 0.5, 0.4], ks: [0.5, 0.5, 0.5], n: 16 },
+    lights: [
+      { position: [2 * k, 2 * k, 3 * k], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: attenuated ? [0.5, 0.1 / k, 0.02 / (k * k)] : [1, 0, 0] },
+      { position: [-3 * k, 1 * k, 2 * k], Id: [0.3, 0.4, 0.8], Is: [0.5, 0.5, 0.5] },
+    ],
+    camera: { eye: [0, 0, 4 * k], target: [0, 0, 0], up: [0, 1, 0] },
+    model: [k, 0, 0, 0, 0, k, 0, 0, 0, 0, k, 0, 0, 0, 0, 1],
+    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }], // object coordinates: (0, 0, k) in the world
+  };
+}
+
+async function importScene(page: Page, name: string, scene: unknown): Promise<Uint8Array> {
+  await page.locator('#scene-import').setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  await settle(page);
+  return Uint8Array.from(await page.evaluate(() => Array.from((window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas())));
+}
+
+test('scenes beyond float32 (1e100 and 1e-100) draw the same image as at scale 1, and the numbers stay right', async ({ page }) => {
   await page.goto('/');
   await settle(page);
-  const scene = {
-    ambient: [0.1, 0.1, 0.1],
-    material: { ka: [1, 1, 1], kd: [0.5, 0.5, 0.5], ks: [0.5, 0.5, 0.5], n: 8 },
-    lights: [{ position: [1e39, 2e39, 3e39], Id: [1, 1, 1], Is: [1, 1, 1] }],
-    camera: { eye: [0, 0, 4], target: [0, 0, 0], up: [0, 1, 0] },
-    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
-  };
-  await page.locator('#scene-import').setInputFiles({ name: 'huge.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  // scene files cap c2 and c3 at 1e12, so the tiny scene is compared without attenuation
+  for (const [k, attenuated] of [[1e100, true], [1e-100, false]] as const) {
+    const reference = await importScene(page, 'one.json', scaledScene(1, attenuated));
+    let lit = 0;
+    for (let i = 0; i < reference.length; i += 4) if (reference[i] > 60) lit++;
+    expect(lit).toBeGreaterThan(2000);
+    const px = await importScene(page, `scaled-${k}.json`, scaledScene(k, attenuated));
+    await expect(page.locator('.message-info').filter({ hasText: `scaled-${k}.json` })).toBeVisible();
+    await expect(page.locator('.view3d-message')).toBeHidden();
+    let worst = 0;
+    for (let i = 0; i < px.length; i++) worst = Math.max(worst, Math.abs(px[i] - reference[i]));
+    expect(worst, `scale ${k}: largest channel difference`).toBeLessThanOrEqual(1);
+    const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
+    expect(NdotL).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
+  }
+});
+
+test('a light 1e39 away lights the sphere like a light 1e6 away (the direction is what counts)', async ({ page }) => {
+  await page.goto('/');
   await settle(page);
+  const at = (d: number) => ({ ...scaledScene(1), lights: [{ position: [d / Math.sqrt(3), d / Math.sqrt(3), d / Math.sqrt(3)], Id: [1, 1, 1], Is: [1, 1, 1] }] });
+  const near = await importScene(page, 'near.json', at(1e6));
+  const far = await importScene(page, 'far.json', at(1e39));
+  await expect(page.locator('.view3d-message')).toBeHidden();
+  let worst = 0, lit = 0;
+  for (let i = 0; i < far.length; i++) worst = Math.max(worst, Math.abs(far[i] - near[i]));
+  for (let i = 0; i < far.length; i += 4) if (far[i] > 100) lit++;
+  expect(lit).toBeGreaterThan(1000);
+  expect(worst).toBeLessThanOrEqual(1);
+});
+
+test('what cannot fit float32 (un-normalised normals of a 1e-100 model) gets a message in the view instead of NaN pixels', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await page.locator('#normal-controls [data-control="renormalize"] input').uncheck();
+  await importScene(page, 'tiny.json', scaledScene(1e-100, false));
   await expect(page.locator('.view3d-message')).toBeVisible();
-  await expect(page.locator('.view3d-message')).toContainText('zu groß');
+  await expect(page.locator('.view3d-message')).toContainText('float32');
   const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
-  expect(NdotL).toBeCloseTo(3 / Math.hypot(1, 2, 3), 9);
+  expect(NdotL).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
   // back to a normal scene: the view draws again
   await page.locator('#preset').selectOption('sphere');
   await settle(page);

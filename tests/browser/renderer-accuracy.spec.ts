@@ -28,6 +28,11 @@ test.describe('GPU image against the float64 reference', () => {
     ['16 lights, attenuated', { lights: 16, n: 64, attenuated: true }],
     ['scale 1e-3', { n: 200, scale: 1e-3, attenuated: true }],
     ['scale 1e4', { n: 200, scale: 1e4, attenuated: true }],
+    ['scale 1e100 (beyond float32, conditioned)', { n: 200, scale: 1e100, attenuated: true }],
+    ['scale 1e-100 (below float32, conditioned)', { n: 200, scale: 1e-100, attenuated: true }],
+    ['a light 1e39 away, unattenuated', { n: 64, farLight: 1e39 }],
+    ['a light 1e5 beyond the sphere (near and far planes from the mesh alone)', { n: 64, farLight: 1e5, farDirection: [0.3, 0.9, -0.3] }],
+    ['scale 1e120 with a light 1e25 scene sizes away', { n: 64, scale: 1e120, attenuated: true, farLight: 1e25 }],
     ['specular only', { n: 50, terms: 'specular' }],
     ['generic program, 5 lights', { lights: 5, n: 100, program: 'generic' }],
   ];

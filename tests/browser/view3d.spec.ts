@@ -210,3 +210,31 @@ test('term views, the overexposure hatching, the normals hedgehog and back-face 
   await settle(page);
   expect(await imageSum(page)).toBeLessThan(flipped);
 });
+
+test('a light gizmo is drawn where the light is on screen, even far beyond the mesh', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const probe = async (position: number[]) => {
+    await page.evaluate((p) => {
+      const app = (window as unknown as { phongLab: { store: { update(f: (d: { lights: { position: number[]; Id: number[] }[] }) => void): void } } }).phongLab;
+      app.store.update((d) => { d.lights[0].position = p; d.lights[0].Id = [1, 0, 0]; });
+    }, position);
+    await settle(page);
+    return page.evaluate((p) => {
+      const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null; renderer: { canvas: HTMLCanvasElement; readCanvas(): Uint8Array } } } }).phongLab;
+      const at = app.view.project(p)!;
+      const c = app.view.renderer.canvas;
+      const k = c.width / c.clientWidth;
+      const x = Math.round(at[0] * k), y = c.height - 1 - Math.round(at[1] * k);
+      const px = app.view.renderer.readCanvas();
+      const i = (y * c.width + x) * 4;
+      return [px[i], px[i + 1], px[i + 2]];
+    }, position);
+  };
+  // a light well inside the frustum, and one 300 units beyond the sphere (past the far plane the mesh needs)
+  for (const position of [[1.5, 1, 2], [60, 40, -300]]) {
+    const [r, g, b] = await probe(position);
+    expect(r, `gizmo at ${position}`).toBeGreaterThan(200);
+    expect(g).toBeLessThan(80);
+    expect(b).toBeLessThan(80);
+  }
+});
