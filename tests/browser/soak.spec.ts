@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { chromiumArgs, findChromium } from './find-chromium';
 import { settle } from './helpers';
@@ -17,13 +18,13 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     const r = (window as unknown as { phongLab: { view: { renderer: { draw(): void; gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
     const px = new Uint8Array(4);
     const times: number[] = [];
-    for (let i = 0; i < 15; i++) {
+    for (let i = 0; i < 31; i++) {
       const t0 = performance.now();
       r.draw();
       r.gl.readPixels(0, 0, 1, 1, r.gl.RGBA, r.gl.UNSIGNED_BYTE, px);
       times.push(performance.now() - t0);
     }
-    return times.sort((a, b) => a - b)[7];
+    return times.sort((a, b) => a - b)[15];
   });
   const heap = () => page.evaluate(async () => {
     const g = (window as unknown as { gc?: () => void }).gc;
@@ -34,18 +35,63 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   });
   const presets = ['sphere', 'shinyThree', 'fiveLights', 'reflection', 'scaled'];
   const meshes = ['uvSphere', 'torus', 'teapot', 'cube', 'icoSphere'];
+  const goodScene = readFileSync(new URL('../../examples/reflection.json', import.meta.url));
+  const canvas = page.locator('.view3d-canvas');
+  /** every range slider, checkbox and select the controls declare, by its data-param */
+  const controls = await page.evaluate(() => Array.from(document.querySelectorAll<HTMLInputElement | HTMLSelectElement>('input[type="range"][data-param], input[type="checkbox"][data-param], select[data-param]'))
+    .map((e) => e.dataset.param!).filter((id) => id !== 'mesh' && id !== 'detail'));
+  expect(controls.length).toBeGreaterThan(20);
+  const touch = async (id: string) => {
+    const el = page.locator(`[data-param="${id}"]`).first();
+    if (!(await el.isVisible())) return;
+    const kind = await el.evaluate((e) => (e instanceof HTMLSelectElement ? 'select' : (e as HTMLInputElement).type));
+    if (kind === 'select') {
+      const options = await el.evaluate((e) => Array.from((e as HTMLSelectElement).options).map((o) => o.value));
+      await el.selectOption(options[(options.indexOf(await el.inputValue()) + 1) % options.length]);
+    } else if (kind === 'checkbox') {
+      await el.click();
+      await el.click();
+    } else {
+      await el.focus();
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowRight');
+    }
+  };
+  const dragLight3d = async () => {
+    const b = (await canvas.boundingBox())!;
+    const at = await page.evaluate(() => {
+      const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+      return app.store.state.lights.length ? app.view.project(app.store.state.lights[0].position) : null;
+    });
+    if (!at || at[0] < 5 || at[1] < 5 || at[0] > b.width - 5 || at[1] > b.height - 5) return;
+    await page.mouse.move(b.x + at[0], b.y + at[1]);
+    await page.mouse.down();
+    await page.mouse.move(b.x + at[0] - 20, b.y + at[1] + 15, { steps: 4 });
+    await page.mouse.move(b.x + at[0], b.y + at[1], { steps: 4 });
+    await page.mouse.up();
+  };
+  const dragLight2d = async () => {
+    const handle = page.locator('svg.lab2d [data-handle="light"]').first();
+    if (!(await handle.count()) || !(await handle.isVisible())) return;
+    // the lab redraws its SVG on every change: a handle found a moment ago may have been replaced
+    const h = await handle.boundingBox();
+    if (!h) return;
+    await page.mouse.move(h.x + h.width / 2, h.y + h.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(h.x + h.width / 2 + 12, h.y + h.height / 2 - 8, { steps: 4 });
+    await page.mouse.up();
+    await handle.focus();
+    await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowLeft');
+  };
   const round = async (i: number) => {
     await page.locator('#preset').selectOption(presets[i % presets.length]);
-    const slider = page.locator('[data-param="n"]');
-    await slider.focus();
-    for (let k = 0; k < 5; k++) await page.keyboard.press(k % 2 ? 'ArrowLeft' : 'ArrowRight');
+    // four of the declared controls per round, so every parameter is changed again and again
+    for (let k = 0; k < 4; k++) await touch(controls[(i * 4 + k) % controls.length]);
     await page.locator('[data-control="mesh"] select').selectOption(meshes[i % meshes.length]);
-    const handle = page.locator('svg.lab2d [data-handle="light"]');
-    if (await handle.count()) {
-      await handle.focus();
-      await page.keyboard.press('ArrowUp');
-      await page.keyboard.press('ArrowLeft');
-    }
+    await dragLight3d();
+    await dragLight2d();
     if (i % 3 === 0) await page.locator('#lang-toggle').click();
     if (i % 4 === 0) {
       await page.locator('body').press('p');
@@ -56,27 +102,49 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     if (i % 7 === 0) {
       await page.locator('#scene-import').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"ambient": [1,2]}') });
     }
+    if (i % 7 === 3) {
+      await page.locator('#scene-import').setInputFiles({ name: 'reflection.json', mimeType: 'application/json', buffer: goodScene });
+    }
     await settle(page);
+  };
+  /** the same view at the start and the end: the sphere preset on the UV sphere with the first render settings */
+  type Settings = { render: Record<string, unknown>; detail: number; lang: string };
+  const initial = await page.evaluate(() => {
+    const s = (window as unknown as { phongLab: { store: { state: { render: Record<string, unknown>; detail: number; lang: string } } } }).phongLab.store.state;
+    return JSON.stringify({ render: s.render, detail: s.detail, lang: s.lang });
+  });
+  const baselineFrame = async () => {
+    await page.evaluate((json) => {
+      const v = JSON.parse(json) as Settings;
+      (window as unknown as { phongLab: { store: { update(f: (d: Settings) => void): void } } }).phongLab.store.update((d) => { d.render = v.render; d.detail = v.detail; d.lang = v.lang; });
+    }, initial);
+    await page.locator('#preset').selectOption('sphere');
+    await page.locator('[data-control="mesh"] select').selectOption('uvSphere');
+    await settle(page);
+    // the least of three medians: a background hiccup can only make a median slower
+    return Math.min(await frameMs(), await frameMs(), await frameMs());
   };
   // warm-up: every preset, mesh and variant once
   for (let i = 0; i < 10; i++) await round(i);
-  const startFrame = await frameMs();
-  const samples: number[] = [await heap()];
+  const startFrame = await baselineFrame();
+  const samples: Array<[number, number]> = [[0, await heap()]];
   const t0 = Date.now();
   let i = 10;
   while (Date.now() - t0 < seconds * 1000) {
     await round(i++);
-    if (i % 10 === 0) samples.push(await heap());
+    if (i % 10 === 0) samples.push([(Date.now() - t0) / 1000, await heap()]);
   }
-  await page.locator('#preset').selectOption('sphere');
-  await page.locator('[data-control="mesh"] select').selectOption('uvSphere');
-  await settle(page);
-  samples.push(await heap());
-  const endFrame = await frameMs();
-  const growthMB = (samples[samples.length - 1] - samples[0]) / 1e6;
-  console.log(`soak: ${i - 10} rounds in ${seconds} s; heap ${(samples[0] / 1e6).toFixed(1)} → ${(samples[samples.length - 1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×)`);
+  const endFrame = await baselineFrame();
+  samples.push([(Date.now() - t0) / 1000, await heap()]);
+  const growthMB = (samples[samples.length - 1][1] - samples[0][1]) / 1e6;
+  // the trend: a least-squares line through the samples, over the whole run
+  const mt = samples.reduce((a, [t]) => a + t, 0) / samples.length, mh = samples.reduce((a, [, h]) => a + h, 0) / samples.length;
+  const slope = samples.reduce((a, [t, h]) => a + (t - mt) * (h - mh), 0) / Math.max(1e-9, samples.reduce((a, [t]) => a + (t - mt) ** 2, 0));
+  const trendMB = (slope * seconds) / 1e6;
+  console.log(`soak: ${i - 10} rounds in ${seconds} s over ${controls.length} controls; heap ${(samples[0][1] / 1e6).toFixed(1)} → ${(samples[samples.length - 1][1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB, trend ${trendMB.toFixed(2)} MB over the run, ${samples.length} samples); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×)`);
   expect(errors).toEqual([]);
   expect(growthMB).toBeLessThan(5);
+  expect(trendMB).toBeLessThan(5);
   // frame time: asserted within 10 % only in the long soak (a 2-minute run on this machine is too noisy for it)
   if (seconds >= 1800) expect(endFrame / startFrame).toBeLessThan(1.1);
 });
