@@ -229,9 +229,13 @@ export class Controls {
         if (lightParams.includes(p) && !this.store.state.lights[light()]) return;
         this.store.update((d) => p.set(d, v, light()));
       };
+      // slider events are coalesced to one update per frame (Store.updateSoon)
       range.addEventListener('input', () => {
         const v = p.log ? logToValue(Number(range.value) / 1000, p.max) : Number(range.value);
-        apply(v);
+        const li = light();
+        this.store.updateSoon(`${p.id}:${li}`, (d) => {
+          if (!lightParams.includes(p) || d.lights[li]) p.set(d, v, li);
+        });
       });
       num.addEventListener('change', () => {
         const v = this.parse(num.value);
@@ -293,7 +297,18 @@ export class Controls {
         }
         this.store.update((d) => p.set(d, cur, light()));
       };
-      range.addEventListener('input', () => apply(Number(range.value)));
+      range.addEventListener('input', () => {
+        const v = Number(range.value);
+        // the eye is checked against the target and up vector at once; other sliders are coalesced per frame
+        if (p.id === 'eye') return apply(v);
+        const li = light();
+        this.store.updateSoon(`${p.id}:${li}:${c}`, (d) => {
+          if (lightParams.includes(p) && !d.lights[li]) return;
+          const cur = [...p.get(d, li)] as [number, number, number];
+          cur[c] = v;
+          p.set(d, cur, li);
+        });
+      });
       num.addEventListener('change', () => {
         const v = this.parse(num.value);
         if (!Number.isFinite(v) || v < p.min || v > p.max) {

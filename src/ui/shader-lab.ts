@@ -70,8 +70,13 @@ export class ShaderLab {
   compiles = 0;
 
   constructor(root: HTMLElement, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+    let raw: string | null = null;
     try {
-      const raw = localStorage.getItem(storageKey);
+      raw = localStorage.getItem(storageKey);
+    } catch {
+      // no storage at all (private mode): the exercise panel says so for the whole app
+    }
+    try {
       if (raw !== null) {
         const v = JSON.parse(raw) as unknown;
         const ok = typeof v === 'object' && v !== null && (v as Stored).version === 1 && typeof (v as Stored).code === 'object' && (v as Stored).code !== null &&

@@ -137,6 +137,9 @@ export type Listener = (state: AppState, previous: AppState) => void;
 
 export class Store {
   private listeners = new Set<Listener>();
+  /** changes waiting for the next animation frame, by key (a later change with the same key replaces the earlier) */
+  private queued = new Map<string, (draft: AppState) => void>();
+  private flushRequest: ReturnType<typeof setTimeout> | number | null = null;
   constructor(public state: AppState) {}
 
   subscribe(fn: Listener): () => void {
@@ -144,18 +147,57 @@ export class Store {
     return () => this.listeners.delete(fn);
   }
 
-  /** Replaces the state by a changed copy (structuredClone keeps nested arrays apart). */
+  /** Replaces the state by a changed copy (structuredClone keeps nested arrays apart); queued changes go first. */
   update(change: (draft: AppState) => void): void {
+    const queued = this.takeQueued();
     const previous = this.state;
     const draft = structuredClone(previous);
+    for (const q of queued) q(draft);
     change(draft);
     this.state = draft;
     for (const fn of this.listeners) fn(draft, previous);
   }
 
+  /**
+   * Queues a change for the next animation frame. However many events arrive
+   * (a slider flooded with 1000 input events a second), the app then does one
+   * update, and so one frame of work, per frame; the last value of each key wins.
+   */
+  updateSoon(key: string, change: (draft: AppState) => void): void {
+    this.queued.delete(key);
+    this.queued.set(key, change);
+    if (this.flushRequest === null) {
+      const raf = globalThis.requestAnimationFrame as ((f: () => void) => number) | undefined;
+      this.flushRequest = raf ? raf(() => this.flush()) : setTimeout(() => this.flush(), 16);
+    }
+  }
+
+  /** Applies queued changes now (nothing happens when none are queued). */
+  flush(): void {
+    if (this.queued.size) this.update(() => {});
+  }
+
+  /** Whether changes are waiting for the next frame. */
+  get pending(): boolean {
+    return this.queued.size > 0;
+  }
+
   replace(next: AppState): void {
+    // a whole new state makes earlier queued edits moot
+    this.takeQueued();
     const previous = this.state;
     this.state = next;
     for (const fn of this.listeners) fn(next, previous);
+  }
+
+  private takeQueued(): Array<(draft: AppState) => void> {
+    if (this.flushRequest !== null) {
+      if (typeof this.flushRequest === 'number' && globalThis.cancelAnimationFrame) globalThis.cancelAnimationFrame(this.flushRequest);
+      else clearTimeout(this.flushRequest as ReturnType<typeof setTimeout>);
+      this.flushRequest = null;
+    }
+    const list = [...this.queued.values()];
+    this.queued.clear();
+    return list;
   }
 }

@@ -86,36 +86,55 @@ test('losing the WebGL context 20 times in a row leaks nothing and the image com
   expect(perRestore[perRestore.length - 1]).toBeLessThanOrEqual(6);
 });
 
-test('a flood of slider events queues at most one frame of work per animation frame', async ({ page }) => {
+test('a flood of 1000 slider events per second for 10 s queues at most one frame of work per animation frame', async ({ page }) => {
+  test.setTimeout(60_000);
   await page.goto('/');
   await settle(page);
   const r = await page.evaluate(async () => {
-    const app = (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void }; view: { renderer: { stats: { frames: number } } } } }).phongLab;
+    const app = (window as unknown as { phongLab: { store: { state: { material: { n: number } } }; view: { renderer: { stats: { frames: number }; pending: boolean } } } }).phongLab;
     const slider = document.querySelector<HTMLInputElement>('[data-param="n"]')!;
     let rafs = 0;
     let running = true;
-    const count = () => { rafs++; if (running) requestAnimationFrame(count); };
+    let pendingAtFrame = 0;
+    const count = () => {
+      rafs++;
+      if (app.view.renderer.pending) pendingAtFrame++;
+      if (running) requestAnimationFrame(count);
+    };
     requestAnimationFrame(count);
     const start = app.view.renderer.stats.frames;
     const t0 = performance.now();
-    let events = 0;
-    // bursts of 100 input events every 100 ms for 2 s (1000 per second)
-    while (performance.now() - t0 < 2000) {
-      for (let k = 0; k < 100; k++) {
-        slider.value = String(Math.floor(Math.random() * 1000));
+    let events = 0, last = 0;
+    // 1000 input events per second for 10 s: every few milliseconds, as many as are due by then
+    // (while a frame is drawn, events pile up and arrive together, as they would from a real device)
+    while (events < 10_000) {
+      const due = Math.min(10_000, Math.floor(performance.now() - t0));
+      while (events < due) {
+        last = 1 + Math.floor(Math.random() * 999);
+        slider.value = String(last);
         slider.dispatchEvent(new Event('input', { bubbles: true }));
         events++;
       }
-      await new Promise((res) => setTimeout(res, 100));
+      await new Promise((res) => setTimeout(res, 4));
     }
     running = false;
     await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
-    void app.store;
-    return { frames: app.view.renderer.stats.frames - start, rafs, events };
+    const n = app.store.state.material.n;
+    const idle = !app.view.renderer.pending;
+    // the last value won: sending it once more changes nothing (the slider is logarithmic, so compare states)
+    slider.value = String(last);
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    return { frames: app.view.renderer.stats.frames - start, rafs, events, n, again: app.store.state.material.n, idle, pendingAtFrame, seconds: (performance.now() - t0) / 1000 };
   });
-  expect(r.events).toBeGreaterThanOrEqual(1000);
-  // however many events, never more frames than animation frames
+  console.log(`flood: ${r.events} events, ${r.rafs} animation frames, ${r.frames} frames drawn`);
+  expect(r.events).toBe(10_000);
+  expect(r.seconds).toBeLessThan(12);
+  // however many events, never more frames than animation frames, and the last value wins
+  expect(r.frames).toBeGreaterThan(0);
   expect(r.frames).toBeLessThanOrEqual(r.rafs + 1);
+  expect(r.n).toBe(r.again);
+  // nothing is left queued once the flood stops
+  expect(r.idle).toBe(true);
 });
 
 test('context loss in the middle of a mesh switch and of a variant warm-up is recovered', async ({ page }) => {
@@ -281,5 +300,41 @@ test('context loss during a drag: the drag goes on, the view comes back', async 
     return n;
   });
   expect(lit).toBeGreaterThan(1000);
+  expect(errors).toEqual([]);
+});
+
+test('without localStorage (private mode) the app works, says so, and keeps everything for the page', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // as Chromium does when site data is blocked: touching localStorage throws
+  await page.addInitScript(() => {
+    Object.defineProperty(window, 'localStorage', { configurable: true, get() { throw new DOMException('The operation is insecure.', 'SecurityError'); } });
+  });
+  await page.goto('/');
+  await settle(page);
+  await expect(page.locator('.message-info').filter({ hasText: 'keinen lokalen Speicher' })).toBeVisible();
+  // the 3D view draws
+  const lit = await page.evaluate(() => {
+    const px = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas();
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] > 60) n++;
+    return n;
+  });
+  expect(lit).toBeGreaterThan(1000);
+  // a change is kept in the link (the scene cannot go to storage), the exercise grades, the language switches
+  const slider = page.locator('[data-param="n"]');
+  await slider.focus();
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const n = (await appState(page)).material.n;
+  await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#v1\./);
+  await page.locator('[data-action="check"]').click();
+  await expect(page.locator('.exercise-summary')).toBeVisible();
+  await page.locator('#lang-toggle').click();
+  await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+  // a reload with the link restores the scene from the link alone
+  await page.reload();
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(n);
   expect(errors).toEqual([]);
 });
