@@ -33,9 +33,13 @@ const katexOptions = {
   strict: false as const,
 };
 
+let narrowQuery: MediaQueryList | null = null;
+
 /** Renders the equation; on narrow screens in three lines instead of two. */
 export function renderEquation(el: HTMLElement, lang: Language): void {
-  const narrow = (typeof matchMedia === 'function' && matchMedia('(max-width: 700px)').matches) || document.body.classList.contains('presenter');
+  // one MediaQueryList for the page: Chromium keeps every one matchMedia() returns
+  if (!narrowQuery && typeof matchMedia === 'function') narrowQuery = matchMedia('(max-width: 700px)');
+  const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter');
   katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 

@@ -2,6 +2,7 @@
 import type { SolvedPoint } from '../scene/solve';
 import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
 import type { AppState } from './state';
+import { patchChildren } from './patch';
 
 function cell(tag: 'td' | 'th', value: number | readonly number[] | string, lang: Language, cls?: string): HTMLTableCellElement {
   const el = document.createElement(tag) as HTMLTableCellElement;
@@ -76,5 +77,6 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   const wrap = document.createElement('div');
   wrap.className = 'table-wrap';
   wrap.append(table);
-  el.replaceChildren(vectors, wrap);
+  // in place while the lights stay the same: one table for the page, not one per frame
+  patchChildren(el, [vectors, wrap]);
 }

@@ -298,3 +298,24 @@ test('the camera position by numbers, refusing a degenerate camera', async ({ pa
   const eye = (await appState(page)).camera.eye;
   expect(eye[2]).not.toBe(0);
 });
+
+test('the table is updated in place while the lights stay the same, and rebuilt when they change', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  await page.evaluate(() => { (window as unknown as { firstTable: Element }).firstTable = document.querySelector('table.values')!; });
+  const specular = () => page.locator('table.values tbody tr[data-light="0"] .col-specularFactor').getAttribute('data-value');
+  const before = await specular();
+  const slider = page.locator('[data-param="n"]');
+  await slider.focus();
+  for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const after = await specular();
+  expect(after).not.toBe(before);
+  // the same element, with the float64 value of the new state
+  expect(await page.evaluate(() => document.querySelector('table.values') === (window as unknown as { firstTable: Element }).firstTable)).toBe(true);
+  const state = await appState(page);
+  expect(Number(after)).toBe(solveScene(sceneOf(state)).points[0].lights[0].specularFactor);
+  // another light: a new row, so a new table
+  await page.locator('#controls .light-actions button').first().click();
+  await settle(page);
+  await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(state.lights.length + 1);
+});

@@ -113,6 +113,7 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     const s = (window as unknown as { phongLab: { store: { state: { render: Record<string, unknown>; detail: number; lang: string } } } }).phongLab.store.state;
     return JSON.stringify({ render: s.render, detail: s.detail, lang: s.lang });
   });
+  const sizes: string[] = [];
   const baselineFrame = async () => {
     await page.evaluate((json) => {
       const v = JSON.parse(json) as Settings;
@@ -121,15 +122,17 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     await page.locator('#preset').selectOption('sphere');
     await page.locator('[data-control="mesh"] select').selectOption('uvSphere');
     await settle(page);
+    sizes.push(await canvas.evaluate((c: HTMLCanvasElement) => `${c.width}×${c.height}`));
     // the least of three medians: a background hiccup can only make a median slower
     return Math.min(await frameMs(), await frameMs(), await frameMs());
   };
-  // warm-up: every preset, mesh and variant once
-  for (let i = 0; i < 10; i++) await round(i);
+  // warm-up: every preset, mesh and variant once; the long soak also lets the JIT settle (its code is heap too)
+  const warmRounds = seconds >= 600 ? 60 : 10;
+  for (let i = 0; i < warmRounds; i++) await round(i);
   const startFrame = await baselineFrame();
   const samples: Array<[number, number]> = [[0, await heap()]];
   const t0 = Date.now();
-  let i = 10;
+  let i = warmRounds;
   while (Date.now() - t0 < seconds * 1000) {
     await round(i++);
     if (i % 10 === 0) samples.push([(Date.now() - t0) / 1000, await heap()]);
@@ -141,7 +144,9 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   const mt = samples.reduce((a, [t]) => a + t, 0) / samples.length, mh = samples.reduce((a, [, h]) => a + h, 0) / samples.length;
   const slope = samples.reduce((a, [t, h]) => a + (t - mt) * (h - mh), 0) / Math.max(1e-9, samples.reduce((a, [t]) => a + (t - mt) ** 2, 0));
   const trendMB = (slope * seconds) / 1e6;
-  console.log(`soak: ${i - 10} rounds in ${seconds} s over ${controls.length} controls; heap ${(samples[0][1] / 1e6).toFixed(1)} → ${(samples[samples.length - 1][1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB, trend ${trendMB.toFixed(2)} MB over the run, ${samples.length} samples); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×)`);
+  console.log(`soak: ${i - warmRounds} rounds in ${seconds} s over ${controls.length} controls; heap ${(samples[0][1] / 1e6).toFixed(1)} → ${(samples[samples.length - 1][1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB, trend ${trendMB.toFixed(2)} MB over the run, ${samples.length} samples); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×) at ${sizes.join(' and ')} px`);
+  // the same view both times, or the frame times say nothing
+  expect(sizes[1]).toBe(sizes[0]);
   expect(errors).toEqual([]);
   expect(growthMB).toBeLessThan(5);
   expect(trendMB).toBeLessThan(5);
