@@ -24,16 +24,29 @@ export async function cpuThroughput(terms = 10_000_000): Promise<{ termsPerSecon
   obs.observe({ entryTypes: ['gc'] });
   await new Promise((r) => setTimeout(r, 50));
   gcs = 0;
-  let sink = 0;
+  // the loop runs in a plain function, outside the async function's awaits
   const t0 = process.hrtime.bigint();
-  for (let i = 0; i < terms; i++) {
-    P[0] = (i & 1023) * 1e-4;
-    evaluateLight(out, P, N, V, 0, lights[i & 15], material, options);
-    sink += out.specularFactor;
-  }
+  const sink = runTerms(terms, out, P, N, V, lights, material, options);
   const seconds = Number(process.hrtime.bigint() - t0) / 1e9;
   await new Promise((r) => setTimeout(r, 50));
   obs.disconnect();
   if (sink === -1) console.log(sink);
   return { termsPerSecond: terms / seconds, gcDuringLoop: gcs, terms };
+}
+
+function runTerms(
+  terms: number, out: ReturnType<typeof createLightTerm>, P: [number, number, number], N: readonly number[], V: readonly number[],
+  lights: readonly CameraLight[], material: Material, options: { specular: 'lecture'; reflect: 'lecture' },
+): number {
+  // The sink that keeps the work from being optimised away is a Float64Array slot: a plain
+  // `let sink = 0; sink += x` loop variable was boxed by V8 on every iteration (a 16-byte heap
+  // number per term, found with the sampling heap profiler), which is what the earlier reports
+  // of ~20 GCs per 10^7 terms measured. The evaluator itself allocates nothing.
+  const sink = new Float64Array(1);
+  for (let i = 0; i < terms; i++) {
+    P[0] = (i & 1023) * 1e-4;
+    evaluateLight(out, P, N as [number, number, number], V as [number, number, number], 0, lights[i & 15], material, options);
+    sink[0] += out.specularFactor;
+  }
+  return sink[0];
 }

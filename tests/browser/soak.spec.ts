@@ -1,5 +1,5 @@
 import { readFileSync } from 'node:fs';
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { chromiumArgs, findChromium } from './find-chromium';
 import { settle } from './helpers';
 
@@ -14,17 +14,18 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto('/');
   await settle(page);
-  const frameMs = () => page.evaluate(() => {
+  /** ms per frame: the median of 41 samples of four draws and one read-back (which waits for them), divided by four */
+  const frameMs = (p: Page = page) => p.evaluate(() => {
     const r = (window as unknown as { phongLab: { view: { renderer: { draw(): void; gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
     const px = new Uint8Array(4);
     const times: number[] = [];
-    for (let i = 0; i < 31; i++) {
+    for (let i = 0; i < 41; i++) {
       const t0 = performance.now();
-      r.draw();
+      for (let k = 0; k < 4; k++) r.draw();
       r.gl.readPixels(0, 0, 1, 1, r.gl.RGBA, r.gl.UNSIGNED_BYTE, px);
-      times.push(performance.now() - t0);
+      times.push((performance.now() - t0) / 4);
     }
-    return times.sort((a, b) => a - b)[15];
+    return times.sort((a, b) => a - b)[20];
   });
   const heap = () => page.evaluate(async () => {
     const g = (window as unknown as { gc?: () => void }).gc;
@@ -114,17 +115,17 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     return JSON.stringify({ render: s.render, detail: s.detail, lang: s.lang });
   });
   const sizes: string[] = [];
-  const baselineFrame = async () => {
-    await page.evaluate((json) => {
+  const baselineFrame = async (p: Page = page) => {
+    await p.evaluate((json) => {
       const v = JSON.parse(json) as Settings;
       (window as unknown as { phongLab: { store: { update(f: (d: Settings) => void): void } } }).phongLab.store.update((d) => { d.render = v.render; d.detail = v.detail; d.lang = v.lang; });
     }, initial);
-    await page.locator('#preset').selectOption('sphere');
-    await page.locator('[data-control="mesh"] select').selectOption('uvSphere');
-    await settle(page);
-    sizes.push(await canvas.evaluate((c: HTMLCanvasElement) => `${c.width}×${c.height}`));
+    await p.locator('#preset').selectOption('sphere');
+    await p.locator('[data-control="mesh"] select').selectOption('uvSphere');
+    await settle(p);
+    sizes.push(await p.locator('.view3d-canvas').evaluate((c: HTMLCanvasElement) => `${c.width}×${c.height}`));
     // the least of three medians: a background hiccup can only make a median slower
-    return Math.min(await frameMs(), await frameMs(), await frameMs());
+    return Math.min(await frameMs(p), await frameMs(p), await frameMs(p));
   };
   // warm-up: every preset, mesh and variant once; the long soak also lets the JIT settle (its code is heap too)
   const warmRounds = seconds >= 600 ? 60 : 10;
@@ -137,19 +138,33 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     await round(i++);
     if (i % 10 === 0) samples.push([(Date.now() - t0) / 1000, await heap()]);
   }
-  const endFrame = await baselineFrame();
+  let endFrame = await baselineFrame();
   samples.push([(Date.now() - t0) / 1000, await heap()]);
+  // The machine drifts over half an hour (other processes, clocks), so the end is also compared with a
+  // fresh page showing the same view, measured now and interleaved with the soaked one: the soaked
+  // app must be as fast as a new one.
+  const fresh = await page.context().newPage();
+  await fresh.goto('/');
+  await settle(fresh);
+  await baselineFrame(fresh);
+  let freshFrame = Infinity;
+  for (let k = 0; k < 5; k++) {
+    endFrame = Math.min(endFrame, await frameMs(page));
+    freshFrame = Math.min(freshFrame, await frameMs(fresh));
+  }
+  await fresh.close();
   const growthMB = (samples[samples.length - 1][1] - samples[0][1]) / 1e6;
   // the trend: a least-squares line through the samples, over the whole run
   const mt = samples.reduce((a, [t]) => a + t, 0) / samples.length, mh = samples.reduce((a, [, h]) => a + h, 0) / samples.length;
   const slope = samples.reduce((a, [t, h]) => a + (t - mt) * (h - mh), 0) / Math.max(1e-9, samples.reduce((a, [t]) => a + (t - mt) ** 2, 0));
   const trendMB = (slope * seconds) / 1e6;
-  console.log(`soak: ${i - warmRounds} rounds in ${seconds} s over ${controls.length} controls; heap ${(samples[0][1] / 1e6).toFixed(1)} → ${(samples[samples.length - 1][1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB, trend ${trendMB.toFixed(2)} MB over the run, ${samples.length} samples); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×) at ${sizes.join(' and ')} px`);
-  // the same view both times, or the frame times say nothing
-  expect(sizes[1]).toBe(sizes[0]);
+  console.log(`soak: ${i - warmRounds} rounds in ${seconds} s over ${controls.length} controls; heap ${(samples[0][1] / 1e6).toFixed(1)} → ${(samples[samples.length - 1][1] / 1e6).toFixed(1)} MB (${growthMB.toFixed(2)} MB, trend ${trendMB.toFixed(2)} MB over the run, ${samples.length} samples); frame ${startFrame.toFixed(1)} → ${endFrame.toFixed(1)} ms (${(endFrame / startFrame).toFixed(2)}×), a fresh page now ${freshFrame.toFixed(1)} ms (soaked/fresh ${(endFrame / freshFrame).toFixed(2)}×), at ${sizes.join(', ')} px`);
+  // the same view every time, or the frame times say nothing
+  expect(new Set(sizes).size).toBe(1);
   expect(errors).toEqual([]);
   expect(growthMB).toBeLessThan(5);
   expect(trendMB).toBeLessThan(5);
-  // frame time: asserted within 10 % only in the long soak (a 2-minute run on this machine is too noisy for it)
-  if (seconds >= 1800) expect(endFrame / startFrame).toBeLessThan(1.1);
+  // frame time, soaked against fresh: asserted within 10 % only in the long soak (a 2-minute run on
+  // this machine is too noisy for it); end against start is reported above
+  if (seconds >= 1800) expect(endFrame / freshFrame).toBeLessThan(1.1);
 });
