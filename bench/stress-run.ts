@@ -74,8 +74,8 @@ matrices; zero attenuation denominators; both specular modes, both R formulas, P
 
 **${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
 **${cpu.gcDuringLoop}** garbage collections during ${cpu.terms.toLocaleString('en')} terms: ${cpu.gcDuringLoop <= 1
-  ? 'evaluation allocates nothing.'
-  : `something in the loop still allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average, less than one boxed number per term). The functions take \`out\` arguments and create no arrays or objects themselves; a simplified copy of the same arithmetic runs without collections, so the source is a value the optimiser keeps boxed in the full function, not yet tracked down. **Target not met.**`}
+  ? 'evaluation allocates nothing (the sampling heap profiler, counting objects that minor GCs collect, finds none in `evaluateLight`; an earlier report of ~20 collections came from the benchmark loop\'s own boxed accumulator).'
+  : `something in the loop allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average). Find it with the inspector's \`HeapProfiler.startSampling\` and \`includeObjectsCollectedByMinorGC\`. **Target not met.**`}
 
 ## GPU error by n and highlight strength (per-fragment Phong, float G-buffer, interior pixels, in 1/255)
 

@@ -6,7 +6,8 @@ import { settle } from './helpers';
 // `npm test` soaks for 2 minutes; `npm run soak` for 30 (SOAK_SECONDS=1800).
 const seconds = Number(process.env.SOAK_SECONDS ?? 120);
 test.use({ launchOptions: { executablePath: findChromium(), args: [...chromiumArgs, '--enable-precise-memory-info', '--js-flags=--expose-gc'] } });
-test.setTimeout((seconds + 120) * 1000);
+// the warm-up (60 rounds in the long run) and the measurements at both ends come on top of the soak itself
+test.setTimeout((seconds + 600) * 1000);
 
 test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`, async ({ page }) => {
   const errors: string[] = [];
