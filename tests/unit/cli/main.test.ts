@@ -103,7 +103,9 @@ describe('phong-lab solve', () => {
   });
 });
 
-describe('npx phong-lab (the installed command)', () => {
+// each case starts npx and compiles the CLI with tsx: seconds on a cold or busy machine, so vitest's
+// 5-second default is too tight (the subprocess has its own 60-second limit)
+describe('npx phong-lab (the installed command)', { timeout: 90_000 }, () => {
   it('runs with no build step and prints only JSON on stdout', () => {
     const r = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: example, encoding: 'utf8', timeout: 60_000 });
     expect(r.status).toBe(0);
