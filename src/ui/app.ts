@@ -19,6 +19,7 @@ import { ExercisePanel, QuizPanel } from './exercise-panel';
 import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import { ShaderLab } from './shader-lab';
+import { LazyPanels } from './lazy-panels';
 
 const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
@@ -36,6 +37,8 @@ export interface App {
   normalLab: NormalLab;
   presenter: Presenter;
   shaderLab: ShaderLab;
+  /** the panels drawn on demand; `pending` while one shows older numbers than the state */
+  panels: LazyPanels;
 }
 
 export function startApp(doc: Document): App {
@@ -218,26 +221,36 @@ export function startApp(doc: Document): App {
     store.update((d) => { d.lang = next; });
   });
 
-  // the selected point's numbers: computed once per frame, for the equation, table and lab
+  // the selected point's numbers: computed once per frame, for the equation, table and lab;
+  // each panel is drawn when it is on screen, the others when seen or when the interaction pauses
   let solved: SolvedPoint | null = null;
   let frame = 0;
+  const panels = new LazyPanels();
+  panels.add({
+    element: $('live-equation'),
+    render: () => {
+      const s = store.state;
+      if (!solved) return;
+      const k = enabledIndex(s, s.selectedLight);
+      const live = $('live-equation');
+      $('live-heading').textContent = t(s.lang, 'equation.live', { light: k >= 0 ? s.selectedLight + 1 : '–' });
+      renderLive(live, s, solved, k, s.selectedLight + 1);
+      if (solved.lights.length === 0) {
+        const p = doc.createElement('p');
+        p.textContent = t(s.lang, 'equation.noLight');
+        live.append(p);
+      }
+    },
+  });
+  panels.add({ element: $('table'), render: () => { if (solved) renderTable($('table'), store.state, solved); } });
+  panels.add({ element: $('lab2d'), render: () => lab.render(store.state, solved) });
+  panels.add({ element: $('stepper'), render: () => stepper.render(store.state) });
   const refresh = () => {
     frame = 0;
     const s = store.state;
     applyLanguage(s);
     solved = solveScene(sceneOf(s)).points[0];
-    const k = enabledIndex(s, s.selectedLight);
-    const live = $('live-equation');
-    $('live-heading').textContent = t(s.lang, 'equation.live', { light: k >= 0 ? s.selectedLight + 1 : '–' });
-    renderLive(live, s, solved, k, s.selectedLight + 1);
-    if (solved.lights.length === 0) {
-      const p = doc.createElement('p');
-      p.textContent = t(s.lang, 'equation.noLight');
-      live.append(p);
-    }
-    renderTable($('table'), s, solved);
-    lab.render(s, solved);
-    stepper.render(s);
+    panels.refresh();
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
   };
   // the URL and localStorage follow the state (debounced; replaceState adds no history entries)
@@ -281,7 +294,7 @@ export function startApp(doc: Document): App {
   });
   if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, panels };
   // the lab compiles its stage once the page is up (and not before the first frame)
   requestAnimationFrame(() => shaderLab.compileNow());
   (window as unknown as { phongLab: App }).phongLab = app;

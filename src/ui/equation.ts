@@ -43,51 +43,103 @@ export function renderEquation(el: HTMLElement, lang: Language): void {
   katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 
-function v3(v: readonly number[], lang: Language, digits = 3): string {
-  return `\\left(${v.map((x) => num(x, lang, digits)).join(lang === 'de' ? ';\\, ' : ',\\, ')}\\right)`;
+/**
+ * The separator between function arguments and between vector components:
+ * a semicolon in German, where the comma is the decimal mark ("max(0; 0,882)"
+ * cannot be misread as three arguments), a comma in English.
+ */
+export function argumentSeparator(lang: Language): string {
+  return lang === 'de' ? ';' : ',';
 }
 
+function v3(v: readonly number[], lang: Language, digits = 3): string {
+  return `\\left(${v.map((x) => num(x, lang, digits)).join(`${argumentSeparator(lang)}\\, `)}\\right)`;
+}
+
+/**
+ * A live number. It is typeset as text inside a marked box, so that a later
+ * frame with the same formula and other numbers can patch the digits in place
+ * instead of typesetting the whole line again (see renderLive).
+ */
 function num(x: number, lang: Language, digits = 3): string {
-  return formatNumber(x, lang, digits).replace(',', '{,}');
+  return `\\htmlClass{lv}{\\text{${formatNumber(x, lang, digits).replace('-', '\u2212')}}}`;
 }
 
 /**
  * The equation with the current numbers for one light (index k among the
- * enabled lights) and the sum over all, as TeX lines.
+ * enabled lights) and the sum over all, as TeX lines. "@@" marks where a
+ * long line may break.
  */
 export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, lightNumber: number): string[] {
   const lang = state.lang;
   const m = state.material;
-  const lines = [`${S.Ia} \\cdot ${S.ka} = ${v3(state.ambient, lang)} \\cdot ${v3(m.ka, lang)} = ${v3(p.ambient, lang)}`];
+  const sep = `${argumentSeparator(lang)}\\,`;
+  const lines = [`${S.Ia} \\cdot ${S.ka} = ${v3(state.ambient, lang)} @@ \\cdot ${v3(m.ka, lang)} = ${v3(p.ambient, lang)}`];
   const term = p.lights[k];
   const light = state.lights.filter((l) => l.enabled)[k];
   if (term && light) {
     const i = String(lightNumber);
     const [c1, c2, c3] = light.attenuation;
     lines.push(
-      `${S.fatt(i)} = \\min\\!\\Big(1,\\, \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0,\\, ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} @@ \\cdot ${v3(m.kd, lang)} \\cdot \\max(0,\\, ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0,\\, ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} \\cdot \\max(0,\\, ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
+      `${S.fatt(i)} = \\min\\!\\Big(1${sep} \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0${sep} ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} @@ \\cdot ${v3(m.kd, lang)} @@ \\cdot \\max(0${sep} ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0${sep} ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} @@ \\cdot \\max(0${sep} ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
     );
   }
-  lines.push(`I = ${S.Ia} \\cdot ${S.ka} + \\textstyle\\sum_i (\\text{${t(lang, 'equation.diffuse')}}_i + \\text{${t(lang, 'equation.specular')}}_i) = ${v3(p.I, lang)}`);
+  lines.push(`I = ${S.Ia} \\cdot ${S.ka} + \\textstyle\\sum_i (\\mathrm{${t(lang, 'equation.diffuse')}}_i + \\mathrm{${t(lang, 'equation.specular')}}_i) = ${v3(p.I, lang)}`);
   return lines;
 }
 
-export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: number, lightNumber: number): void {
+const liveNumber = /\\htmlClass\{lv\}\{\\text\{([^}]*)\}\}/g;
+
+/** The formula of a live line without its numbers: equal shapes typeset alike. */
+function shapeOf(tex: string): string {
+  return tex.replace(liveNumber, '#');
+}
+
+/** The layout of a live line: one row per "=", and a break at every "@@" when the panel is narrow. */
+function alignedTeX(tex: string, breakLong: boolean): string {
+  const parts = splitTopLevel(tex);
+  const aligned = parts.length > 1 ? `\\begin{aligned}${parts[0]} &= ${parts.slice(1).join(' \\\\ &= ')}\\end{aligned}` : tex;
+  return aligned.replace(/@@/g, breakLong ? ' \\\\ &\\quad ' : ' ');
+}
+
+/**
+ * Shows the live lines. A line whose formula is unchanged keeps its typeset
+ * boxes and only gets its digits replaced (in the visible HTML and in the
+ * MathML for screen readers): a drag costs text updates, not a KaTeX run.
+ */
+export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: number, lightNumber: number, breakLong = true): void {
   const lines = liveEquationTeX(state, p, k, lightNumber);
-  el.replaceChildren(
-    ...lines.map((tex) => {
-      const div = document.createElement('div');
-      div.className = 'live-line';
-      // one row per "=", so long lines stay readable in a narrow column
-      const parts = splitTopLevel(tex);
-      const aligned = (parts.length > 1 ? `\\begin{aligned}${parts[0]} &= ${parts.slice(1).join(' \\\\ &= ')}\\end{aligned}` : tex)
-        .replace(/@@/g, ' \\\\ &\\quad ');
-      katex.render(aligned, div, { ...katexOptions, displayMode: false });
+  const old = [...el.children].filter((c): c is HTMLElement => c instanceof HTMLElement && c.classList.contains('live-line'));
+  const keep = old.length === lines.length && !el.querySelector(':scope > :not(.live-line)');
+  const divs = lines.map((tex, i) => {
+    const shape = `${breakLong ? 'b' : 'w'}|${shapeOf(tex)}`;
+    const values = [...tex.matchAll(liveNumber)].map((m) => m[1]);
+    const div = keep ? old[i] : document.createElement('div');
+    if (div.dataset.shape === shape && patchNumbers(div, values)) {
+      const source = div.querySelector('.katex-mathml annotation');
+      if (source) source.textContent = alignedTeX(tex, breakLong);
       return div;
-    }),
-  );
+    }
+    div.className = 'live-line';
+    div.dataset.shape = shape;
+    katex.render(alignedTeX(tex, breakLong), div, { ...katexOptions, displayMode: false });
+    return div;
+  });
+  if (!keep) el.replaceChildren(...divs);
+}
+
+/** Replaces the digits of a typeset live line; false when its boxes do not match (then it is typeset anew). */
+function patchNumbers(div: HTMLElement, values: string[]): boolean {
+  const boxes = div.querySelectorAll('.katex-html .lv > .text > .mord');
+  const mtext = div.querySelectorAll('.katex-mathml mtext');
+  if (boxes.length !== values.length || mtext.length !== values.length) return false;
+  values.forEach((v, i) => {
+    if (boxes[i].textContent !== v) boxes[i].textContent = v;
+    if (mtext[i].textContent !== v) mtext[i].textContent = v;
+  });
+  return true;
 }
 
 /** Splits TeX at "=" signs outside braces. */

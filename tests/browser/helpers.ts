@@ -9,9 +9,9 @@ export async function appState(page: Page): Promise<AppState> {
 /** Waits until the app has drawn and is idle (no frame scheduled). */
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => {
-    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
+    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; panels: { pending: boolean }; view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
     const r = app?.view.renderer;
-    return !!app && !app.store.pending && (!r || (!r.pending && r.stats.frames > 0));
+    return !!app && !app.store.pending && !app.panels.pending && (!r || (!r.pending && r.stats.frames > 0));
   }, null, { timeout: 30_000 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }

@@ -1,0 +1,98 @@
+/**
+ * Brings the page's panels up to date without rebuilding the whole page per
+ * frame. A panel on screen is drawn in the frame that changed its inputs; a
+ * panel off screen is only marked stale and drawn when it scrolls into view,
+ * or once the interaction has been quiet for `quietMs` (so the page is never
+ * left stale, and a link, a print or a test reads current numbers).
+ */
+export interface LazyPanel {
+  /** what the panel shows; observed for visibility */
+  element: Element;
+  /** draws the panel from the current state */
+  render: () => void;
+  /** the inputs the panel depends on, as a comparable key; unchanged → no redraw */
+  key?: () => string;
+}
+
+interface Entry extends LazyPanel {
+  visible: boolean;
+  stale: boolean;
+  lastKey: string | null;
+}
+
+export class LazyPanels {
+  private entries: Entry[] = [];
+  private observer: IntersectionObserver | null = null;
+  private quietTimer: ReturnType<typeof setTimeout> | null = null;
+  /** how many panel draws were done, and how many were deferred (for tests and the benchmark) */
+  readonly stats = { drawn: 0, deferred: 0 };
+
+  constructor(private quietMs = 150) {
+    if (typeof IntersectionObserver === 'function') {
+      // a margin so that a panel scrolled just into view is already current
+      this.observer = new IntersectionObserver((records) => {
+        for (const r of records) {
+          const e = this.entries.find((x) => x.element === r.target);
+          if (!e) continue;
+          e.visible = r.isIntersecting;
+          if (e.visible && e.stale) this.draw(e);
+        }
+      }, { rootMargin: '120px' });
+    }
+  }
+
+  add(panel: LazyPanel): void {
+    // until the observer has reported, a panel counts as visible (drawn at once)
+    const e: Entry = { ...panel, visible: true, stale: true, lastKey: null };
+    this.entries.push(e);
+    this.observer?.observe(panel.element);
+  }
+
+  /** Something changed: draw what is visible now, the rest when seen or when quiet. */
+  refresh(): void {
+    let deferred = false;
+    for (const e of this.entries) {
+      e.stale = true;
+      if (e.visible) this.draw(e);
+      else {
+        deferred = true;
+        this.stats.deferred++;
+      }
+    }
+    if (deferred) this.scheduleQuiet();
+  }
+
+  /** Draws every stale panel now, visible or not. */
+  flush(): void {
+    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
+    this.quietTimer = null;
+    for (const e of this.entries) if (e.stale) this.draw(e);
+  }
+
+  /** Whether some panel still shows older numbers than the state. */
+  get pending(): boolean {
+    return this.entries.some((e) => e.stale);
+  }
+
+  private scheduleQuiet(): void {
+    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
+    this.quietTimer = setTimeout(() => {
+      this.quietTimer = null;
+      this.flush();
+    }, this.quietMs);
+  }
+
+  private draw(e: Entry): void {
+    e.stale = false;
+    const key = e.key ? e.key() : null;
+    if (key !== null && key === e.lastKey) return;
+    e.lastKey = key;
+    this.stats.drawn++;
+    e.render();
+  }
+
+  dispose(): void {
+    this.observer?.disconnect();
+    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
+  }
+}
