@@ -13,6 +13,7 @@ import { lookAt, mat4Identity, mat4Invert, mat4Multiply, normalMatrix, normalMat
 import type { Mesh } from '../mesh/types';
 import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
+import type { ViewCamera } from '../scene/observer';
 import { deleteGeometry, drawGeometry, flatGeometry, hedgehogGeometry, smoothGeometry, type Geometry } from './geometry';
 import { ProgramCache, type Program } from './program';
 import { cameraScale, fitsFloat32, gpuLight, type GpuLight } from './conditioning';
@@ -62,6 +63,8 @@ export interface GBuffer {
   /** unit normal used for lighting, camera coordinates */
   normal: Float32Array;
 }
+
+const identity4 = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
 const shadingIndex: Record<ShadingMethod, number> = { flat: 0, gouraud: 1, phong: 2 };
 
@@ -128,11 +131,15 @@ interface Frame {
   modelView: Float32Array;
   normalMatrix: Float32Array;
   projection: Float32Array;
+  /** the same map from scaled camera coordinates to clip space, in float64 (gizmos are placed with it on the CPU) */
+  clipFromCamera: number[];
   /** the power of two camera space is divided by for the GPU */
   scale: number;
   /** the mesh's bounding-sphere centre, float64 camera coordinates, and its camera-space extent |centre| + radius */
   center: number[];
   extent: number;
+  /** the mesh's bounding radius in camera coordinates */
+  radius: number;
   /** near and far planes, in scaled camera coordinates */
   near: number;
   far: number;
@@ -167,6 +174,8 @@ export class Renderer {
   private warmTarget: { fbo: WebGLFramebuffer; rb: WebGLRenderbuffer } | null = null;
   private resizeObserver: ResizeObserver | null = null;
   private listeners: Array<() => void> = [];
+  private observer: ViewCamera | null = null;
+  private showInset = true;
   /** called after each frame (views that overlay the canvas follow it) */
   onFrame: (() => void) | null = null;
 
@@ -257,7 +266,7 @@ export class Renderer {
     const bg = this.options.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const frame = this.frame(this.canvas.width / this.canvas.height);
+    const frame = this.viewFrame(this.canvas.width / this.canvas.height);
     // what conditioning cannot bring into float32 would make every pixel NaN: draw nothing rather than garbage
     this.outOfRange = !fitsFloat32([...frame.modelView, ...frame.projection, ...frame.normalMatrix]);
     if (this.outOfRange) {
@@ -272,10 +281,10 @@ export class Renderer {
       gl.enable(gl.SCISSOR_TEST);
       this.options.normalMatrix = 'model';
       gl.scissor(0, 0, half, h);
-      this.drawMesh(program.program, program.lights, program.generic, this.frame(w / h));
+      this.drawMesh(program.program, program.lights, program.generic, this.viewFrame(w / h));
       this.options.normalMatrix = 'inverseTranspose';
       gl.scissor(half + 2, 0, w - half - 2, h);
-      this.drawMesh(program.program, program.lights, program.generic, this.frame(w / h));
+      this.drawMesh(program.program, program.lights, program.generic, this.viewFrame(w / h));
       this.options.normalMatrix = saved;
       gl.disable(gl.SCISSOR_TEST);
     } else {
@@ -283,6 +292,17 @@ export class Renderer {
     }
     if (this.options.hedgehog) this.drawHedgehog(frame);
     if (this.options.gizmos) this.drawGizmos(frame);
+    const inset = this.insetRect();
+    if (inset) {
+      // the image as the scene's camera sees it: the numbers' own viewpoint, always on screen
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(inset.x, inset.y, inset.width, inset.height);
+      gl.viewport(inset.x, inset.y, inset.width, inset.height);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      this.drawMesh(program.program, program.lights, program.generic, this.frame(inset.width / inset.height));
+      gl.disable(gl.SCISSOR_TEST);
+      gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    }
     this.stats.frames++;
     if (program.generic) this.stats.genericFrames++;
     this.onFrame?.();
@@ -381,8 +401,56 @@ export class Renderer {
     const dist = -center[2] / scale, rs = r / scale;
     const far = (dist + rs) * 1.05 + rs * 0.01;
     const near = Math.max(far * 1e-4, (dist - rs) * 0.95);
-    const projection = glMat4.perspective(new Float32Array(16), this.options.fovY, aspect, near, far) as Float32Array;
-    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection, scale, center, extent, near, far };
+    const clip = glMat4.perspective(new Array<number>(16) as unknown as glMat4, this.options.fovY, aspect, near, far) as unknown as number[];
+    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection: Float32Array.from(clip), clipFromCamera: clip, scale, center, extent, radius: r, near, far };
+  }
+
+  /**
+   * The frame as the view shows it: through the scene's camera, or from the
+   * observer. Lighting stays in the scene camera's coordinates either way; only
+   * the map to clip space changes: Projection_obs · View_obs · View⁻¹ · scale.
+   */
+  viewFrame(aspect: number): Frame {
+    const frame = this.frame(aspect);
+    const o = this.observer;
+    if (!o) return frame;
+    const viewInverse = mat4Invert(mat4Identity(), frame.view);
+    if (!viewInverse) return frame;
+    const observerFromCamera = mat4Multiply(mat4Identity(), lookAt(mat4Identity(), o.eye, o.target, o.up), viewInverse);
+    const c = transformPoint([0, 0, 0], observerFromCamera, frame.center as unknown as [number, number, number]);
+    const dist = -c[2], r = frame.radius;
+    const far = Math.max((dist + r) * 1.05 + r * 0.01, r * 1e-3);
+    const near = Math.max(far * 1e-4, (dist - r) * 0.95);
+    const proj = glMat4.perspective(new Array<number>(16) as unknown as glMat4, this.options.fovY, aspect, near, far) as unknown as number[];
+    const m = mat4Multiply(mat4Identity(), proj, observerFromCamera);
+    for (let i = 0; i < 12; i++) m[i] *= frame.scale;
+    // clip coordinates are homogeneous: one power of two for the whole matrix keeps it inside float32
+    let big = 0;
+    for (const x of m) big = Math.max(big, Math.abs(x));
+    const k = big > 0 && Number.isFinite(big) ? 2 ** -Math.round(Math.log2(big)) : 1;
+    for (let i = 0; i < 16; i++) m[i] *= k;
+    return { ...frame, projection: Float32Array.from(m), clipFromCamera: Array.from(m), near, far };
+  }
+
+  /**
+   * Sets where the view is seen from: null shows the scene's camera image;
+   * an observer shows the scene from outside, with the camera's own image as
+   * an inset in the lower right corner when `inset` is on.
+   */
+  setViewpoint(observer: ViewCamera | null, inset = true): void {
+    const same = JSON.stringify(observer) === JSON.stringify(this.observer) && inset === this.showInset;
+    this.observer = observer ? { eye: [...observer.eye], target: [...observer.target], up: [...observer.up] } : null;
+    this.showInset = inset;
+    if (!same) this.requestDraw();
+  }
+
+  /** The inset's rectangle in canvas pixels (GL: from the lower left), or null when there is none. */
+  insetRect(): { x: number; y: number; width: number; height: number } | null {
+    if (!this.observer || !this.showInset) return null;
+    const w = this.canvas.width, h = this.canvas.height;
+    const width = Math.max(2, Math.round(w * 0.3)), height = Math.max(2, Math.round((width * h) / w));
+    const margin = Math.round(Math.min(w, h) * 0.02);
+    return { x: w - width - margin, y: margin, width, height };
   }
 
   /** Lights as the GPU gets them: scaled camera coordinates, attenuation for scaled distances, far lights brought closer. */
@@ -393,13 +461,17 @@ export class Renderer {
     });
   }
 
-  /** A light's gizmo: on the light's eye ray (so at the light's place on screen), with its depth inside the frustum. */
-  private gizmoPosition(frame: Frame, light: SceneLight): number[] {
+  /**
+   * A light's gizmo in normalised device coordinates, placed in float64 on the
+   * CPU: at the light's place on screen however far it is (no near or far
+   * plane clips it), or null behind the viewer.
+   */
+  private gizmoPosition(frame: Frame, light: SceneLight): number[] | null {
     const p = (transformPoint([0, 0, 0], frame.view, light.position) as number[]).map((x) => x / frame.scale);
-    const depth = -p[2];
-    if (!(depth > 0)) return p;
-    const clamped = Math.min(frame.far * 0.999, Math.max(frame.near * 1.001, depth));
-    return p.map((x) => x * (clamped / depth));
+    const m = frame.clipFromCamera;
+    const clip = [0, 1, 3].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+    if (!(clip[2] > 0) || !Number.isFinite(clip[0] / clip[2]) || !Number.isFinite(clip[1] / clip[2])) return null;
+    return [clip[0] / clip[2], clip[1] / clip[2], 0];
   }
 
   private chooseProgram(gbuffer: boolean): { program: Program; lights: SceneLight[]; generic: boolean } {
@@ -506,7 +578,7 @@ export class Renderer {
     const s = this.scene;
     const inv = mat4Invert(mat4Identity(), s.model);
     if (!inv) return false;
-    const e = transformPoint([0, 0, 0], inv, s.camera.eye);
+    const e = transformPoint([0, 0, 0], inv, (this.observer ?? s.camera).eye);
     const c = this.meshCenter;
     return Math.hypot(e[0] - c[0], e[1] - c[1], e[2] - c[2]) > this.meshRadius * 1.0001;
   }
@@ -531,12 +603,13 @@ export class Renderer {
     const p = this.programs.get('gizmo', gizmoVert, solidFrag, {});
     if (!this.programs.poll(p)) return;
     gl.useProgram(p.program);
-    gl.uniformMatrix4fv(p.uniforms.get('u_projection') ?? null, false, frame.projection);
+    gl.uniformMatrix4fv(p.uniforms.get('u_projection') ?? null, false, identity4);
     gl.uniform1f(p.uniforms.get('u_size') ?? null, 14 * Math.min(2, window.devicePixelRatio || 1));
     gl.uniform1i(p.uniforms.get('u_round') ?? null, 1);
     gl.disable(gl.DEPTH_TEST);
     this.scene.lights.forEach((l) => {
       const pos = this.gizmoPosition(frame, l);
+      if (!pos) return;
       gl.uniform3f(p.uniforms.get('u_lightPosition') ?? null, pos[0], pos[1], pos[2]);
       const m = Math.max(l.Id[0], l.Id[1], l.Id[2], 1e-6);
       gl.uniform3f(p.uniforms.get('u_color') ?? null, Math.min(1, l.Id[0] / m), Math.min(1, l.Id[1] / m), Math.min(1, l.Id[2] / m));

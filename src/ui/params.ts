@@ -85,6 +85,9 @@ export const pointParams: readonly Param[] = [
 
 /** How the equation is read and drawn. */
 export const modeParams: readonly Param[] = [
+  { id: 'viewpoint', kind: 'choice', tex: '', symbol: 'view', label: { de: '3D-Ansicht von', en: '3D view from' },
+    choices: [{ value: 'observer', label: { de: 'Beobachter: Kamera, Punkt und Lichter von außen', en: 'observer: camera, point and lights from outside' } }, { value: 'camera', label: { de: 'der Kamera (das Bild, das die Gleichung beschreibt)', en: 'the camera (the image the equation describes)' } }],
+    get: (s) => s.render.viewpoint, set: (s, v) => { s.render.viewpoint = v as AppState['render']['viewpoint']; } },
   { id: 'specular', kind: 'choice', tex: '', symbol: 'specular mode', label: { de: 'Glanz hinter der Fläche', en: 'Specular behind the surface' },
     choices: [{ value: 'lecture', label: { de: 'wie in der Gleichung (zählt mit)', en: 'as in the equation (counts)' } }, { value: 'gated', label: { de: 'abgeschaltet, wenn N·L ≤ 0', en: 'off where N·L ≤ 0' } }],
     get: (s) => s.options.specular, set: (s, v) => { s.options.specular = v as AppState['options']['specular']; } },

@@ -5,7 +5,9 @@
  * Nothing from the URL is ever inserted as HTML.
  */
 import { composeTRS, type TRS } from '../math/transform';
-import type { Scene } from '../scene/types';
+import type { Scene, XYZ } from '../scene/types';
+import type { ViewCamera } from '../scene/observer';
+import { lookAtProblem } from '../math/mat4';
 import { validateScene, formatProblem } from '../scene/validate';
 import type { TaskId } from '../lesson/exercise';
 import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
@@ -24,6 +26,8 @@ interface Encoded {
   lang: 'de' | 'en';
   task: TaskId;
   transform: TRS | null;
+  /** the 3D view's observer (optional: older links lack it, and then get the default for their scene) */
+  observer?: ViewCamera;
 }
 
 function toBase64Url(text: string): string {
@@ -48,7 +52,7 @@ export function encodeState(s: AppState, task: TaskId = s.task): string {
   };
   const data: Encoded = {
     v: permalinkVersion, scene, enabled: s.lights.map((l) => l.enabled), render: s.render, mesh: s.mesh === 'obj' ? 'uvSphere' : s.mesh,
-    detail: s.detail, selectedLight: s.selectedLight, lang: s.lang, task, transform: s.transform,
+    detail: s.detail, selectedLight: s.selectedLight, lang: s.lang, task, transform: s.transform, observer: s.observer,
   };
   return `#v${permalinkVersion}.${toBase64Url(JSON.stringify(data))}`;
 }
@@ -60,7 +64,10 @@ const renderChoices: Record<string, readonly (string | boolean)[]> = {
   shading: ['flat', 'gouraud', 'phong', 'auto'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
   overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
   normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], splitNormals: [true, false], axes: ['none', 'object', 'world', 'camera'],
+  viewpoint: ['observer', 'camera'],
 };
+/** Render settings that links made before they existed leave out, with the value they then get. */
+const renderDefaults: Record<string, string | boolean> = { viewpoint: 'observer' };
 
 /** Decodes a URL fragment; `null` when the fragment holds no state at all. */
 export function decodeState(hash: string, base: AppState | null): Decoded | null {
@@ -78,7 +85,7 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   if (typeof data !== 'object' || data === null || Array.isArray(data)) return { ok: false, error: 'the link holds no state object' };
   const d = data as Record<string, unknown>;
   if (d.v !== permalinkVersion) return { ok: false, error: 'the link\'s version field does not match' };
-  const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform'];
+  const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform', 'observer'];
   const unknown = Object.keys(d).filter((k) => !known.includes(k));
   if (unknown.length) return { ok: false, error: `the link has unknown fields: ${unknown.slice(0, 5).map((k) => JSON.stringify(k.slice(0, 30))).join(', ')}` };
   const v = validateScene(d.scene);
@@ -89,8 +96,9 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   if (!Array.isArray(enabled) || enabled.length !== scene.lights.length || !enabled.every((x) => typeof x === 'boolean')) {
     return { ok: false, error: 'the link\'s "enabled" must list one true/false per light' };
   }
-  const render = d.render as Record<string, unknown> | null;
-  if (typeof render !== 'object' || render === null || Array.isArray(render)) return { ok: false, error: 'the link\'s "render" settings are missing' };
+  const given = d.render as Record<string, unknown> | null;
+  if (typeof given !== 'object' || given === null || Array.isArray(given)) return { ok: false, error: 'the link\'s "render" settings are missing' };
+  const render: Record<string, unknown> = { ...renderDefaults, ...given };
   for (const [key, allowed] of Object.entries(renderChoices)) {
     if (!allowed.includes(render[key] as string | boolean)) return { ok: false, error: `the link's render.${key} is not one of ${allowed.join(', ')}` };
   }
@@ -120,5 +128,13 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   state.selectedLight = d.selectedLight as number;
   state.transform = transform;
   state.task = task as TaskId;
+  if (d.observer !== undefined) {
+    const o = d.observer as Record<string, unknown> | null;
+    const xyz = (x: unknown) => Array.isArray(x) && x.length === 3 && x.every((c) => typeof c === 'number' && Number.isFinite(c));
+    if (typeof o !== 'object' || o === null || Object.keys(o).length !== 3 || !xyz(o.eye) || !xyz(o.target) || !xyz(o.up) || lookAtProblem(o.eye as XYZ, o.target as XYZ, o.up as XYZ) !== null) {
+      return { ok: false, error: 'the link\'s observer must have eye, target and up, three numbers each, with the eye apart from the target' };
+    }
+    state.observer = { eye: o.eye as XYZ, target: o.target as XYZ, up: o.up as XYZ };
+  }
   return { ok: true, state, task: task as TaskId };
 }

@@ -8,6 +8,7 @@ import { presets, type PresetName } from '../scene/presets';
 import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
 import type { Language } from './i18n';
 import { trsOfScaleTranslate, type TRS } from '../math/transform';
+import { defaultObserver, type ViewCamera } from '../scene/observer';
 
 export interface AppLight extends SceneLight {
   name: string;
@@ -31,6 +32,8 @@ export interface RenderSettings {
   splitNormals: boolean;
   /** coordinate axes drawn in the 3D view */
   axes: 'none' | 'object' | 'world' | 'camera';
+  /** the 3D view seen from the observer (the scene's camera drawn in it, its image inset) or through the scene's camera */
+  viewpoint: 'observer' | 'camera';
 }
 
 export interface AppState {
@@ -52,6 +55,8 @@ export interface AppState {
   task: 'lecture' | number;
   /** the model matrix as translate/rotate/scale, when it was made that way (null: a matrix from a file) */
   transform: TRS | null;
+  /** where the 3D view looks from in observer mode (not the equation's camera: no number depends on it) */
+  observer: ViewCamera;
 }
 
 /** Light colours for the swatches and gizmos: the light's own I_d, never the only cue (each light is numbered). */
@@ -81,6 +86,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     renormalize: true,
     splitNormals: false,
     axes: 'none',
+    viewpoint: 'observer',
   };
   const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];
   return {
@@ -105,6 +111,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     lang,
     transform: trsOfScaleTranslate(scene.model),
     task: base?.task ?? 'lecture',
+    observer: defaultObserver(scene, scene.points[0]),
   };
 }
 

@@ -4,8 +4,7 @@
  * vectors N, L_i, R_i, V drawn as labelled arrows at the selected point.
  */
 import { Renderer, type RenderOptions, type RenderScene } from '../gl/renderer';
-import { createPointShading, shade } from '../math/lighting';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
+import { lookAt, lookAtProblem, mat4Identity, mat4Invert, mat4Multiply, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
 import { cross, normalize, type Vec3 } from '../math/vec3';
 import { fitToUnitSphere, parseObj } from '../mesh/obj';
 import { pickMesh } from '../mesh/pick';
@@ -17,6 +16,8 @@ import type { XYZ } from '../scene/types';
 import { t } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
+import { worldVectors, type ViewCamera } from '../scene/observer';
+import { LabelPlacer } from './labels';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
@@ -39,8 +40,9 @@ export function renderSceneOf(state: AppState): RenderScene {
 }
 
 export function renderOptionsOf(state: AppState): Partial<RenderOptions> {
-  const { axes: _axes, ...render } = state.render;
+  const { axes: _axes, viewpoint: _viewpoint, ...render } = state.render;
   void _axes;
+  void _viewpoint;
   return { ...render, shading: render.shading === 'auto' ? autoShading() : render.shading, soloLight: Math.max(0, enabledIndex(state, state.selectedLight)) };
 }
 
@@ -54,7 +56,7 @@ export class View3D {
   private meshKey = '';
   private objMesh: Mesh | null = null;
   private unsubscribe: () => void;
-  private drag: { mode: 'orbit' | 'light' | 'vector'; x: number; y: number; moved: boolean; light: number; axis: boolean; start: XYZ; vector?: 'N' | 'L' } | null = null;
+  private drag: { mode: 'orbit' | 'light' | 'vector' | 'eye'; x: number; y: number; moved: boolean; light: number; axis: boolean; start: XYZ; vector?: 'N' | 'L' } | null = null;
   private pointers = new Map<number, { x: number; y: number }>();
   private pinch = 0;
   private arrowScale = 1;
@@ -144,18 +146,44 @@ export class View3D {
     if (!this.renderer) return;
     this.renderer.setScene(renderSceneOf(s));
     this.renderer.setOptions(renderOptionsOf(s));
+    this.renderer.setViewpoint(s.render.viewpoint === 'observer' ? s.observer : null, true);
   }
 
-  /** The camera ray through a canvas pixel (CSS pixels), in object coordinates. */
+  /** The camera the 3D view is seen from: the observer, or the scene's camera itself. */
+  displayCamera(s: AppState = this.store.state): ViewCamera {
+    return s.render.viewpoint === 'camera' ? s.camera : s.observer;
+  }
+
+  /** The inset showing the scene camera's image, in CSS pixels from the canvas' top left, or null. */
+  insetRect(): { x: number; y: number; width: number; height: number } | null {
+    const r = this.renderer?.insetRect();
+    if (!r || this.canvas.width === 0) return null;
+    const k = this.canvas.clientWidth / this.canvas.width;
+    return { x: r.x * k, y: (this.canvas.height - r.y - r.height) * k, width: r.width * k, height: r.height * k };
+  }
+
+  /**
+   * The ray through a canvas position (CSS pixels), in object coordinates:
+   * from the displayed viewpoint, or through the scene's camera where the
+   * position lies in the inset.
+   */
   rayAt(clientX: number, clientY: number): { origin: number[]; dir: number[] } | null {
     const r = this.canvas.getBoundingClientRect();
     if (!this.renderer || r.width === 0) return null;
     const s = this.store.state;
-    const xn = ((clientX - r.left) / r.width) * 2 - 1;
-    const yn = 1 - ((clientY - r.top) / r.height) * 2;
+    let cam = this.displayCamera(s);
+    let box = { x: 0, y: 0, width: r.width, height: r.height };
+    const inset = this.insetRect();
+    const px = clientX - r.left, py = clientY - r.top;
+    if (inset && px >= inset.x && px <= inset.x + inset.width && py >= inset.y && py <= inset.y + inset.height) {
+      cam = s.camera;
+      box = inset;
+    }
+    const xn = ((px - box.x) / box.width) * 2 - 1;
+    const yn = 1 - ((py - box.y) / box.height) * 2;
     const tan = Math.tan(this.renderer.options.fovY / 2);
-    const aspect = this.canvas.width / this.canvas.height;
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const aspect = box.width / box.height;
+    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
     const mv = mat4Multiply(mat4Identity(), view, s.model);
     const inv = mat4Invert(mat4Identity(), mv);
     if (!inv) return null;
@@ -175,18 +203,27 @@ export class View3D {
     return true;
   }
 
-  /** World point → CSS pixel position in the canvas, or null behind the eye. */
-  project(world: ArrayLike<number>): [number, number] | null {
+  /** World point → CSS pixel position in the canvas, as the view shows it, or null behind the viewer. */
+  project(world: ArrayLike<number>, rect: { width: number; height: number } = this.canvas.getBoundingClientRect()): [number, number] | null {
     if (!this.renderer) return null;
-    const s = this.store.state;
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const cam = this.displayCamera();
+    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
     const c = transformPoint([0, 0, 0], view, world as XYZ);
-    if (c[2] >= -1e-9) return null;
+    if (!(c[2] < 0)) return null;
     const tan = Math.tan(this.renderer.options.fovY / 2);
     const aspect = this.canvas.width / this.canvas.height;
     const xn = c[0] / (-c[2] * tan * aspect), yn = c[1] / (-c[2] * tan);
-    const r = this.canvas.getBoundingClientRect();
-    return [((xn + 1) / 2) * r.width, ((1 - yn) / 2) * r.height];
+    if (!Number.isFinite(xn) || !Number.isFinite(yn)) return null;
+    return [((xn + 1) / 2) * rect.width, ((1 - yn) / 2) * rect.height];
+  }
+
+  /** Length of the drawn vectors, in world units: a fixed share of the view's height at the point's depth. */
+  private arrowLength(s: AppState, P: Vec3): number {
+    const cam = this.displayCamera(s);
+    const dist = Math.hypot(cam.eye[0] - P[0], cam.eye[1] - P[1], cam.eye[2] - P[2]);
+    // a larger share on a small view (a phone), so a foreshortened vector is still an arrow
+    const share = 0.3 * Math.min(1.6, Math.max(1, 400 / Math.max(1, this.canvas.clientHeight)));
+    return share * dist * Math.tan((this.renderer?.options.fovY ?? 0.8) / 2);
   }
 
   private drawOverlay(): void {
@@ -195,78 +232,98 @@ export class View3D {
     svg.replaceChildren();
     const r = this.canvas.getBoundingClientRect();
     svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
-    // the selected point in world coordinates, its normal by (M^T)^-1
-    const { P, N } = this.worldPoint(s);
-    const eye = s.camera.eye;
-    const V: Vec3 = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
-    normalize(V, V);
-    const scale = 0.45 * Math.hypot(eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]) / 3;
-    const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string; handle?: 'N' | 'L' }> = [
-      { dir: N, label: 'N', cls: 'sym-N', handle: 'N' },
-      { dir: V, label: 'V', cls: 'sym-V', dash: '2 3' },
-    ];
-    this.arrowScale = scale;
-    // L_i and R_i of every enabled light, computed by the reference in world coordinates
-    const lights = s.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
-    const sh = createPointShading(lights.length);
-    shade(sh, [P[0] - eye[0], P[1] - eye[1], P[2] - eye[2]], N, s.ambient, s.material,
-      lights.map(({ l }) => ({ ...l, position: [l.position[0] - eye[0], l.position[1] - eye[1], l.position[2] - eye[2]] as XYZ })), s.options);
-    lights.forEach(({ i }, k) => {
-      const term = sh.lights[k];
-      const sub = lights.length > 1 ? String(i + 1) : '';
-      arrows.push({ dir: [term.L[0], term.L[1], term.L[2]], label: `L${sub}`, cls: 'sym-L', handle: i === s.selectedLight ? 'L' : undefined });
-      arrows.push({ dir: [term.R[0], term.R[1], term.R[2]], label: `R${sub}`, cls: 'sym-R', dash: '6 3' });
-    });
-    const p0 = this.project(P);
-    if (!p0) return;
-    const dot = document.createElementNS(SVG, 'circle');
-    dot.setAttribute('cx', String(p0[0]));
-    dot.setAttribute('cy', String(p0[1]));
-    dot.setAttribute('r', '5');
-    dot.classList.add('picked-point');
-    svg.append(dot);
-    for (const a of arrows) {
-      if (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0) continue;
-      const tip = this.project([P[0] + a.dir[0] * scale, P[1] + a.dir[1] * scale, P[2] + a.dir[2] * scale]);
-      if (!tip) continue;
-      const line = document.createElementNS(SVG, 'line');
-      line.setAttribute('x1', String(p0[0]));
-      line.setAttribute('y1', String(p0[1]));
-      line.setAttribute('x2', String(tip[0]));
-      line.setAttribute('y2', String(tip[1]));
-      line.setAttribute('marker-end', 'url(#arrowhead)');
-      line.classList.add('arrow', a.cls);
-      if (a.dash) line.setAttribute('stroke-dasharray', a.dash);
-      const label = document.createElementNS(SVG, 'text');
-      const dx = tip[0] - p0[0], dy = tip[1] - p0[1];
-      const len = Math.hypot(dx, dy) || 1;
-      label.setAttribute('x', String(tip[0] + (dx / len) * 14));
-      label.setAttribute('y', String(tip[1] + (dy / len) * 14 + 6));
-      label.classList.add('arrow-label', a.cls);
-      label.textContent = a.label;
-      svg.append(line, label);
-      if (a.handle) {
-        // the tip is a handle: drag it over the sphere of directions around the point
-        const h = document.createElementNS(SVG, 'circle');
-        h.setAttribute('cx', String(tip[0]));
-        h.setAttribute('cy', String(tip[1]));
-        h.setAttribute('r', '9');
-        h.classList.add('tip-handle', a.cls);
-        h.dataset.vector = a.handle;
-        h.addEventListener('pointerdown', (e) => {
-          e.preventDefault();
-          e.stopPropagation();
-          this.canvas.setPointerCapture(e.pointerId);
-          this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-          this.drag = { mode: 'vector', vector: a.handle, x: e.clientX, y: e.clientY, moved: false, light: s.selectedLight, axis: false, start: [0, 0, 0] };
-        });
-        svg.append(h);
-      }
-    }
     const defs = document.createElementNS(SVG, 'defs');
     defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
-    svg.prepend(defs);
-    this.drawAxes(s);
+    svg.append(defs);
+    const presenter = document.body.classList.contains('presenter');
+    const labels = new LabelPlacer(r.width, r.height, presenter ? 26 : 17);
+    const observer = s.render.viewpoint === 'observer';
+    const proj = (p: ArrayLike<number>) => this.project(p, r);
+    // the point and its vectors in world coordinates (N by (M^T)^-1), lit by the scene's eye
+    const enabled = s.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
+    const w = worldVectors({ camera: s.camera, model: s.model, lights: enabled.map(({ l }) => l) }, s.point);
+    const P = w.P;
+    const len = this.arrowLength(s, P);
+    this.arrowScale = len;
+    const eye = s.camera.eye;
+    const eyeDistance = Math.hypot(eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]);
+    const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string; handle?: 'N' | 'L'; length: number }> = [
+      { dir: w.N, label: 'N', cls: 'sym-N', handle: 'N', length: len },
+      { dir: w.V, label: 'V', cls: 'sym-V', dash: '2 3', length: Math.min(len, eyeDistance * 0.85) },
+    ];
+    const many = enabled.length > 1;
+    enabled.forEach(({ i }, k) => {
+      const sub = many ? String(i + 1) : '';
+      arrows.push({ dir: w.L[k], label: `L${sub}`, cls: 'sym-L', handle: i === s.selectedLight ? 'L' : undefined, length: len });
+      arrows.push({ dir: w.R[k], label: `R${sub}`, cls: 'sym-R', dash: '6 3', length: len });
+    });
+    if (s.render.reflectionModel === 'blinn') {
+      // Blinn-Phong's halfway vector H = (L + V)/|L + V| of the selected light
+      const k = enabledIndex(s, s.selectedLight);
+      if (k >= 0) {
+        const H: Vec3 = [w.L[k][0] + w.V[0], w.L[k][1] + w.V[1], w.L[k][2] + w.V[2]];
+        if (normalize(H, H) > 0) arrows.push({ dir: H, label: many ? `H${s.selectedLight + 1}` : 'H', cls: 'sym-H', dash: '1 3', length: len });
+      }
+    }
+    const p0 = proj(P);
+    // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
+    const eyeAt = observer ? this.drawEye(s, proj, len, P) : null;
+    if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
+    const gizmoAt = s.lights.map((l) => (s.render.gizmos && l.enabled ? proj(l.position) : null));
+    for (const q of gizmoAt) if (q) labels.block(q[0], q[1], 8);
+    if (p0) {
+      labels.block(p0[0], p0[1], 9);
+      const tips = arrows.map((a) => (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0 ? null : proj([P[0] + a.dir[0] * a.length, P[1] + a.dir[1] * a.length, P[2] + a.dir[2] * a.length])));
+      for (const tip of tips) {
+        if (!tip) continue;
+        labels.block(tip[0], tip[1], 9);
+        labels.blockLine(p0, tip);
+      }
+      arrows.forEach((a, idx) => {
+        const tip = tips[idx];
+        if (!tip) return;
+        // a dark halo under each arrow keeps it readable on the highlight without hiding it
+        for (const cls of ['arrow-halo', 'arrow']) {
+          const line = document.createElementNS(SVG, 'line');
+          line.setAttribute('x1', String(p0[0]));
+          line.setAttribute('y1', String(p0[1]));
+          line.setAttribute('x2', String(tip[0]));
+          line.setAttribute('y2', String(tip[1]));
+          if (cls === 'arrow') {
+            line.setAttribute('marker-end', 'url(#arrowhead)');
+            line.classList.add('arrow', a.cls);
+            line.dataset.vector = a.label;
+            if (a.dash) line.setAttribute('stroke-dasharray', a.dash);
+          } else line.classList.add('arrow-halo');
+          svg.append(line);
+        }
+        labels.place(svg, a.label, `arrow-label ${a.cls}`, p0, tip);
+        if (a.handle) {
+          // the tip is a handle: drag it over the sphere of directions around the point
+          const h = document.createElementNS(SVG, 'circle');
+          h.setAttribute('cx', String(tip[0]));
+          h.setAttribute('cy', String(tip[1]));
+          h.setAttribute('r', '9');
+          h.classList.add('tip-handle', a.cls);
+          h.dataset.vector = a.handle;
+          h.addEventListener('pointerdown', (e) => {
+            e.preventDefault();
+            e.stopPropagation();
+            this.canvas.setPointerCapture(e.pointerId);
+            this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+            this.drag = { mode: 'vector', vector: a.handle, x: e.clientX, y: e.clientY, moved: false, light: s.selectedLight, axis: false, start: [0, 0, 0] };
+          });
+          svg.append(h);
+        }
+      });
+      const dot = document.createElementNS(SVG, 'circle');
+      dot.setAttribute('cx', String(p0[0]));
+      dot.setAttribute('cy', String(p0[1]));
+      dot.setAttribute('r', '5');
+      dot.classList.add('picked-point');
+      svg.append(dot);
+    }
+    this.drawAxes(s, proj, labels, len);
     if (s.render.splitNormals) {
       // the split's two labels: words, not colour alone
       for (const [x, text, anchor] of [[8, s.lang === 'de' ? 'Normalen × M (falsch)' : 'normals × M (wrong)', 'start'], [r.width - 8, s.lang === 'de' ? 'Normalen × (Mᵀ)⁻¹ (richtig)' : 'normals × (Mᵀ)⁻¹ (right)', 'end']] as const) {
@@ -288,24 +345,77 @@ export class View3D {
     }
     // light labels beside the gizmos (numbers, so colour is not the only cue)
     if (s.render.gizmos) {
-      s.lights.forEach((l, i) => {
-        const q = this.project(l.position);
-        if (!q || !l.enabled) return;
-        const text = document.createElementNS(SVG, 'text');
-        text.setAttribute('x', String(q[0] + 12));
-        text.setAttribute('y', String(q[1] - 10));
-        text.classList.add('light-label');
-        if (i === s.selectedLight) text.classList.add('selected');
-        text.textContent = String(i + 1);
-        svg.append(text);
+      gizmoAt.forEach((q, i) => {
+        if (!q) return;
+        const text = labels.place(svg, String(i + 1), `light-label${i === s.selectedLight ? ' selected' : ''}`, null, q);
+        text?.setAttribute('data-light', String(i));
       });
+    }
+    if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
+    const inset = this.insetRect();
+    if (inset) {
+      const frame = document.createElementNS(SVG, 'rect');
+      frame.setAttribute('x', String(inset.x));
+      frame.setAttribute('y', String(inset.y));
+      frame.setAttribute('width', String(inset.width));
+      frame.setAttribute('height', String(inset.height));
+      frame.classList.add('inset-frame');
+      const caption = document.createElementNS(SVG, 'text');
+      caption.setAttribute('x', String(inset.x + 6));
+      caption.setAttribute('y', String(inset.y + 16));
+      caption.classList.add('inset-label');
+      caption.textContent = t(s.lang, 'view3d.insetLabel');
+      svg.append(frame, caption);
     }
   }
 
-  /** Axes of the chosen space: object (M's columns at M·0), world, or camera (drawn at the target). */
-  private drawAxes(s: AppState): void {
+  /** The scene's camera as an object: an eye with a small view frustum, a dashed line to the point, draggable. */
+  private drawEye(s: AppState, proj: (p: ArrayLike<number>) => [number, number] | null, len: number, P: Vec3): [number, number] | null {
+    const svg = this.overlay;
+    const { eye, target, up } = s.camera;
+    const e = proj(eye);
+    const p = proj(P);
+    if (e && p) {
+      const ray = document.createElementNS(SVG, 'line');
+      ray.setAttribute('x1', String(p[0]));
+      ray.setAttribute('y1', String(p[1]));
+      ray.setAttribute('x2', String(e[0]));
+      ray.setAttribute('y2', String(e[1]));
+      ray.classList.add('eye-ray', 'sym-V');
+      svg.append(ray);
+    }
+    // the frustum: the camera looks down its −z axis; corners at a depth of 0.8 arrow lengths
+    const view = lookAt(mat4Identity(), eye, target, up);
+    const right = [view[0], view[4], view[8]], upv = [view[1], view[5], view[9]], back = [view[2], view[6], view[10]];
+    const depth = len * 0.8, tan = Math.tan((this.renderer?.options.fovY ?? 0.8) / 2);
+    const aspect = this.canvas.width / Math.max(1, this.canvas.height);
+    const corners = [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(([a, b]) => proj([0, 1, 2].map((k) => eye[k] - back[k] * depth + right[k] * a * depth * tan * aspect + upv[k] * b * depth * tan)));
+    if (e && corners.every((c) => c)) {
+      const path = document.createElementNS(SVG, 'path');
+      const c = corners as Array<[number, number]>;
+      path.setAttribute('d', `M${c.map((q) => q.join(',')).join(' L')} Z ${c.map((q) => `M${e[0]},${e[1]} L${q[0]},${q[1]}`).join(' ')}`);
+      path.classList.add('eye-frustum');
+      svg.append(path);
+    }
+    if (!e) return null;
+    const g = document.createElementNS(SVG, 'g');
+    g.classList.add('eye-handle', 'sym-V');
+    g.setAttribute('transform', `translate(${e[0]},${e[1]})`);
+    g.innerHTML = '<circle r="13"></circle><path class="eye-lid" d="M-10,0 Q0,-10 10,0 Q0,10 -10,0 Z"></path><circle class="eye-pupil" r="3.5"></circle>';
+    g.addEventListener('pointerdown', (ev) => {
+      ev.preventDefault();
+      ev.stopPropagation();
+      this.canvas.setPointerCapture(ev.pointerId);
+      this.pointers.set(ev.pointerId, { x: ev.clientX, y: ev.clientY });
+      this.drag = { mode: 'eye', x: ev.clientX, y: ev.clientY, moved: false, light: -1, axis: ev.shiftKey, start: [...s.camera.eye] as XYZ };
+    });
+    svg.append(g);
+    return e;
+  }
+
+  /** Axes of the chosen space: object (M's columns at M·0), world, or camera (at the eye, the origin of camera coordinates). */
+  private drawAxes(s: AppState, proj: (p: ArrayLike<number>) => [number, number] | null, labels: LabelPlacer, len: number): void {
     if (s.render.axes === 'none') return;
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
     let origin: number[] = [0, 0, 0];
     let axes: number[][] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
     let names = ['x', 'y', 'z'];
@@ -314,16 +424,17 @@ export class View3D {
       axes = [0, 1, 2].map((c) => [s.model[c * 4], s.model[c * 4 + 1], s.model[c * 4 + 2]]);
       names = ['x_obj', 'y_obj', 'z_obj'];
     } else if (s.render.axes === 'camera') {
-      origin = [...s.camera.target];
-      // the rows of View's rotation are the camera axes in world coordinates
-      axes = [0, 1, 2].map((r) => [view[r], view[4 + r], view[8 + r]]);
+      origin = [...s.camera.eye];
+      // the rows of View's rotation are the camera axes in world coordinates, drawn at the arrows' length
+      const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+      axes = [0, 1, 2].map((r) => [view[r] * len, view[4 + r] * len, view[8 + r] * len]);
       names = ['x_cam', 'y_cam', 'z_cam'];
     } else names = ['x_welt', 'y_welt', 'z_welt'];
-    const o = this.project(origin);
+    const o = proj(origin);
     if (!o) return;
     const colours = ['#e53935', '#43a047', '#1e88e5'];
     axes.forEach((a, i) => {
-      const tip = this.project([origin[0] + a[0], origin[1] + a[1], origin[2] + a[2]]);
+      const tip = proj([origin[0] + a[0], origin[1] + a[1], origin[2] + a[2]]);
       if (!tip) return;
       const line = document.createElementNS(SVG, 'line');
       line.setAttribute('x1', String(o[0]));
@@ -333,12 +444,8 @@ export class View3D {
       line.setAttribute('stroke', colours[i]);
       line.setAttribute('stroke-width', '2.5');
       line.classList.add('axis-line');
-      const text = document.createElementNS(SVG, 'text');
-      text.setAttribute('x', String(tip[0] + 4));
-      text.setAttribute('y', String(tip[1] - 4));
-      text.classList.add('axis-label');
-      text.textContent = names[i];
-      this.overlay.append(line, text);
+      this.overlay.append(line);
+      labels.place(this.overlay, names[i], 'axis-label', o, tip);
     });
   }
 
@@ -381,7 +488,7 @@ export class View3D {
       } else if (drag.mode === 'vector') {
         this.dragVector(drag.vector!, e.clientX, e.clientY);
       } else {
-        this.moveLight(drag.light, drag.start, dx, dy, e.shiftKey);
+        this.moveLight(drag.mode === 'eye' ? 'eye' : drag.light, drag.start, dx, dy, e.shiftKey);
       }
     });
     const end = (e: PointerEvent) => {
@@ -442,7 +549,7 @@ export class View3D {
   /** Turns the eye around the target: yaw about the up vector, pitch towards it (kept below 89°). */
   orbit(yaw: number, pitch: number): void {
     this.store.update((d) => {
-      const { eye, target, up } = d.camera;
+      const { eye, target, up } = d.render.viewpoint === 'camera' ? d.camera : d.observer;
       const u: Vec3 = [0, 0, 0];
       normalize(u, up);
       const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
@@ -466,7 +573,7 @@ export class View3D {
 
   zoom(factor: number): void {
     this.store.update((d) => {
-      const { eye, target } = d.camera;
+      const { eye, target } = d.render.viewpoint === 'camera' ? d.camera : d.observer;
       const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
       const r = Math.hypot(off[0], off[1], off[2]);
       const next = Math.max(0.2, Math.min(200, r * factor));
@@ -476,12 +583,7 @@ export class View3D {
 
   /** The selected point and its unit normal in world coordinates. */
   private worldPoint(s: AppState): { P: Vec3; N: Vec3 } {
-    const P = transformPoint([0, 0, 0], s.model, s.point.position) as Vec3;
-    const nm = new Array<number>(9).fill(0);
-    normalMatrixDirection(nm, s.model);
-    const N: Vec3 = [0, 0, 0];
-    mat3TransformVec3(N, nm, s.point.normal);
-    normalize(N, N);
+    const { P, N } = worldVectors({ camera: s.camera, model: s.model, lights: [] }, s.point);
     return { P, N };
   }
 
@@ -497,12 +599,13 @@ export class View3D {
     const { P } = this.worldPoint(s);
     const xn = ((clientX - r.left) / r.width) * 2 - 1, yn = 1 - ((clientY - r.top) / r.height) * 2;
     const tan = Math.tan(this.renderer.options.fovY / 2);
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const cam = this.displayCamera(s);
+    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
     // camera-space direction to world: the transpose of View's rotation
     const dc = [xn * tan * (this.canvas.width / this.canvas.height), yn * tan, -1];
     const d: Vec3 = [view[0] * dc[0] + view[1] * dc[1] + view[2] * dc[2], view[4] * dc[0] + view[5] * dc[1] + view[6] * dc[2], view[8] * dc[0] + view[9] * dc[1] + view[10] * dc[2]];
     normalize(d, d);
-    const o = s.camera.eye;
+    const o = cam.eye;
     const oc = [o[0] - P[0], o[1] - P[1], o[2] - P[2]];
     const b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
     const c = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - this.arrowScale * this.arrowScale;
@@ -522,10 +625,11 @@ export class View3D {
     });
   }
 
-  /** Drags a light on the plane facing the camera through its start position; with Shift along the best world axis. */
-  private moveLight(index: number, start: XYZ, dx: number, dy: number, axisOnly: boolean): void {
+  /** Drags a light (or the scene's eye) on the plane facing the viewer through its start position; with Shift along the best world axis. */
+  private moveLight(index: number | 'eye', start: XYZ, dx: number, dy: number, axisOnly: boolean): void {
     const s = this.store.state;
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
+    const cam = this.displayCamera(s);
+    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
     const cStart = transformPoint([0, 0, 0], view, start);
     const r = this.canvas.getBoundingClientRect();
     const tan = Math.tan((this.renderer?.options.fovY ?? 0.8) / 2);
@@ -538,8 +642,10 @@ export class View3D {
       for (let j = 1; j < 3; j++) if (Math.abs(move[j]) > Math.abs(move[k])) k = j;
       move = move.map((m, j) => (j === k ? m : 0));
     }
+    const next: XYZ = [start[0] + move[0], start[1] + move[1], start[2] + move[2]];
     this.store.update((d) => {
-      d.lights[index].position = [start[0] + move[0], start[1] + move[1], start[2] + move[2]];
+      if (index !== 'eye') d.lights[index].position = next;
+      else if (lookAtProblem(next, d.camera.target, d.camera.up) === null) d.camera.eye = next;
     });
   }
 

@@ -50,7 +50,17 @@ test('clicking a pixel of the sphere selects that point: the table matches phong
   await choosePreset(page, 'sphere');
   const canvas = page.locator('.view3d-canvas');
   const b = (await canvas.boundingBox())!;
-  const x = b.x + b.width * 0.47, y = b.y + b.height * 0.56;
+  // a point on the sphere's side that faces the viewer, where the view shows it
+  const [fx, fy] = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null; displayCamera(): { eye: number[] } } } }).phongLab;
+    const e = app.view.displayCamera().eye;
+    const q = [e[0] / Math.hypot(...e) + 0.25, e[1] / Math.hypot(...e) - 0.2, e[2] / Math.hypot(...e)];
+    const len = Math.hypot(...q);
+    const at = app.view.project(q.map((x) => x / len))!;
+    const r = document.querySelector('.view3d-canvas')!.getBoundingClientRect();
+    return [at[0] / r.width, at[1] / r.height];
+  });
+  const x = b.x + b.width * fx, y = b.y + b.height * fy;
   await page.mouse.click(x, y);
   await settle(page);
   const state = await appState(page);
@@ -78,7 +88,7 @@ test('clicking a pixel of the sphere selects that point: the table matches phong
     const out = new Uint8Array(4);
     gl.readPixels(px, py, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
     return Array.from(out);
-  }, { fx: 0.47, fy: 0.56 });
+  }, { fx, fy });
   for (let c = 0; c < 3; c++) expect(Math.abs(pixel[c] - Math.round(255 * Math.min(1, Math.max(0, solved.I[c]))))).toBeLessThanOrEqual(1);
   // the point in camera coordinates: the selected point lies on the unit sphere
   const p = state.point.position;

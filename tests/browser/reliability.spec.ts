@@ -275,7 +275,7 @@ test('context loss during a drag: the drag goes on, the view comes back', async 
   await settle(page);
   const canvas = page.locator('.view3d-canvas');
   const b = (await canvas.boundingBox())!;
-  const eye0 = (await appState(page)).camera.eye;
+  const eye0 = (await appState(page)).observer.eye;
   await page.mouse.move(b.x + b.width * 0.3, b.y + b.height * 0.6);
   await page.mouse.down();
   await page.mouse.move(b.x + b.width * 0.4, b.y + b.height * 0.6, { steps: 3 });
@@ -286,7 +286,7 @@ test('context loss during a drag: the drag goes on, the view comes back', async 
   });
   await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.5, { steps: 5 });
   await page.mouse.up();
-  const eye1 = (await appState(page)).camera.eye;
+  const eye1 = (await appState(page)).observer.eye;
   expect(eye1).not.toEqual(eye0);
   await page.evaluate(() => new Promise((res) => setTimeout(res, 50)));
   await page.evaluate(() => (window as unknown as { lose: WEBGL_lose_context }).lose.restoreContext());

@@ -177,6 +177,9 @@ test('the axes of the chosen space are drawn in the 3D view', async ({ page }) =
 
 test('side by side: the left half is lit with normals × M, the right half with (M^T)^-1', async ({ page }) => {
   await choosePreset(page, 'scaled');
+  // the camera's own image, split down the middle
+  await page.locator('select[data-param="viewpoint"]').selectOption('camera');
+  await settle(page);
   const halves = async () => page.evaluate(() => {
     const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
     const px = r.readCanvas();

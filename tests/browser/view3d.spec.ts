@@ -14,18 +14,20 @@ test.beforeEach(async ({ page }) => {
   await settle(page);
 });
 
-test('the orbit camera turns by mouse drag, zooms by wheel and by keys', async ({ page }) => {
+test('the orbit turns the observer by mouse drag, zooms by wheel and by keys, and leaves the scene\'s camera alone', async ({ page }) => {
   const canvas = page.locator('.view3d-canvas');
   const b = (await canvas.boundingBox())!;
-  const eye0 = (await appState(page)).camera.eye;
+  const before = await appState(page);
+  const eye0 = before.observer.eye;
   const img0 = await imageSum(page);
   await page.mouse.move(b.x + b.width * 0.2, b.y + b.height * 0.8);
   await page.mouse.down();
   await page.mouse.move(b.x + b.width * 0.5, b.y + b.height * 0.7, { steps: 5 });
   await page.mouse.up();
   await settle(page);
-  const eye1 = (await appState(page)).camera.eye;
-  const target = (await appState(page)).camera.target;
+  const eye1 = (await appState(page)).observer.eye;
+  const target = (await appState(page)).observer.target;
+  expect((await appState(page)).camera).toEqual(before.camera);
   expect(eye1).not.toEqual(eye0);
   // turning keeps the distance to the target
   const dist = (e: number[]) => Math.hypot(e[0] - target[0], e[1] - target[1], e[2] - target[2]);
@@ -35,16 +37,17 @@ test('the orbit camera turns by mouse drag, zooms by wheel and by keys', async (
   await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
   await page.mouse.wheel(0, -200);
   await settle(page);
-  expect(dist((await appState(page)).camera.eye)).toBeLessThan(dist(eye1));
+  expect(dist((await appState(page)).observer.eye)).toBeLessThan(dist(eye1));
   // keyboard: arrows turn, minus zooms out
   await canvas.focus();
-  const eye2 = (await appState(page)).camera.eye;
+  const eye2 = (await appState(page)).observer.eye;
   await page.keyboard.press('ArrowLeft');
   await page.keyboard.press('-');
   await settle(page);
-  const eye3 = (await appState(page)).camera.eye;
+  const eye3 = (await appState(page)).observer.eye;
   expect(eye3).not.toEqual(eye2);
   expect(dist(eye3)).toBeGreaterThan(dist(eye2));
+  expect((await appState(page)).camera).toEqual(before.camera);
 });
 
 test('a light is dragged in the view, and with Shift along one axis', async ({ page }) => {
@@ -213,6 +216,8 @@ test('term views, the overexposure hatching, the normals hedgehog and back-face 
 
 test('a light gizmo is drawn where the light is on screen, even far beyond the mesh', async ({ page }) => {
   await choosePreset(page, 'sphere');
+  // through the scene's camera, where a light 300 units away is still in the picture
+  await page.locator('select[data-param="viewpoint"]').selectOption('camera');
   const probe = async (position: number[]) => {
     await page.evaluate((p) => {
       const app = (window as unknown as { phongLab: { store: { update(f: (d: { lights: { position: number[]; Id: number[] }[] }) => void): void } } }).phongLab;
@@ -237,4 +242,9 @@ test('a light gizmo is drawn where the light is on screen, even far beyond the m
     expect(g).toBeLessThan(80);
     expect(b).toBeLessThan(80);
   }
+  // and from the observer, for the light beside the sphere
+  await page.locator('select[data-param="viewpoint"]').selectOption('observer');
+  const [r, g] = await probe([1.5, 1, 2]);
+  expect(r).toBeGreaterThan(200);
+  expect(g).toBeLessThan(80);
 });

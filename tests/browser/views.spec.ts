@@ -1,0 +1,141 @@
+/**
+ * The views teach at projector size: in every preset and at every size the
+ * 3D view shows N, V, L_i and R_i as arrows you can see, no label lies on
+ * another label, an arrowhead or the selected point, and the scene's camera
+ * is an object of its own (dragging it moves V; orbiting moves the observer).
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { appState, choosePreset, settle } from './helpers';
+
+const presetNames = ['sphere', 'reflection', 'fiveLights', 'shinyThree', 'scaled'];
+const sizes = [[1280, 720], [1920, 1080], [390, 844]] as const;
+
+interface Drawn {
+  arrows: Array<{ name: string; length: number; tip: [number, number] }>;
+  labels: Array<{ text: string; box: { x: number; y: number; width: number; height: number }; fontSize: number }>;
+  point: [number, number] | null;
+}
+
+async function drawn(page: Page): Promise<Drawn> {
+  return page.evaluate(() => {
+    const svg = document.querySelector('.view3d-overlay')!;
+    const arrows = [...svg.querySelectorAll<SVGLineElement>('line.arrow')].map((l) => {
+      const [x1, y1, x2, y2] = ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a)));
+      return { name: l.dataset.vector ?? '', length: Math.hypot(x2 - x1, y2 - y1), tip: [x2, y2] as [number, number] };
+    });
+    const origin = svg.getBoundingClientRect();
+    const labels = [...svg.querySelectorAll<SVGTextElement>('text.arrow-label, text.light-label, text.eye-label, text.axis-label')].map((t) => {
+      const r = t.getBoundingClientRect();
+      return { text: t.textContent ?? '', box: { x: r.left - origin.left, y: r.top - origin.top, width: r.width, height: r.height }, fontSize: parseFloat(getComputedStyle(t).fontSize) };
+    });
+    const dot = svg.querySelector('.picked-point');
+    return { arrows, labels, point: dot ? [Number(dot.getAttribute('cx')), Number(dot.getAttribute('cy'))] : null };
+  });
+}
+
+function overlap(a: Drawn['labels'][number]['box'], b: Drawn['labels'][number]['box']): boolean {
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+for (const [width, height] of sizes) {
+  test(`at ${width}×${height} every preset shows N, V, L and R as arrows, and no label lies on another, an arrowhead or the point`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await page.goto('/');
+    await settle(page);
+    for (const name of presetNames) {
+      await choosePreset(page, name);
+      const s = await appState(page);
+      const d = await drawn(page);
+      const lit = s.lights.filter((l) => l.enabled).length;
+      const names = d.arrows.map((a) => a.name.replace(/\d+$/, ''));
+      expect(names.filter((n) => n === 'N'), `${name}: N`).toHaveLength(1);
+      expect(names.filter((n) => n === 'V'), `${name}: V`).toHaveLength(1);
+      expect(names.filter((n) => n === 'L'), `${name}: L`).toHaveLength(lit);
+      expect(names.filter((n) => n === 'R'), `${name}: R`).toHaveLength(lit);
+      for (const a of d.arrows) expect(a.length, `${name}: arrow ${a.name} is long enough to read`).toBeGreaterThan(24);
+      for (const l of d.labels) expect(l.fontSize, `${name}: label ${l.text}`).toBeGreaterThanOrEqual(16);
+      for (let i = 0; i < d.labels.length; i++) {
+        for (let j = i + 1; j < d.labels.length; j++) {
+          expect(overlap(d.labels[i].box, d.labels[j].box), `${name}: labels "${d.labels[i].text}" and "${d.labels[j].text}" overlap`).toBe(false);
+        }
+        const marks = [...d.arrows.map((a) => a.tip), ...(d.point ? [d.point] : [])];
+        for (const m of marks) {
+          const markBox = { x: m[0] - 5, y: m[1] - 5, width: 10, height: 10 };
+          expect(overlap(d.labels[i].box, markBox), `${name}: label "${d.labels[i].text}" covers a mark at ${m.map(Math.round)}`).toBe(false);
+        }
+      }
+    }
+  });
+}
+
+test('presenter mode: the 3D view\'s labels are at least 24 px and still do not overlap', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'fiveLights');
+  await page.keyboard.press('p');
+  await settle(page);
+  await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { requestDraw(): void } } } }).phongLab.view.renderer.requestDraw());
+  await settle(page);
+  const d = await drawn(page);
+  expect(d.labels.length).toBeGreaterThan(5);
+  for (const l of d.labels) expect(l.fontSize).toBeGreaterThanOrEqual(24);
+  for (let i = 0; i < d.labels.length; i++) for (let j = i + 1; j < d.labels.length; j++) expect(overlap(d.labels[i].box, d.labels[j].box), `${d.labels[i].text}/${d.labels[j].text}`).toBe(false);
+});
+
+test('the scene\'s camera is an object: dragging the eye moves V and the numbers, orbiting moves only the observer, the inset shows the camera\'s image', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'reflection');
+  const before = await appState(page);
+  // the eye is drawn where the scene's camera is
+  const eye = page.locator('.view3d-overlay .eye-handle');
+  await expect(eye).toHaveCount(1);
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { camera: { eye: number[] } } } } }).phongLab;
+    return app.view.project(app.store.state.camera.eye);
+  });
+  const box = (await eye.boundingBox())!;
+  const canvas = (await page.locator('.view3d-canvas').boundingBox())!;
+  expect(Math.abs(box.x + box.width / 2 - canvas.x - at![0])).toBeLessThan(2);
+  // drag it: the camera moves, V and R·V change, the observer stays
+  const rv = async () => Number(await page.locator('#table tr[data-light="0"] td.col-RdotV').getAttribute('data-value'));
+  const rv0 = await rv();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(box.x + box.width / 2 - i * 6, box.y + box.height / 2 + i * 4);
+  await page.mouse.up();
+  await settle(page);
+  const moved = await appState(page);
+  expect(moved.camera.eye).not.toEqual(before.camera.eye);
+  expect(moved.observer).toEqual(before.observer);
+  expect(Math.abs((await rv()) - rv0)).toBeGreaterThan(1e-3);
+  // orbit on the canvas: the observer turns, the scene's camera and the numbers stay
+  const rv1 = await rv();
+  await page.mouse.move(canvas.x + 30, canvas.y + 30);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(canvas.x + 30 + i * 10, canvas.y + 30);
+  await page.mouse.up();
+  await settle(page);
+  const orbited = await appState(page);
+  expect(orbited.camera).toEqual(moved.camera);
+  expect(orbited.observer.eye).not.toEqual(moved.observer.eye);
+  expect(await rv()).toBe(rv1);
+  // the inset shows the lit mesh (not just background), and switching to the camera's viewpoint removes it
+  const insetLit = async () => page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; insetRect(): { x: number; y: number; width: number; height: number } | null; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
+    const rect = r.insetRect();
+    if (!rect) return -1;
+    const px = r.readCanvas();
+    let lit = 0;
+    for (let y = rect.y + 2; y < rect.y + rect.height - 2; y++) for (let x = rect.x + 2; x < rect.x + rect.width - 2; x++) {
+      const i = (y * r.canvas.width + x) * 4;
+      if (px[i] > 80) lit++;
+    }
+    return lit;
+  });
+  expect(await insetLit()).toBeGreaterThan(50);
+  await page.locator('select[data-param="viewpoint"]').selectOption('camera');
+  await settle(page);
+  expect(await insetLit()).toBe(-1);
+  await expect(page.locator('.view3d-overlay .eye-handle')).toHaveCount(0);
+});
