@@ -91,6 +91,15 @@ export class Lab2D {
     // keep the basis while dragging within the plane; build a new one when the plane changes
     const e3: Vec3 = [0, 0, 0];
     const planeOk = normalize(e3, cross(e3, L, N)) > 1e-6;
+    // seen from the camera's side of the plane, as the camera sees it (and as on the slides: x right, y up,
+    // z towards the viewer), so the drawing is never the mirror image of its numbers
+    const towardViewer: Vec3 = [view[2], view[6], view[10]];
+    const cameraRight: Vec3 = [view[0], view[4], view[8]];
+    if (planeOk) {
+      const facing = dot(e3, towardViewer);
+      const e1probe = cross([0, 0, 0], N, e3);
+      if (facing < -1e-9 || (Math.abs(facing) <= 1e-9 && dot(e1probe, cameraRight) < 0)) negate(e3, e3);
+    }
     const key = `${s.point.position.join()}|${s.selectedLight}|${planeOk ? e3.map((x) => x.toFixed(6)).join() : 'none'}`;
     if (this.basis && (this.dragging || key === this.basisKey)) {
       this.basis.P = P;

@@ -1,0 +1,66 @@
+/**
+ * The 2D lab is drawn as the camera sees its plane, never mirrored: the
+ * lecture's L = (−1/√2, 1/√2, 0) points up and to the left, R up and to the
+ * right, and for random scenes the drawn turn from N to L has the sign of
+ * (N × L)·z in camera coordinates.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { choosePreset, settle } from './helpers';
+
+async function drawnDirections(page: Page): Promise<Record<string, [number, number]>> {
+  return page.evaluate(() => {
+    const out: Record<string, [number, number]> = {};
+    for (const name of ['N', 'L', 'R', 'V']) {
+      const line = document.querySelector(`svg.lab2d line.arrow.sym-${name}`);
+      if (!line) continue;
+      const [x1, y1, x2, y2] = ['x1', 'y1', 'x2', 'y2'].map((a) => Number(line.getAttribute(a)));
+      out[name] = [x2 - x1, -(y2 - y1)]; // y up, as in the numbers
+    }
+    return out;
+  });
+}
+
+test('the lecture example is drawn as on the slides: L up-left, R up-right, N up', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'reflection');
+  await page.locator('#lab2d').scrollIntoViewIfNeeded();
+  await settle(page);
+  const d = await drawnDirections(page);
+  const s = Math.SQRT1_2;
+  const unit = (v: [number, number]) => v.map((x) => x / Math.hypot(...v));
+  expect(unit(d.N)[0]).toBeCloseTo(0, 3);
+  expect(unit(d.N)[1]).toBeCloseTo(1, 3);
+  expect(unit(d.L)[0]).toBeCloseTo(-s, 3);
+  expect(unit(d.L)[1]).toBeCloseTo(s, 3);
+  expect(unit(d.R)[0]).toBeCloseTo(s, 3);
+  expect(unit(d.R)[1]).toBeCloseTo(s, 3);
+});
+
+test('for random scenes the drawing keeps the camera\'s orientation and the angles of the numbers', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await page.locator('#lab2d').scrollIntoViewIfNeeded();
+  let seed = 7;
+  const rnd = () => ((seed = (seed * 48271) % 2147483647) / 2147483647) * 2 - 1;
+  for (let k = 0; k < 12; k++) {
+    const light = [rnd() * 4, Math.abs(rnd()) * 3 + 0.3, rnd() * 4];
+    const eye = [rnd() * 5, Math.abs(rnd()) * 3 + 0.5, rnd() * 5 + 0.1];
+    await page.evaluate(({ light, eye }) => {
+      const app = (window as unknown as { phongLab: { store: { update(f: (d: { lights: { position: number[] }[]; camera: { eye: number[] } }) => void): void } } }).phongLab;
+      app.store.update((d) => { d.lights[0].position = light; d.camera.eye = eye; });
+    }, { light, eye });
+    await settle(page);
+    const sol = await page.evaluate(() => {
+      const p = (window as unknown as { phongLab: { solution(): { N: number[]; lights: { L: number[]; NdotL: number }[] } } }).phongLab.solution();
+      return { N: [...p.N], L: [...p.lights[0].L], NdotL: p.lights[0].NdotL };
+    });
+    const d = await drawnDirections(page);
+    const cross2 = d.N[0] * d.L[1] - d.N[1] * d.L[0];
+    const crossZ = sol.N[0] * sol.L[1] - sol.N[1] * sol.L[0];
+    // the in-plane angle between N and L is the true one
+    const cos2 = (d.N[0] * d.L[0] + d.N[1] * d.L[1]) / (Math.hypot(...d.N) * Math.hypot(...d.L));
+    expect(cos2, `scene ${k}`).toBeCloseTo(sol.NdotL, 3);
+    if (Math.abs(crossZ) > 1e-3) expect(Math.sign(cross2), `scene ${k}: light ${light}, eye ${eye}`).toBe(Math.sign(crossZ));
+  }
+});
