@@ -104,15 +104,23 @@ export function startApp(doc: Document): App {
   // presets
   const presetSelect = $('preset') as HTMLSelectElement;
   const presetNames = Object.keys(presets) as PresetName[];
+  // the menu names the preset the scene is (or "own scene" once anything differs from every preset)
+  // (light names apart: they follow the language)
+  const presetKey = (st: AppState) => {
+    const scene = sceneOf(st);
+    return JSON.stringify([{ ...scene, lights: scene.lights.map(({ name: _name, ...l }) => l) }, st.mesh]);
+  };
+  const presetKeys = new Map(presetNames.map((name) => [presetKey(presetState(name, null, 'de')), name] as const));
+  const matchingPreset = (st: AppState): string => presetKeys.get(presetKey(st)) ?? 'own';
   const fillPresets = (l: Language) => {
-    const current = presetSelect.value || 'sphere';
-    presetSelect.replaceChildren(...presetNames.map((name) => {
+    presetSelect.replaceChildren(...[...presetNames, 'own'].map((name) => {
       const o = doc.createElement('option');
       o.value = name;
       o.textContent = t(l, `preset.${name}` as MessageKey);
+      if (name === 'own') o.disabled = true;
       return o;
     }));
-    presetSelect.value = current;
+    presetSelect.value = matchingPreset(store.state);
   };
   presetSelect.addEventListener('change', () => store.replace(presetState(presetSelect.value as PresetName, store.state, store.state.lang)));
 
@@ -252,6 +260,8 @@ export function startApp(doc: Document): App {
     solved = solveScene(sceneOf(s)).points[0];
     panels.refresh();
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
+    const preset = matchingPreset(s);
+    if (presetSelect.value !== preset) presetSelect.value = preset;
   };
   // the URL and localStorage follow the state (debounced; replaceState adds no history entries)
   let urlTimer = 0;

@@ -139,3 +139,27 @@ test('the scene\'s camera is an object: dragging the eye moves V and the numbers
   expect(await insetLit()).toBe(-1);
   await expect(page.locator('.view3d-overlay .eye-handle')).toHaveCount(0);
 });
+
+test('the preset menu follows the state: the matching preset, or "eigene Szene" once anything differs', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const menu = page.locator('#preset');
+  await expect(menu).toHaveValue('sphere');
+  await choosePreset(page, 'fiveLights');
+  await expect(menu).toHaveValue('fiveLights');
+  // a light dragged in the 3D view makes it the student's own scene
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[1].position)!;
+  });
+  const b = (await page.locator('.view3d-canvas').boundingBox())!;
+  await page.mouse.move(b.x + at[0], b.y + at[1]);
+  await page.mouse.down();
+  await page.mouse.move(b.x + at[0] + 25, b.y + at[1] + 10, { steps: 4 });
+  await page.mouse.up();
+  await settle(page);
+  await expect(menu).toHaveValue('own');
+  await expect(menu.locator('option:checked')).toHaveText('eigene Szene');
+  await choosePreset(page, 'reflection');
+  await expect(menu).toHaveValue('reflection');
+});
