@@ -78,7 +78,7 @@ export function defaultObserver(scene: Pick<Scene, 'camera' | 'model' | 'lights'
   for (const q of points) radius = Math.max(radius, Math.hypot(q.p[0] - mid[0], q.p[1] - mid[1], q.p[2] - mid[2]) + q.r);
   // all points in one place: any size frames it (scale-free, so tiny and huge scenes look alike)
   if (!(radius > 0) || !Number.isFinite(radius)) radius = Math.max(Math.abs(mid[0]), Math.abs(mid[1]), Math.abs(mid[2])) || 1;
-  const distance = (radius * 1.15) / Math.sin(fovY / 2);
+  const distance = (radius * 1.25) / Math.sin(fovY / 2);
   // world y up, unless the observer looks nearly straight down or up
   const up: XYZ = Math.abs(d[1]) < 0.95 ? [0, 1, 0] : [0, 0, -1];
   // the screen's right direction (seen from the side of +z where the choice is free, as on the slides)
@@ -87,7 +87,7 @@ export function defaultObserver(scene: Pick<Scene, 'camera' | 'model' | 'lights'
   const screenUp = cross([0, 0, 0], d, right);
   // panned so the framed content sits up and left of the inset in the lower right corner (for a 4:3 view)
   const halfH = distance * Math.tan(fovY / 2), halfW = halfH * (4 / 3);
-  const target: XYZ = [0, 1, 2].map((k) => mid[k] + right[k] * 0.16 * halfW - screenUp[k] * 0.12 * halfH) as XYZ;
+  const target: XYZ = [0, 1, 2].map((k) => mid[k] + right[k] * 0.2 * halfW - screenUp[k] * 0.16 * halfH) as XYZ;
   const observerEye: XYZ = [target[0] + d[0] * distance, target[1] + d[1] * distance, target[2] + d[2] * distance];
   return { eye: observerEye, target, up };
 }

@@ -199,6 +199,7 @@ export function startApp(doc: Document): App {
       const key = el.dataset.i18n as MessageKey;
       if (key in messages[s.lang]) el.textContent = t(s.lang, key);
     }
+    for (const el of doc.querySelectorAll<HTMLElement>('[data-i18n-label]')) el.setAttribute('aria-label', t(s.lang, el.dataset.i18nLabel as MessageKey));
     const toggle = $('lang-toggle');
     toggle.textContent = t(s.lang, 'lang.toggle');
     toggle.setAttribute('aria-label', t(s.lang, 'lang.toggleLabel'));

@@ -39,7 +39,8 @@ let narrowQuery: MediaQueryList | null = null;
 export function renderEquation(el: HTMLElement, lang: Language): void {
   // one MediaQueryList for the page: Chromium keeps every one matchMedia() returns
   if (!narrowQuery && typeof matchMedia === 'function') narrowQuery = matchMedia('(max-width: 700px)');
-  const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter');
+  // three lines where two do not fit: a phone, presenter mode, or a narrow column
+  const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter') || (el.clientWidth > 0 && el.clientWidth < 470);
   katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 

@@ -163,3 +163,25 @@ test('the preset menu follows the state: the matching preset, or "eigene Szene" 
   await choosePreset(page, 'reflection');
   await expect(menu).toHaveValue('reflection');
 });
+
+test('the page opens with where to start, and its navigation reaches every part, the shader lab included, by keyboard', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await expect(page.locator('nav.sections .lead')).toContainText('Hier anfangen');
+  const links = page.locator('nav.sections a');
+  const count = await links.count();
+  expect(count).toBeGreaterThanOrEqual(10);
+  for (let i = 0; i < count; i++) {
+    const href = (await links.nth(i).getAttribute('href'))!;
+    await expect(page.locator(href), href).toHaveCount(1);
+  }
+  await page.locator('nav.sections a[href="#shader-lab"]').focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#shader-lab')).toBeInViewport();
+  // the 3D view is large at projector size: at least 30 % of a 1280×720 screen above the fold
+  await page.goto('/');
+  await settle(page);
+  const box = (await page.locator('.panel-view').boundingBox())!;
+  const visible = box.width * Math.max(0, Math.min(box.y + box.height, 720) - Math.max(box.y, 0));
+  expect(visible / (1280 * 720)).toBeGreaterThan(0.3);
+});
