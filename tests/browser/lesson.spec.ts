@@ -57,8 +57,11 @@ test('clicking a pixel of the sphere selects that point: the table matches phong
     const q = [e[0] / Math.hypot(...e) + 0.25, e[1] / Math.hypot(...e) - 0.2, e[2] / Math.hypot(...e)];
     const len = Math.hypot(...q);
     const at = app.view.project(q.map((x) => x / len))!;
-    const r = document.querySelector('.view3d-canvas')!.getBoundingClientRect();
-    return [at[0] / r.width, at[1] / r.height];
+    const c = document.querySelector<HTMLCanvasElement>('.view3d-canvas')!;
+    const r = c.getBoundingClientRect();
+    // the centre of the device pixel there, so the pick ray and the pixel read back meet
+    const px = Math.floor((at[0] / r.width) * c.width), py = Math.floor((at[1] / r.height) * c.height);
+    return [(px + 0.5) / c.width, (py + 0.5) / c.height];
   });
   const x = b.x + b.width * fx, y = b.y + b.height * fy;
   await page.mouse.click(x, y);
