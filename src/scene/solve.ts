@@ -37,6 +37,9 @@ export function toCameraSpace(scene: Scene): CameraSpace {
 export interface SolvedLight {
   L: number[];
   R: number[];
+  /** Blinn-Phong only (see SolveView): the half vector and N·H */
+  H?: number[];
+  NdotH?: number;
   d: number;
   fatt: number;
   NdotL: number;
@@ -65,14 +68,25 @@ export interface Solution {
 
 const v3 = (a: ArrayLike<number>): number[] => [a[0], a[1], a[2]];
 
-function snapshot(position: Vec3, s: PointShading): SolvedPoint {
+/**
+ * How the app's view reads the equation, where it differs from the lecture's
+ * (the default, and all that `phong-lab solve` prints): Blinn-Phong's N·H in
+ * place of R·V, and the pitfall of normals transformed by M instead of (M^T)^-1.
+ * The numbers then describe the picture the renderer draws in that mode.
+ */
+export interface SolveView {
+  highlight?: 'phong' | 'blinn';
+  normals?: 'inverseTranspose' | 'model';
+}
+
+function snapshot(position: Vec3, s: PointShading, blinn: boolean): SolvedPoint {
   return {
     position: v3(position),
     N: v3(s.N),
     V: v3(s.V),
     ambient: v3(s.ambient),
     lights: s.lights.map((t) => ({
-      L: v3(t.L), R: v3(t.R), d: t.d, fatt: t.fatt, NdotL: t.NdotL, RdotV: t.RdotV,
+      L: v3(t.L), R: v3(t.R), ...(blinn ? { H: v3(t.H), NdotH: t.NdotH } : {}), d: t.d, fatt: t.fatt, NdotL: t.NdotL, RdotV: t.RdotV,
       diffuseFactor: t.diffuseFactor, specularFactor: t.specularFactor,
       diffuse: v3(t.diffuse), specular: v3(t.specular), flags: flagNames(t.flags),
     })),
@@ -82,8 +96,15 @@ function snapshot(position: Vec3, s: PointShading): SolvedPoint {
   };
 }
 
-export function solveScene(scene: Scene): Solution {
+export function solveScene(scene: Scene, view: SolveView = {}): Solution {
   const cs = toCameraSpace(scene);
+  const blinn = view.highlight === 'blinn';
+  const options = blinn ? { ...scene.options, highlight: 'blinn' as const } : scene.options;
+  if (view.normals === 'model') {
+    // the pitfall: normals × the 3×3 of Model·View, like positions (the direction is what shows)
+    const m = cs.modelView;
+    [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]].forEach((x, i) => { cs.normalMatrix[i] = x; });
+  }
   const shading = createPointShading(scene.lights.length);
   const P: Vec3 = [0, 0, 0];
   const N: Vec3 = [0, 0, 0];
@@ -91,8 +112,8 @@ export function solveScene(scene: Scene): Solution {
   const points = scene.points.map((pt) => {
     transformPoint(P, cs.modelView, pt.position);
     mat3TransformVec3(N, cs.normalMatrix, pt.normal);
-    shade(shading, P, N, scene.ambient, scene.material, cs.lights, scene.options, extra);
-    return snapshot(P, shading);
+    shade(shading, P, N, scene.ambient, scene.material, cs.lights, options, extra);
+    return snapshot(P, shading, blinn);
   });
   return { points };
 }

@@ -258,7 +258,8 @@ export function startApp(doc: Document): App {
     frame = 0;
     const s = store.state;
     applyLanguage(s);
-    solved = solveScene(sceneOf(s)).points[0];
+    // the numbers of the picture: Blinn-Phong's N·H and the normals × M pitfall follow the mode
+    solved = solveScene(sceneOf(s), { highlight: s.render.reflectionModel, normals: s.render.normalMatrix }).points[0];
     panels.refresh();
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
     const preset = matchingPreset(s);

@@ -13,6 +13,7 @@ const S = {
   Id: (i: string) => sym('Id', `I_{d_{${i}}}`), Is: (i: string) => sym('Is', `I_{s_{${i}}}`),
   fatt: (i: string) => sym('fatt', `f_{att_{${i}}}`),
   N: sym('N', 'N'), L: (i: string) => sym('L', `L_{${i}}`), R: (i: string) => sym('R', `R_{${i}}`), V: sym('V', 'V'),
+  H: (i: string) => sym('H', `H_{${i}}`),
 };
 
 /** The lecture's equation in TeX, with the three parts labelled in the chosen language. */
@@ -75,6 +76,7 @@ export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, ligh
   const lang = state.lang;
   const m = state.material;
   const sep = `${argumentSeparator(lang)}\\,`;
+  const blinn = state.render.reflectionModel === 'blinn';
   const lines = [`${S.Ia} \\cdot ${S.ka} = ${v3(state.ambient, lang)} @@ \\cdot ${v3(m.ka, lang)} = ${v3(p.ambient, lang)}`];
   const term = p.lights[k];
   const light = state.lights.filter((l) => l.enabled)[k];
@@ -83,8 +85,11 @@ export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, ligh
     const [c1, c2, c3] = light.attenuation;
     lines.push(
       `${S.fatt(i)} = \\min\\!\\Big(1${sep} \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0${sep} ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} \\cdot ${v3(light.Id, lang)} @@ \\cdot ${v3(m.kd, lang)} @@ \\cdot \\max(0${sep} ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
-      `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0${sep} ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} @@ \\cdot \\max(0${sep} ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
+      `${S.fatt(i)} \\cdot ${S.Id(i)} \\cdot ${S.kd} \\cdot \\max(0${sep} ${S.N} \\cdot ${S.L(i)}) = ${num(term.fatt, lang)} @@ \\cdot ${v3(light.Id, lang)} @@ \\cdot ${v3(m.kd, lang)} @@ \\cdot \\max(0${sep} ${num(term.NdotL, lang)}) = ${v3(term.diffuse, lang)}`,
+      // Blinn-Phong reads the highlight from N·H, H = (L + V)/|L + V|, instead of R·V
+      blinn
+        ? `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0${sep} ${S.N} \\cdot ${S.H(i)})^{${S.n}} = ${num(term.fatt, lang)} @@ \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} @@ \\cdot \\max(0${sep} ${num(term.NdotH ?? 0, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`
+        : `${S.fatt(i)} \\cdot ${S.Is(i)} \\cdot ${S.ks} \\cdot \\max(0${sep} ${S.R(i)} \\cdot ${S.V})^{${S.n}} = ${num(term.fatt, lang)} @@ \\cdot ${v3(light.Is, lang)} @@ \\cdot ${v3(m.ks, lang)} @@ \\cdot \\max(0${sep} ${num(term.RdotV, lang)})^{${num(m.n, lang, m.n % 1 === 0 ? 0 : 2)}} = ${v3(term.specular, lang)}`,
     );
   }
   lines.push(`I = ${S.Ia} \\cdot ${S.ka} + \\textstyle\\sum_i (\\mathrm{${t(lang, 'equation.diffuse')}}_i + \\mathrm{${t(lang, 'equation.specular')}}_i) = ${v3(p.I, lang)}`);

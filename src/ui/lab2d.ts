@@ -13,6 +13,7 @@ import type { SolvedPoint } from '../scene/solve';
 import type { XYZ } from '../scene/types';
 import { formatNumber, formatSmart, t, type Language } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
+import { argumentSeparator } from './equation';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 440, H = 300, CX = 220, CY = 205, U = 105;
@@ -180,6 +181,8 @@ export class Lab2D {
       }
       arrow(dir2(L), 'sym-L', `L${sub}`);
       arrow(dir2(R), 'sym-R', `R${sub}`, U, '7 4');
+      // Blinn-Phong: the half vector H between L and V, whose angle to N sets the highlight
+      if (term.H) arrow(dir2(toWorld(view, term.H)), 'sym-H', `H${sub}`, U, '1 3');
     }
     arrow(n2, 'sym-N', 'N');
     arrow(dir2(V), 'sym-V', 'V', U, '2 3');
@@ -306,9 +309,12 @@ export class Lab2D {
   private renderReadouts(s: AppState, p: SolvedPoint, term: SolvedPoint['lights'][number] | undefined, b: Basis, view: number[]): void {
     const lang = s.lang;
     const items: Array<[string, string, string, number | null]> = [];
+    const sep = argumentSeparator(lang);
     if (term) {
-      items.push(['sym-N', 'N·L', 'NdotL', term.NdotL], ['sym-L', 'max(0, N·L)', 'diffuseFactor', term.diffuseFactor],
-        ['sym-R', 'R·V', 'RdotV', term.RdotV], ['sym-R', `max(0, R·V)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor],
+      items.push(['sym-N', 'N·L', 'NdotL', term.NdotL], ['sym-L', `max(0${sep} N·L)`, 'diffuseFactor', term.diffuseFactor],
+        ...(term.NdotH !== undefined
+          ? [['sym-H', 'N·H', 'NdotH', term.NdotH], ['sym-H', `max(0${sep} N·H)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>
+          : [['sym-R', 'R·V', 'RdotV', term.RdotV], ['sym-R', `max(0${sep} R·V)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>),
         ['sym-L', 'θ', 'theta', (Math.acos(Math.max(-1, Math.min(1, term.NdotL))) * 180) / Math.PI],
         ['sym-V', 'α', 'alpha', (Math.acos(Math.max(-1, Math.min(1, term.RdotV))) * 180) / Math.PI],
         ['sym-fatt', 'd', 'd', term.d], ['sym-fatt', 'f_att', 'fatt', term.fatt]);

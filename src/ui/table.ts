@@ -3,6 +3,7 @@ import type { SolvedPoint } from '../scene/solve';
 import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
 import type { AppState } from './state';
 import { patchChildren } from './patch';
+import { argumentSeparator } from './equation';
 
 function cell(tag: 'td' | 'th', value: number | readonly number[] | string, lang: Language, cls?: string): HTMLTableCellElement {
   const el = document.createElement(tag) as HTMLTableCellElement;
@@ -18,13 +19,19 @@ function cell(tag: 'td' | 'th', value: number | readonly number[] | string, lang
   return el;
 }
 
-const columns: Array<[string, string]> = [
-  ['d', 'd'], ['fatt', 'f_att'], ['NdotL', 'N·L'], ['diffuseFactor', 'max(0, N·L)'], ['RdotV', 'R·V'],
-  ['specularFactor', 'max(0, R·V)ⁿ'], ['diffuse', 'diffuse'], ['specular', 'specular'],
-];
+/** The table's columns; with Blinn-Phong the highlight is read from N·H instead of R·V. */
+function columnsFor(blinn: boolean, lang: Language): Array<[string, string]> {
+  const sep = argumentSeparator(lang);
+  return [
+    ['d', 'd'], ['fatt', 'f_att'], ['NdotL', 'N·L'], ['diffuseFactor', `max(0${sep} N·L)`],
+    blinn ? ['NdotH', 'N·H'] : ['RdotV', 'R·V'], ['specularFactor', blinn ? `max(0${sep} N·H)ⁿ` : `max(0${sep} R·V)ⁿ`],
+    ['diffuse', 'diffuse'], ['specular', 'specular'],
+  ];
+}
 
 export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): void {
   const lang = state.lang;
+  const columns = columnsFor(state.render.reflectionModel === 'blinn', lang);
   const table = document.createElement('table');
   table.className = 'values';
   const caption = document.createElement('caption');

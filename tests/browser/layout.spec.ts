@@ -70,3 +70,34 @@ for (const [name, width, height] of sizes) {
     if (width < 700 && width > 320) await page.screenshot({ path: `docs/screenshots/${name}-full.png`, fullPage: true });
   });
 }
+
+test('no formula sticks out of its panel: every preset at 1280×720, 1440×900, 1920×1080, 390×844 and in presenter mode, Phong and Blinn-Phong', async ({ page }) => {
+  const outside = () => page.evaluate(() => {
+    const bad: string[] = [];
+    for (const k of document.querySelectorAll<HTMLElement>('#equation .katex, #live-equation .katex')) {
+      const panel = k.closest('.panel')!;
+      const p = panel.getBoundingClientRect();
+      const pad = parseFloat(getComputedStyle(panel).paddingRight);
+      const r = k.getBoundingClientRect();
+      if (r.width > 0 && r.right > p.right - pad + 1) bad.push(`${k.closest('[id]')?.id}: ${Math.round(r.right - p.right + pad)} px past: ${(k.textContent ?? '').slice(0, 40)}`);
+    }
+    return bad;
+  });
+  for (const [w, h] of [[1280, 720], [1440, 900], [1920, 1080], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await page.goto('/');
+    await settle(page);
+    for (const preset of ['sphere', 'reflection', 'fiveLights', 'shinyThree', 'scaled']) {
+      for (const model of ['phong', 'blinn']) {
+        await page.locator('#preset').selectOption(preset);
+        await page.locator('select[data-param="model"]').first().selectOption(model);
+        await settle(page);
+        expect(await outside(), `${w}×${h}, ${preset}, ${model}`).toEqual([]);
+      }
+    }
+  }
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.keyboard.press('p');
+  await settle(page);
+  expect(await outside(), 'presenter mode').toEqual([]);
+});

@@ -1,0 +1,82 @@
+/**
+ * The numbers follow the mode: with Blinn-Phong the table and the equation
+ * read the highlight from N·H (and H is drawn); with normals × M they show the
+ * normal actually used. In every mode the table equals the float64
+ * evaluation of that mode, and the pixel at the selected point equals its I.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { solveScene, type SolveView } from '../../src/scene/solve';
+import { sceneOf } from '../../src/ui/state';
+import { appState, choosePreset, settle } from './helpers';
+
+async function pixelAtPoint(page: Page): Promise<number[]> {
+  return page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { store: { state: { model: number[]; point: { position: number[] } } }; view: { project(p: number[]): [number, number] | null; renderer: { canvas: HTMLCanvasElement; readCanvas(): Uint8Array } } } }).phongLab;
+    const m = app.store.state.model, p = app.store.state.point.position;
+    const P = [0, 1, 2].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+    const at = app.view.project(P)!;
+    const c = app.view.renderer.canvas;
+    const k = c.width / c.clientWidth;
+    const x = Math.floor(at[0] * k), y = c.height - 1 - Math.floor(at[1] * k);
+    const px = app.view.renderer.readCanvas();
+    const i = (y * c.width + x) * 4;
+    return [px[i], px[i + 1], px[i + 2]];
+  });
+}
+
+const modes: Array<{ name: string; select: Record<string, string>; view: SolveView; dot: 'RdotV' | 'NdotH' }> = [
+  { name: 'Phong', select: {}, view: {}, dot: 'RdotV' },
+  { name: 'Blinn-Phong', select: { model: 'blinn' }, view: { highlight: 'blinn' }, dot: 'NdotH' },
+  { name: 'normals × M', select: { normalMatrix: 'model' }, view: { normals: 'model' }, dot: 'RdotV' },
+];
+
+for (const mode of modes) {
+  test(`${mode.name}: the table, the equation and the pixel are the float64 numbers of that mode`, async ({ page }) => {
+    await page.goto('/');
+    await settle(page);
+    await choosePreset(page, 'scaled');
+    await page.locator('select[data-param="viewpoint"]').selectOption('camera');
+    // a point off the axes, where × M and (M^T)^-1 disagree
+    await page.evaluate(() => {
+      const app = (window as unknown as { phongLab: { store: { update(f: (d: { point: { position: number[]; normal: number[] }; render: { shading: string } }) => void): void } } }).phongLab;
+      const n = [0.5, 0.45, 0.74];
+      const len = Math.hypot(...n);
+      app.store.update((d) => { d.point = { position: n.map((x) => x / len), normal: n.map((x) => x / len) }; d.render.shading = 'phong'; });
+    });
+    for (const [param, value] of Object.entries(mode.select)) await page.locator(`select[data-param="${param}"]`).first().selectOption(value);
+    await settle(page);
+    const state = await appState(page);
+    const expected = solveScene(sceneOf(state), mode.view).points[0];
+    const row = page.locator('table.values tbody tr[data-light="0"]');
+    await expect(row.locator(`.col-${mode.dot}`)).toHaveCount(1);
+    const shown = Number(await row.locator(`.col-${mode.dot}`).getAttribute('data-value'));
+    expect(shown).toBeCloseTo((expected.lights[0] as unknown as Record<string, number>)[mode.dot], 12);
+    expect(Number(await row.locator('.col-specularFactor').getAttribute('data-value'))).toBeCloseTo(expected.lights[0].specularFactor, 12);
+    const N = JSON.parse((await page.locator('#table .vectors').getAttribute('data-n'))!);
+    for (let i = 0; i < 3; i++) expect(N[i]).toBeCloseTo(expected.N[i], 12);
+    const I = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
+    for (let i = 0; i < 3; i++) expect(I[i]).toBeCloseTo(expected.I[i], 12);
+    // the equation names what it uses
+    const live = (await page.locator('#live-equation').textContent())!;
+    if (mode.dot === 'NdotH') {
+      expect(live).toContain('H');
+      await expect(page.locator('.view3d-overlay line.arrow.sym-H')).toHaveCount(1);
+    }
+    // the pixel at the selected point shows this I
+    const px = await pixelAtPoint(page);
+    for (let c = 0; c < 3; c++) expect(Math.abs(px[c] - Math.round(255 * Math.min(1, Math.max(0, expected.I[c])))), `channel ${c}`).toBeLessThanOrEqual(1);
+  });
+}
+
+test('Blinn-Phong draws H in the 3D view and the 2D lab', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'reflection');
+  await page.locator('select[data-param="model"]').first().selectOption('blinn');
+  await settle(page);
+  await expect(page.locator('.view3d-overlay line.arrow.sym-H')).toHaveCount(1);
+  await page.locator('#lab2d').scrollIntoViewIfNeeded();
+  await settle(page);
+  await expect(page.locator('svg.lab2d line.arrow.sym-H')).toHaveCount(1);
+  await expect(page.locator('.readouts [data-readout="NdotH"]')).toHaveCount(1);
+});
