@@ -249,12 +249,15 @@ export class View3D {
     const eyeDistance = Math.hypot(eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]);
     const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string; handle?: 'N' | 'L'; length: number }> = [
       { dir: w.N, label: 'N', cls: 'sym-N', handle: 'N', length: len },
+      // V and L_i end before the eye and the light they point at
       { dir: w.V, label: 'V', cls: 'sym-V', dash: '2 3', length: Math.min(len, eyeDistance * 0.85) },
     ];
     const many = enabled.length > 1;
     enabled.forEach(({ i }, k) => {
       const sub = many ? String(i + 1) : '';
-      arrows.push({ dir: w.L[k], label: `L${sub}`, cls: 'sym-L', handle: i === s.selectedLight ? 'L' : undefined, length: len });
+      const lp = enabled[k].l.position;
+      const lightDistance = Math.hypot(lp[0] - P[0], lp[1] - P[1], lp[2] - P[2]);
+      arrows.push({ dir: w.L[k], label: `L${sub}`, cls: 'sym-L', handle: i === s.selectedLight ? 'L' : undefined, length: Math.min(len, lightDistance * 0.85) });
       arrows.push({ dir: w.R[k], label: `R${sub}`, cls: 'sym-R', dash: '6 3', length: len });
     });
     if (s.render.reflectionModel === 'blinn') {
@@ -311,7 +314,15 @@ export class View3D {
             e.stopPropagation();
             this.canvas.setPointerCapture(e.pointerId);
             this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-            this.drag = { mode: 'vector', vector: a.handle, x: e.clientX, y: e.clientY, moved: false, light: s.selectedLight, axis: false, start: [0, 0, 0] };
+            // where a light's dot and the tip overlap, the nearer of the two is what the student grabbed
+            const light = this.lightAt(e.clientX, e.clientY);
+            const r = this.canvas.getBoundingClientRect();
+            const dot = light >= 0 ? this.project(this.store.state.lights[light].position) : null;
+            const toDot = dot ? Math.hypot(dot[0] + r.left - e.clientX, dot[1] + r.top - e.clientY) : Infinity;
+            const toTip = Math.hypot(tip[0] + r.left - e.clientX, tip[1] + r.top - e.clientY);
+            this.drag = light >= 0 && toDot < toTip
+              ? { mode: 'light', x: e.clientX, y: e.clientY, moved: false, light, axis: e.shiftKey, start: [...this.store.state.lights[light].position] as XYZ }
+              : { mode: 'vector', vector: a.handle, x: e.clientX, y: e.clientY, moved: false, light: s.selectedLight, axis: false, start: [0, 0, 0] };
           });
           svg.append(h);
         }
