@@ -18,7 +18,7 @@ import { modelParams, normalModeParams } from './params';
 import { ExercisePanel, QuizPanel } from './exercise-panel';
 import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
-import { ShaderLab } from './shader-lab';
+import type { ShaderLab } from './shader-lab';
 import { LazyPanels } from './lazy-panels';
 
 const symbols: Array<[string, string]> = [
@@ -36,7 +36,10 @@ export interface App {
   stepper: Stepper;
   normalLab: NormalLab;
   presenter: Presenter;
-  shaderLab: ShaderLab;
+  /** the shader lab, once its code (CodeMirror and the grader) has loaded: on demand, not with the first screen */
+  shaderLab: ShaderLab | null;
+  /** loads the shader lab now (it also loads itself when its panel comes near, or when the page is idle) */
+  loadShaderLab: () => Promise<ShaderLab>;
   /** the panels drawn on demand; `pending` while one shows older numbers than the state */
   panels: LazyPanels;
 }
@@ -85,7 +88,30 @@ export function startApp(doc: Document): App {
   exercise.taskId = store.state.task;
   exercise.setTask(store.state.task);
   const quiz = new QuizPanel($('quiz'));
-  const shaderLab = new ShaderLab($('shaderlab'), showMessage);
+  // the shader lab is a chunk of its own: CodeMirror and the grader are not needed for the first screen
+  let shaderLab: ShaderLab | null = null;
+  let shaderLabLoading: Promise<ShaderLab> | null = null;
+  const loadShaderLab = (): Promise<ShaderLab> => (shaderLabLoading ??= import('./shader-lab').then(({ ShaderLab: Lab }) => {
+    const lab = new Lab($('shaderlab'), showMessage);
+    shaderLab = lab;
+    app.shaderLab = lab;
+    lab.render(store.state.lang);
+    requestAnimationFrame(() => lab.compileNow());
+    return lab;
+  }).catch((e: unknown) => {
+    shaderLabLoading = null;
+    showMessage(t(store.state.lang, 'shaderlab.loadFailed', { detail: e instanceof Error ? e.message.slice(0, 120) : String(e) }), 'error');
+    throw e;
+  }));
+  if (typeof IntersectionObserver === 'function') {
+    const near = new IntersectionObserver((records) => {
+      if (records.some((r) => r.isIntersecting)) {
+        near.disconnect();
+        void loadShaderLab().catch(() => {});
+      }
+    }, { rootMargin: '800px' });
+    near.observe($('shaderlab'));
+  }
   const presenter = new Presenter(doc, () => renderEquation($('equation'), store.state.lang));
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
   $('permalink').addEventListener('click', async () => {
@@ -220,7 +246,7 @@ export function startApp(doc: Document): App {
     normalLab.render(s.lang);
     exercise.render(s.lang);
     quiz.render(s.lang);
-    shaderLab.render(s.lang);
+    shaderLab?.render(s.lang);
     presenter.apply(s.lang);
   };
   matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation($('equation'), store.state.lang));
@@ -306,9 +332,13 @@ export function startApp(doc: Document): App {
   });
   if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, panels };
-  // the lab compiles its stage once the page is up (and not before the first frame)
-  requestAnimationFrame(() => shaderLab.compileNow());
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels };
+  // once the first screen is up and the page is idle, the shader lab loads too (a link to it, or scrolling near it, loads it sooner)
+  const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
+  const later = () => void loadShaderLab().catch(() => {});
+  if (/(^|[?&])stage=/.test(location.search) || location.hash === '#shader-lab') later();
+  else if (idle) idle(later, { timeout: 2000 });
+  else setTimeout(later, 1000);
   (window as unknown as { phongLab: App }).phongLab = app;
   return app;
 }

@@ -1,6 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, existsSync, statSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, existsSync, statSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize } from 'node:path';
@@ -9,9 +10,11 @@ import { extname, join, normalize } from 'node:path';
 // request to another origin blocked.
 let server: Server;
 let base = '';
+let outDir = '';
 
 test.beforeAll(async () => {
   const out = mkdtempSync(join(tmpdir(), 'phong-lab-dist-'));
+  outDir = out;
   execFileSync('npx', ['vite', 'build', '--outDir', out, '--emptyOutDir', '--logLevel', 'error'], { stdio: 'inherit' });
   const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.json': 'application/json' };
   server = createServer((req, res) => {
@@ -97,4 +100,21 @@ test('the built site works from a sub-path with no request to any other origin',
   // every asset reference in the built page is relative
   const html = await (await page.request.get(base)).text();
   expect(html).not.toMatch(/(src|href)="\/(?!\/)/);
+});
+
+test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab is a chunk of its own that a cold link opens', async ({ page }) => {
+  const html = readFileSync(join(outDir, 'index.html'), 'utf8');
+  const entry = /<script type="module" crossorigin src="\.\/([^"]+\.js)"/.exec(html)?.[1];
+  expect(entry, 'the entry script').toBeTruthy();
+  const code = readFileSync(join(outDir, entry!));
+  expect(gzipSync(code, { level: 9 }).length).toBeLessThanOrEqual(150 * 1024);
+  // CodeMirror is not in it (its editor class names are)
+  expect(code.toString('utf8')).not.toContain('cm-gutters');
+  const labChunk = readdirSync(join(outDir, 'assets')).find((f) => f.startsWith('shader-lab') && f.endsWith('.js'));
+  expect(labChunk).toBeTruthy();
+  // a cold page opened on a stage link loads the lab and compiles that stage
+  await page.goto(`${base}?stage=2#shader-lab`);
+  await expect(page.locator('.lab-editor .cm-editor')).toBeVisible();
+  await expect(page.locator('.lab-stages [data-stage="2"]')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', /true|false/);
 });
