@@ -35,6 +35,7 @@ function toWorld(view: number[], v: readonly number[]): Vec3 {
 export class Lab2D {
   readonly svg: SVGSVGElement;
   private readouts: HTMLElement;
+  private note: HTMLElement;
   private steps: HTMLElement;
   private plots: HTMLElement;
   private constructionBox: HTMLInputElement;
@@ -58,11 +59,16 @@ export class Lab2D {
     options.append(this.constructionBox, span);
     this.readouts = document.createElement('dl');
     this.readouts.className = 'readouts';
+    this.note = document.createElement('p');
+    this.note.className = 'out-of-plane';
+    const readoutsBox = document.createElement('div');
+    readoutsBox.className = 'readouts-box';
+    readoutsBox.append(this.readouts, this.note);
     this.plots = document.createElement('div');
     this.plots.className = 'plots';
     this.steps = document.createElement('div');
     this.steps.className = 'r-steps';
-    container.append(options, this.svg, this.readouts, this.plots, this.steps);
+    container.append(options, this.svg, readoutsBox, this.plots, this.steps);
     this.svg.addEventListener('pointermove', (e) => this.onMove(e));
     this.svg.addEventListener('pointerup', () => this.endDrag());
     this.svg.addEventListener('pointercancel', () => this.endDrag());
@@ -213,7 +219,9 @@ export class Lab2D {
 
   private handle(name: 'N' | 'light' | 'eye', pos: [number, number], label: string, cls: string, text: string): void {
     const x = Math.max(12, Math.min(W - 12, pos[0])), y = Math.max(12, Math.min(H - 12, pos[1]));
-    const g = el('g', { class: `handle ${cls}`, tabindex: 0, role: 'slider', 'aria-label': label, 'data-handle': name, transform: `translate(${x},${y})` }, this.svg);
+    // a slider whose value is the handle's direction in the drawing (degrees from the surface), as a screen reader reads it
+    const angle = Math.round((Math.atan2(CY - pos[1], pos[0] - CX) * 180) / Math.PI);
+    const g = el('g', { class: `handle ${cls}`, tabindex: 0, role: 'slider', 'aria-label': label, 'aria-valuemin': -180, 'aria-valuemax': 180, 'aria-valuenow': angle, 'aria-valuetext': `${angle}°`, 'data-handle': name, transform: `translate(${x},${y})` }, this.svg);
     el('circle', { r: 11 }, g);
     if (text === 'eye') {
       // an eye: lid outline and pupil
@@ -332,10 +340,7 @@ export class Lab2D {
       dd.textContent = key === 'theta' || key === 'alpha' ? `${formatNumber(value!, lang, 1)}°` : formatSmart(value!, lang, 4);
       this.readouts.append(dt, dd);
     }
-    const note = document.createElement('p');
-    note.className = 'out-of-plane';
-    note.textContent = t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) });
-    this.readouts.append(note);
+    this.note.textContent = t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) });
   }
 
   private renderPlots(s: AppState, term: SolvedPoint['lights'][number] | undefined): void {

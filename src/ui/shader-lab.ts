@@ -124,6 +124,8 @@ export class ShaderLab {
       })],
       parent: editorBox,
     });
+    // the editor scrolls: focusable for the keyboard (its text is named in render)
+    this.editor.scrollDOM.tabIndex = 0;
     try {
       this.lab = new ShaderLabGL(160);
     } catch {
@@ -296,6 +298,7 @@ export class ShaderLab {
   }
 
   render(lang: Language): void {
+    this.editor.contentDOM.setAttribute('aria-label', t(lang, 'lab.editorLabel'));
     this.lang = lang;
     if (this.pendingNotice) {
       this.pendingNotice = false;

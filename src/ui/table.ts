@@ -83,6 +83,10 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   vectors.dataset.v = JSON.stringify(p.V);
   const wrap = document.createElement('div');
   wrap.className = 'table-wrap';
+  // it scrolls sideways on a phone: focusable, so the keyboard can scroll it too
+  wrap.tabIndex = 0;
+  wrap.setAttribute('role', 'region');
+  wrap.setAttribute('aria-label', t(lang, 'table.heading'));
   wrap.append(table);
   // in place while the lights stay the same: one table for the page, not one per frame
   patchChildren(el, [vectors, wrap]);

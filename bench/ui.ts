@@ -1,0 +1,240 @@
+/**
+ * `npm run bench:ui`: the app as a student uses it, measured in headless
+ * Chromium on the built site at 1280×720. Real input events through
+ * Playwright: orbit drag, light drag, eye drag, 2D-lab drag, a slider held
+ * with the arrow keys, a number typed; for the default scene, the teapot and
+ * the five-light exercise. Per interaction: the frame interval (p50, p95),
+ * the longest main-thread task and the script time per frame.
+ *
+ * `--baseline REV` builds REV too (a git revision, in a temporary worktree)
+ * and measures both builds interleaved in rounds (the order alternating), so
+ * their ratio comes from one run. `--rounds N` (default 3).
+ * Writes bench/results/ui.json and the "Interaction" section of docs/performance.md.
+ */
+import { chromium, type Page } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, symlinkSync, writeFileSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import { tmpdir } from 'node:os';
+import { extname, join, normalize, resolve } from 'node:path';
+import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
+
+const arg = (name: string) => {
+  const i = process.argv.indexOf(name);
+  return i >= 0 ? process.argv[i + 1] : undefined;
+};
+const baselineRev = arg('--baseline');
+const rounds = Number(arg('--rounds') ?? 3);
+const root = resolve(import.meta.dirname, '..');
+
+function build(dir: string): string {
+  const out = mkdtempSync(join(tmpdir(), 'phong-lab-ui-'));
+  execFileSync('npx', ['vite', 'build', '--outDir', out, '--emptyOutDir', '--logLevel', 'error'], { cwd: dir, stdio: 'inherit' });
+  return out;
+}
+
+function serve(dir: string): Promise<{ server: Server; url: string }> {
+  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf' };
+  const server = createServer((req, res) => {
+    let file = normalize(join(dir, decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname)));
+    if (!file.startsWith(dir)) return void res.writeHead(403).end();
+    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+    if (!existsSync(file)) return void res.writeHead(404).end();
+    res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+  });
+  return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, url: `http://127.0.0.1:${(server.address() as { port: number }).port}/` })));
+}
+
+interface Sample { frames: number[]; longest: number; scriptPerFrame: number }
+
+const scenes = [['default', 'sphere'], ['teapot', 'shinyThree'], ['five lights', 'fiveLights']] as const;
+const interactions = ['orbit drag', 'light drag', 'eye drag', '2D-lab drag', 'slider held (keys)', 'number typed'] as const;
+type Interaction = (typeof interactions)[number];
+
+async function settle(page: Page): Promise<void> {
+  await page.waitForFunction(() => {
+    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
+    const r = app?.view.renderer;
+    return !!app && !app.store.pending && (!r || (!r.pending && r.stats.frames > 0));
+  }, null, { timeout: 60_000 });
+  await page.waitForTimeout(300);
+}
+
+/** Runs one interaction; returns false where the build has nothing to interact with (an older build without the eye handle). */
+async function interact(page: Page, what: Interaction): Promise<boolean> {
+  const canvas = (await page.locator('.view3d-canvas').boundingBox())!;
+  const drag = async (x: number, y: number, dx: number, dy: number) => {
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 40; i++) await page.mouse.move(x + (dx * i) / 40, y + (dy * i) / 40);
+    await page.mouse.up();
+  };
+  switch (what) {
+    case 'orbit drag':
+      await drag(canvas.x + 20, canvas.y + canvas.height - 30, 160, -40);
+      return true;
+    case 'light drag': {
+      const at = await page.evaluate(() => {
+        const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[]; selectedLight: number } } } }).phongLab;
+        return app.view.project(app.store.state.lights[app.store.state.selectedLight]?.position ?? [0, 0, 0]);
+      });
+      if (!at) return false;
+      await drag(canvas.x + at[0], canvas.y + at[1], -60, 40);
+      return true;
+    }
+    case 'eye drag': {
+      const eye = page.locator('.view3d-overlay .eye-handle');
+      if (!(await eye.count())) return false;
+      const b = (await eye.boundingBox())!;
+      await drag(b.x + b.width / 2, b.y + b.height / 2, -50, -30);
+      return true;
+    }
+    case '2D-lab drag': {
+      const h = page.locator('svg.lab2d g.handle[data-handle="light"]');
+      await h.scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      const b = (await h.boundingBox())!;
+      await drag(b.x + b.width / 2, b.y + b.height / 2, -40, 20);
+      await page.evaluate(() => window.scrollTo(0, 0));
+      return true;
+    }
+    case 'slider held (keys)': {
+      const slider = page.locator('#controls input[type="range"][data-param="n"]');
+      await slider.focus();
+      for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight');
+      return true;
+    }
+    case 'number typed': {
+      const field = page.locator('#controls input[data-param="n-value"]');
+      await field.focus();
+      for (const text of ['12', '48', '7', '100', '32']) {
+        await field.fill('');
+        await page.keyboard.type(text, { delay: 30 });
+        await page.keyboard.press('Enter');
+      }
+      return true;
+    }
+  }
+}
+
+async function measure(page: Page, what: Interaction): Promise<Sample | null> {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  // a string, not a function: tsx would wrap inner functions in a helper the page does not have
+  await page.evaluate(`(() => {
+    const w = window;
+    w.__bench = { frames: [], longest: 0, run: true };
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.__bench.longest = Math.max(w.__bench.longest, e.duration);
+    }).observe({ type: 'longtask' });
+    let last = performance.now();
+    const tick = (t) => {
+      if (!w.__bench.run) return;
+      w.__bench.frames.push(t - last);
+      last = t;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  })()`);
+  const metric = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ScriptDuration')!.value;
+  const s0 = await metric();
+  const ok = await interact(page, what);
+  const s1 = await metric();
+  const r = await page.evaluate(() => {
+    const w = window as unknown as { __bench: { frames: number[]; longest: number; run: boolean } };
+    w.__bench.run = false;
+    return { frames: w.__bench.frames.slice(1), longest: w.__bench.longest };
+  });
+  await cdp.detach();
+  if (!ok) return null;
+  return { frames: r.frames, longest: r.longest, scriptPerFrame: ((s1 - s0) * 1000) / Math.max(1, r.frames.length) };
+}
+
+const quantile = (xs: number[], q: number) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
+};
+
+const builds: Array<{ name: string; dir: string }> = [{ name: 'current', dir: build(root) }];
+let worktree: string | null = null;
+if (baselineRev) {
+  worktree = mkdtempSync(join(tmpdir(), 'phong-lab-baseline-'));
+  rmSync(worktree, { recursive: true });
+  execFileSync('git', ['worktree', 'add', '--detach', worktree, baselineRev], { cwd: root, stdio: 'inherit' });
+  symlinkSync(join(root, 'node_modules'), join(worktree, 'node_modules'));
+  builds.push({ name: `baseline ${baselineRev}`, dir: build(worktree) });
+}
+const servers = await Promise.all(builds.map((b) => serve(b.dir)));
+const browser = await chromium.launch({ executablePath: findChromium(), args: chromiumArgs });
+const results: Record<string, Record<string, Record<string, Sample[]>>> = {};
+try {
+  for (let round = 0; round < rounds; round++) {
+    // the builds alternate which goes first, so drift over the run falls on both alike
+    const order = builds.map((_, i) => i);
+    if (round % 2 === 1) order.reverse();
+    for (const bi of order) {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+      page.on('pageerror', (e) => console.error(`${builds[bi].name}: page error: ${e.message}`));
+      await page.goto(servers[bi].url);
+      await settle(page);
+      for (const [sceneName, preset] of scenes) {
+        await page.locator('#preset').selectOption(preset);
+        await settle(page);
+        for (const what of interactions) {
+          const sample = await measure(page, what);
+          await settle(page);
+          if (!sample) continue;
+          ((results[builds[bi].name] ??= {})[sceneName] ??= {})[what] ??= [];
+          results[builds[bi].name][sceneName][what].push(sample);
+          console.log(`round ${round + 1} ${builds[bi].name} ${sceneName} ${what}: p50 ${quantile(sample.frames, 0.5).toFixed(1)} ms, p95 ${quantile(sample.frames, 0.95).toFixed(1)} ms, longest task ${sample.longest.toFixed(0)} ms, script ${sample.scriptPerFrame.toFixed(1)} ms/frame`);
+        }
+      }
+      await page.close();
+    }
+  }
+} finally {
+  await browser.close();
+  for (const s of servers) s.server.close();
+  if (worktree) execFileSync('git', ['worktree', 'remove', '--force', worktree], { cwd: root });
+}
+
+// every round's frames pooled per build, scene and interaction
+const rows: string[] = [];
+const summary: Record<string, unknown> = {};
+for (const [sceneName] of scenes) {
+  for (const what of interactions) {
+    const cells = builds.map((b) => {
+      const samples = results[b.name]?.[sceneName]?.[what];
+      if (!samples?.length) return null;
+      const frames = samples.flatMap((s) => s.frames);
+      const perRound = samples.map((s) => quantile(s.frames, 0.5));
+      return { p50: quantile(frames, 0.5), p95: quantile(frames, 0.95), longest: Math.max(...samples.map((s) => s.longest)), script: quantile(samples.map((s) => s.scriptPerFrame), 0.5), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
+    });
+    const bucket = (summary[sceneName] ??= {}) as Record<string, unknown>;
+    bucket[what] = Object.fromEntries(builds.map((b, i) => [b.name, cells[i]]));
+    const fmt = (c: (typeof cells)[number]) => (c ? `${c.p50.toFixed(0)} (${c.p50Range.map((x) => x.toFixed(0)).join('–')}) | ${c.p95.toFixed(0)} | ${c.longest.toFixed(0)} | ${c.script.toFixed(1)}` : '– | – | – | –');
+    rows.push(`| ${sceneName} | ${what} | ${cells.map(fmt).join(' | ')} |`);
+  }
+}
+mkdirSync(join(root, 'bench/results'), { recursive: true });
+writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify({ date: new Date().toISOString(), rounds, builds: builds.map((b) => b.name), summary }, null, 1)}\n`);
+const head = builds.map((b) => `${b.name}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ');
+const section = [
+  '## Interaction (`npm run bench:ui`)',
+  '',
+  `Measured on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${rounds} rounds${baselineRev ? `, the builds interleaved (order alternating per round)` : ''}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
+  '',
+  `Rerun: \`npm run bench:ui\`${baselineRev ? ` (this table: \`npm run bench:ui -- --baseline ${baselineRev} --rounds ${rounds}\`)` : ''}. Raw numbers: \`bench/results/ui.json\`.`,
+  '',
+  `| scene | interaction | ${head} |`,
+  `|---|---|${builds.map(() => '---|---|---|---|').join('')}`,
+  ...rows,
+  '',
+].join('\n');
+const perf = join(root, 'docs/performance.md');
+const text = readFileSync(perf, 'utf8');
+const start = text.indexOf('## Interaction (`npm run bench:ui`)');
+const next = start >= 0 ? text.indexOf('\n## ', start + 10) : -1;
+const updated = start >= 0 ? `${text.slice(0, start)}${section}${next >= 0 ? text.slice(next + 1) : ''}` : `${text.trimEnd()}\n\n${section}`;
+writeFileSync(perf, updated);
+console.log(section);
