@@ -57,6 +57,8 @@ async function settle(page: Page): Promise<void> {
     const r = app?.view.renderer;
     return !!app && !app.store.pending && (!r || (!r.pending && r.stats.frames > 0));
   }, null, { timeout: 60_000 });
+  // the shader lab loads and compiles when the page is idle: not inside a measured interaction
+  await page.locator('.lab-editor .cm-editor').waitFor({ timeout: 60_000 });
   await page.waitForTimeout(300);
 }
 
@@ -74,9 +76,17 @@ async function interact(page: Page, what: Interaction): Promise<boolean> {
       await drag(canvas.x + 20, canvas.y + canvas.height - 30, 160, -40);
       return true;
     case 'light drag': {
+      // a light whose dot is on the canvas and not under another handle
       const at = await page.evaluate(() => {
-        const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[]; selectedLight: number } } } }).phongLab;
-        return app.view.project(app.store.state.lights[app.store.state.selectedLight]?.position ?? [0, 0, 0]);
+        const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null; canvas: HTMLCanvasElement }; store: { state: { lights: { position: number[]; enabled: boolean }[] } } } }).phongLab;
+        const r = app.view.canvas.getBoundingClientRect();
+        for (const l of app.store.state.lights) {
+          const q = l.enabled ? app.view.project(l.position) : null;
+          if (!q || q[0] < 10 || q[1] < 10 || q[0] > r.width - 10 || q[1] > r.height - 10) continue;
+          const hit = document.elementFromPoint(r.left + q[0], r.top + q[1]);
+          if (hit === app.view.canvas) return q;
+        }
+        return null;
       });
       if (!at) return false;
       await drag(canvas.x + at[0], canvas.y + at[1], -60, 40);
@@ -137,9 +147,13 @@ async function measure(page: Page, what: Interaction): Promise<Sample | null> {
     requestAnimationFrame(tick);
   })()`);
   const metric = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ScriptDuration')!.value;
+  const stateNow = () => page.evaluate(() => JSON.stringify((window as unknown as { phongLab: { store: { state: unknown } } }).phongLab.store.state));
+  const before = await stateNow();
   const s0 = await metric();
   const ok = await interact(page, what);
   const s1 = await metric();
+  // an interaction that changed nothing measured nothing: say so rather than report an idle page as fast
+  if (ok && (await stateNow()) === before) console.warn(`${what}: the state did not change (the input missed its target)`);
   const r = await page.evaluate(() => {
     const w = window as unknown as { __bench: { frames: number[]; longest: number; run: boolean } };
     w.__bench.run = false;

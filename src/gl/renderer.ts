@@ -241,8 +241,30 @@ export class Renderer {
     this.requestDraw();
   }
 
+  /**
+   * Whether the canvas is on screen (the view sets it). Off screen, a change
+   * is drawn once the changes pause (`hiddenDelayMs` after the last), not in
+   * every frame of a drag elsewhere on the page.
+   */
+  visible = true;
+  hiddenDelayMs = 150;
+  private hiddenTimer: ReturnType<typeof setTimeout> | null = null;
+
   /** Schedules one frame; several requests before it collapse into one. */
   requestDraw(): void {
+    if (this.lost) return;
+    if (!this.visible) {
+      if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+      this.hiddenTimer = setTimeout(() => {
+        this.hiddenTimer = null;
+        this.requestNow();
+      }, this.hiddenDelayMs);
+      return;
+    }
+    this.requestNow();
+  }
+
+  private requestNow(): void {
     if (this.frameRequest || this.lost) return;
     this.frameRequest = requestAnimationFrame(() => {
       this.frameRequest = 0;
@@ -250,9 +272,19 @@ export class Renderer {
     });
   }
 
+  /** The canvas came on screen or left it. */
+  setVisible(visible: boolean): void {
+    this.visible = visible;
+    if (visible && this.hiddenTimer !== null) {
+      clearTimeout(this.hiddenTimer);
+      this.hiddenTimer = null;
+      this.requestNow();
+    }
+  }
+
   /** Whether a frame is scheduled (for tests: the app is idle when false). */
   get pending(): boolean {
-    return this.frameRequest !== 0 || this.warmQueue.length > 0;
+    return this.frameRequest !== 0 || this.hiddenTimer !== null || this.warmQueue.length > 0;
   }
 
   /** Draws one frame now. */
@@ -725,6 +757,7 @@ export class Renderer {
 
   dispose(): void {
     cancelAnimationFrame(this.frameRequest);
+    if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
     clearTimeout(this.warmTimer);
     this.resizeObserver?.disconnect();
     for (const off of this.listeners) off();

@@ -60,6 +60,7 @@ export class View3D {
   private pointers = new Map<number, { x: number; y: number }>();
   private pinch = 0;
   private arrowScale = 1;
+  private visibility: IntersectionObserver | null = null;
 
   constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void) {
     this.element = container;
@@ -79,6 +80,12 @@ export class View3D {
       this.renderer = new Renderer(this.canvas, renderSceneOf(store.state), renderOptionsOf(store.state));
       this.renderer.setMesh(this.mesh);
       this.renderer.observeSize();
+      // off screen (the student works in the 2D lab or the table), the view is drawn when the changes pause
+      if (typeof IntersectionObserver === 'function') {
+        const r = this.renderer;
+        this.visibility = new IntersectionObserver((records) => r.setVisible(records[records.length - 1].isIntersecting));
+        this.visibility.observe(this.canvas);
+      }
       this.renderer.onFrame = () => {
         this.drawOverlay();
         // a scene beyond the GPU's float32 range: say so in the view's place
@@ -661,6 +668,7 @@ export class View3D {
   }
 
   dispose(): void {
+    this.visibility?.disconnect();
     this.unsubscribe();
     this.renderer?.dispose();
   }

@@ -185,3 +185,32 @@ test('the page opens with where to start, and its navigation reaches every part,
   const visible = box.width * Math.max(0, Math.min(box.y + box.height, 720) - Math.max(box.y, 0));
   expect(visible / (1280 * 720)).toBeGreaterThan(0.3);
 });
+
+test('off screen the 3D view is not drawn in every frame of a drag elsewhere, and is current once the drag pauses', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
+  const handle = page.locator('svg.lab2d g.handle[data-handle="light"]');
+  await page.locator('svg.lab2d').evaluate((e) => e.scrollIntoView({ block: 'center' }));
+  await expect(page.locator('.view3d-canvas')).not.toBeInViewport();
+  await expect(handle).toBeInViewport();
+  await settle(page);
+  const b = (await handle.boundingBox())!;
+  const f0 = await frames();
+  const p0 = (await appState(page)).lights[0].position;
+  await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(b.x + b.width / 2 - i * 3, b.y + b.height / 2 + i, { steps: 1 });
+  const during = (await frames()) - f0;
+  await page.mouse.up();
+  await settle(page);
+  const after = (await frames()) - f0;
+  expect((await appState(page)).lights[0].position, 'the drag moved the light').not.toEqual(p0);
+  expect(during, 'frames drawn during the drag').toBeLessThanOrEqual(3);
+  expect(after, 'the view is brought up to date after it').toBeGreaterThan(during);
+  // and it shows the light where the state has it: back on screen, nothing more to draw
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await settle(page);
+  const pending = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { pending: boolean } } } }).phongLab.view.renderer.pending);
+  expect(pending).toBe(false);
+});
