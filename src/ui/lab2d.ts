@@ -14,6 +14,7 @@ import type { XYZ } from '../scene/types';
 import { formatNumber, formatSmart, t, type Language } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
 import { argumentSeparator } from './equation';
+import { LabelPlacer } from './labels';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 440, H = 300, CX = 220, CY = 205, U = 105;
@@ -68,7 +69,10 @@ export class Lab2D {
     this.plots.className = 'plots';
     this.steps = document.createElement('div');
     this.steps.className = 'r-steps';
-    container.append(options, this.svg, readoutsBox, this.plots, this.steps);
+    const drawing = document.createElement('div');
+    drawing.className = 'lab-drawing';
+    drawing.append(options, this.svg);
+    container.append(drawing, readoutsBox, this.plots, this.steps);
     this.svg.addEventListener('pointermove', (e) => this.onMove(e));
     this.svg.addEventListener('pointerup', () => this.endDrag());
     this.svg.addEventListener('pointercancel', () => this.endDrag());
@@ -161,14 +165,17 @@ export class Lab2D {
       el('line', { x1: x, y1: y, x2: x - n2[0] * 10 - t2[0] * 8, y2: y + n2[1] * 10 + t2[1] * 8 }, hatch);
     }
 
+    // labels are placed after every line, arc and handle is down, so that none lies on another or on a mark
+    const labels = new LabelPlacer(W, H, 17);
+    const pending: Array<{ label: string; cls: string; from: [number, number]; end: [number, number]; size: number }> = [];
+    labels.block(CX, CY, 6);
     const arrow = (v: [number, number], cls: string, label: string, len = U, dash?: string, from: [number, number] = [CX, CY]) => {
       const end: [number, number] = [from[0] + v[0] * len, from[1] - v[1] * len];
       const line = el('line', { x1: from[0], y1: from[1], x2: end[0], y2: end[1], class: `arrow sym ${cls}`, 'marker-end': 'url(#lab-head)' }, svg);
       if (dash) line.setAttribute('stroke-dasharray', dash);
-      if (label) {
-        const tx = el('text', { x: end[0] + v[0] * 14 - 5, y: end[1] - v[1] * 14 + 5, class: `arrow-label sym ${cls}` }, svg);
-        tx.textContent = label;
-      }
+      labels.block(end[0], end[1], 7);
+      labels.blockLine(from, end, 3);
+      if (label) pending.push({ label, cls, from, end, size: cls === 'construction' ? 13 : 17 });
       return end;
     };
     const sub = s.lights.filter((l) => l.enabled).length > 1 ? String(s.selectedLight + 1) : '';
@@ -198,6 +205,12 @@ export class Lab2D {
     if (k >= 0) this.handle('light', this.toScreen(b, s.lights[s.selectedLight].position), t(lang, 'lab.handleLight', { light: s.selectedLight + 1 }), 'sym-L', String(s.selectedLight + 1));
     this.handle('eye', this.toScreen(b, s.camera.eye), t(lang, 'lab.handleEye'), 'sym-V', 'eye');
     this.handle('N', at(n2, U), t(lang, 'lab.handleN'), 'sym-N', '');
+    for (const h of svg.querySelectorAll('g.handle')) {
+      const m = /translate\(([^,]+),([^)]+)\)/.exec(h.getAttribute('transform') ?? '');
+      if (m) labels.block(Number(m[1]), Number(m[2]), 12);
+    }
+    for (const a of this.svg.querySelectorAll('text.angle-label')) labels.block(Number(a.getAttribute('x')) + 4, Number(a.getAttribute('y')) - 4, 7);
+    for (const p of pending) labels.place(svg, p.label, `arrow-label sym ${p.cls}`, p.from, p.end, p.size);
     this.renderReadouts(s, p, term, b, view);
     this.renderPlots(s, term);
     this.renderSteps(lang, N, L);

@@ -30,22 +30,22 @@ export class LabelPlacer {
   }
 
   /** The estimated box of a text whose left end of the baseline is at (x, y). */
-  boxOf(text: string, x: number, y: number): Box {
+  boxOf(text: string, x: number, y: number, fontSize = this.fontSize): Box {
     // bold sans-serif with a 4 px halo: about 0.7 em a character, plus the halo on both sides
-    const w = this.fontSize * (0.7 * [...text].length + 0.1) + 6;
-    return { x, y: y - this.fontSize * 0.85, width: w, height: this.fontSize * 1.1 + 4 };
+    const w = fontSize * (0.7 * [...text].length + 0.1) + 6;
+    return { x, y: y - fontSize * 0.85, width: w, height: fontSize * 1.1 + 4 };
   }
 
   /**
    * Adds a label for an arrow from `from` to `tip` (or for a mark at `tip`
    * when `from` is null) at the first free spot; returns the text element.
    */
-  place(svg: SVGElement, text: string, cls: string, from: [number, number] | null, tip: [number, number]): SVGTextElement {
+  place(svg: SVGElement, text: string, cls: string, from: [number, number] | null, tip: [number, number], fontSize = this.fontSize): SVGTextElement {
     const dx = from ? tip[0] - from[0] : 1, dy = from ? tip[1] - from[1] : -1;
     const len = Math.hypot(dx, dy) || 1;
     const ux = dx / len, uy = dy / len;
-    const { width, height } = this.boxOf(text, 0, 0);
-    const f = this.fontSize;
+    const { width, height } = this.boxOf(text, 0, 0, fontSize);
+    const f = fontSize;
     // centres to try: beyond the tip, then turned to either side, then further out
     const candidates: Array<[number, number]> = [];
     for (const dist of [0.9 * f, 1.6 * f, 2.4 * f, 3.4 * f, 4.6 * f, 6 * f]) {

@@ -64,3 +64,48 @@ test('for random scenes the drawing keeps the camera\'s orientation and the angl
     if (Math.abs(crossZ) > 1e-3) expect(Math.sign(cross2), `scene ${k}: light ${light}, eye ${eye}`).toBe(Math.sign(crossZ));
   }
 });
+
+test('no label of the 2D lab lies on another or on a handle, with the construction on', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  for (const preset of ['reflection', 'sphere', 'fiveLights']) {
+    await choosePreset(page, preset);
+    await page.locator('#lab-construction').check();
+    await page.locator('#lab2d').scrollIntoViewIfNeeded();
+    await settle(page);
+    const boxes = await page.evaluate(() => [...document.querySelectorAll('svg.lab2d text.arrow-label, svg.lab2d g.handle')].map((e) => {
+      const r = e.getBoundingClientRect();
+      return { what: e.textContent || e.getAttribute('data-handle') || '', x: r.left, y: r.top, w: r.width, h: r.height, handle: e.tagName === 'g' };
+    }));
+    for (let i = 0; i < boxes.length; i++) for (let j = i + 1; j < boxes.length; j++) {
+      const a = boxes[i], b = boxes[j];
+      if (a.handle && b.handle) continue; // handles sit where their points are
+      const hit = a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+      expect(hit, `${preset}: "${a.what}" and "${b.what}"`).toBe(false);
+    }
+    await page.locator('#lab-construction').uncheck();
+  }
+});
+
+test('on a phone the 2D lab is at least 300 px wide and its light is dragged by touch', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'reflection');
+  const svg = page.locator('svg.lab2d');
+  await svg.scrollIntoViewIfNeeded();
+  expect((await svg.boundingBox())!.width).toBeGreaterThanOrEqual(300);
+  const handle = page.locator('svg.lab2d g.handle[data-handle="light"]');
+  const b = (await handle.boundingBox())!;
+  const before = await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position);
+  const cdp = await context.newCDPSession(page);
+  const x = b.x + b.width / 2, y = b.y + b.height / 2;
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+  for (let i = 1; i <= 8; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + i * 4, y: y - i * 2 }] });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await settle(page);
+  const after = await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position);
+  expect(after).not.toEqual(before);
+  await context.close();
+});
