@@ -84,7 +84,8 @@ async function interact(page: Page, what: Interaction): Promise<boolean> {
           const q = l.enabled ? app.view.project(l.position) : null;
           if (!q || q[0] < 10 || q[1] < 10 || q[0] > r.width - 10 || q[1] > r.height - 10) continue;
           const hit = document.elementFromPoint(r.left + q[0], r.top + q[1]);
-          if (hit === app.view.canvas) return q;
+          // the canvas, or the tip of L lying over the dot (the nearer of the two is grabbed)
+          if (hit === app.view.canvas || hit?.classList.contains('tip-handle')) return q;
         }
         return null;
       });
@@ -195,6 +196,10 @@ try {
         await page.locator('#preset').selectOption(preset);
         await settle(page);
         for (const what of interactions) {
+          // every interaction starts from the preset's own view (an orbit before it would move the eye off screen)
+          await page.locator('#preset').selectOption(preset === 'sphere' ? 'reflection' : 'sphere');
+          await page.locator('#preset').selectOption(preset);
+          await settle(page);
           const sample = await measure(page, what);
           await settle(page);
           if (!sample) continue;

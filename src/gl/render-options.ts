@@ -24,6 +24,8 @@ export interface RenderOptions {
   normalMatrix: 'inverseTranspose' | 'model';
   /** left half with normals × M, right half with (M^T)^-1, for comparison */
   splitNormals: boolean;
+  /** left half as chosen, right half with Gouraud shading or the Blinn-Phong highlight, for comparison */
+  compare: 'none' | 'gouraud' | 'blinn';
   /** re-normalise normals after the transformation and the interpolation (switch off to see why it is needed) */
   renormalize: boolean;
   /** vertical field of view, radians */
@@ -44,6 +46,7 @@ export const defaultRenderOptions: Readonly<RenderOptions> = {
   program: 'auto',
   normalMatrix: 'inverseTranspose',
   splitNormals: false,
+  compare: 'none',
   renormalize: true,
   fovY: (45 * Math.PI) / 180,
   background: [0.12, 0.13, 0.16],

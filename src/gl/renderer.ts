@@ -306,7 +306,20 @@ export class Renderer {
       this.onFrame?.();
       return;
     }
-    if (this.options.splitNormals) {
+    if (this.options.compare !== 'none' && !this.options.splitNormals) {
+      // side by side: the left half as chosen, the right half with the other shading or highlight
+      const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, 0, half, h);
+      this.drawMesh(program.program, program.lights, program.generic, frame);
+      const saved = this.options;
+      this.options = this.comparedOptions();
+      const other = this.chooseProgram(false);
+      gl.scissor(half + 2, 0, w - half - 2, h);
+      this.drawMesh(other.program, other.lights, other.generic, this.viewFrame(w / h));
+      this.options = saved;
+      gl.disable(gl.SCISSOR_TEST);
+    } else if (this.options.splitNormals) {
       // side by side: the left half with normals × M (wrong), the right half with (M^T)^-1
       const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);
       const saved = this.options.normalMatrix;
@@ -393,6 +406,39 @@ export class Renderer {
     gl.deleteRenderbuffer(depth);
     gl.deleteFramebuffer(fbo);
     return result;
+  }
+
+  /** The options of the comparison's right half. */
+  private comparedOptions(o: RenderOptions = this.options): RenderOptions {
+    return o.compare === 'gouraud' ? { ...o, shading: 'gouraud', compare: 'none' } : o.compare === 'blinn' ? { ...o, reflectionModel: 'blinn', compare: 'none' } : o;
+  }
+
+  /**
+   * The largest difference between the two halves' methods over the whole
+   * camera image, in 1/255 of I clamped to [0, 1] (as displayed), from float
+   * renders of both at width×height (the canvas' pixels by default); null
+   * without float targets.
+   */
+  compareDifference(width = this.canvas.width, height = this.canvas.height): number | null {
+    if (this.options.compare === 'none' || !this.mesh || this.lost) return null;
+    const saved = this.options;
+    try {
+      this.options = { ...saved, compare: 'none' };
+      const a = this.renderGBuffer(width, height, 'specialised');
+      this.options = this.comparedOptions(saved);
+      const b = this.renderGBuffer(width, height, 'specialised');
+      let worst = 0;
+      const clamp = (x: number) => Math.min(1, Math.max(0, x));
+      for (let i = 0; i < a.color.length; i += 4) {
+        if (a.position[i + 3] === 0 && b.position[i + 3] === 0) continue;
+        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(clamp(a.color[i + c]) - clamp(b.color[i + c])));
+      }
+      return worst * 255;
+    } catch {
+      return null;
+    } finally {
+      this.options = saved;
+    }
   }
 
   /** Reads the canvas' 8-bit pixels (bottom row first, as WebGL reads). */

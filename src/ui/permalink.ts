@@ -64,10 +64,10 @@ const renderChoices: Record<string, readonly (string | boolean)[]> = {
   shading: ['flat', 'gouraud', 'phong', 'auto'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
   overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
   normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], splitNormals: [true, false], axes: ['none', 'object', 'world', 'camera'],
-  viewpoint: ['observer', 'camera'],
+  viewpoint: ['observer', 'camera'], compare: ['none', 'gouraud', 'blinn'],
 };
 /** Render settings that links made before they existed leave out, with the value they then get. */
-const renderDefaults: Record<string, string | boolean> = { viewpoint: 'observer' };
+const renderDefaults: Record<string, string | boolean> = { viewpoint: 'observer', compare: 'none' };
 
 /** Decodes a URL fragment; `null` when the fragment holds no state at all. */
 export function decodeState(hash: string, base: AppState | null): Decoded | null {

@@ -30,6 +30,8 @@ export interface RenderSettings {
   normalMatrix: RenderOptions['normalMatrix'];
   renormalize: boolean;
   splitNormals: boolean;
+  /** side by side: the chosen shading on the left, Gouraud or Blinn-Phong on the right */
+  compare: RenderOptions['compare'];
   /** coordinate axes drawn in the 3D view */
   axes: 'none' | 'object' | 'world' | 'camera';
   /** the 3D view seen from the observer (the scene's camera drawn in it, its image inset) or through the scene's camera */
@@ -85,6 +87,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     normalMatrix: 'inverseTranspose',
     renormalize: true,
     splitNormals: false,
+    compare: 'none',
     axes: 'none',
     viewpoint: 'observer',
   };

@@ -13,7 +13,7 @@ import { icoSphere, uvSphere } from '../mesh/sphere';
 import { teapot } from '../mesh/teapot';
 import type { Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
-import { t } from './i18n';
+import { formatNumber, t } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
 import { worldVectors, type ViewCamera } from '../scene/observer';
@@ -31,6 +31,14 @@ export function buildMesh(kind: Exclude<MeshKind, 'obj'>, detail: number): Mesh 
     case 'plane': return plane(1, 2 ** (d + 1));
     case 'teapot': return fitToUnitSphere(teapot(2 + 3 * d));
   }
+}
+
+/**
+ * Whether the view shows the scene camera's own image: when chosen, and for
+ * the side-by-side comparisons, which compare that image.
+ */
+export function throughCamera(r: AppState['render']): boolean {
+  return r.viewpoint === 'camera' || r.compare !== 'none' || r.splitNormals;
 }
 
 export function renderSceneOf(state: AppState): RenderScene {
@@ -61,6 +69,9 @@ export class View3D {
   private pinch = 0;
   private arrowScale = 1;
   private visibility: IntersectionObserver | null = null;
+  private compareTimer = 0;
+  /** the comparison's largest difference in 1/255, once measured */
+  compareDiff: number | null = null;
 
   constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void) {
     this.element = container;
@@ -88,6 +99,14 @@ export class View3D {
       }
       this.renderer.onFrame = () => {
         this.drawOverlay();
+        // side by side: the largest difference over the whole image, measured once the view is still
+        clearTimeout(this.compareTimer);
+        if (this.store.state.render.compare !== 'none') {
+          this.compareTimer = window.setTimeout(() => {
+            this.compareDiff = this.renderer?.compareDifference() ?? null;
+            this.drawOverlay();
+          }, 300);
+        } else this.compareDiff = null;
         // a scene beyond the GPU's float32 range: say so in the view's place
         const out = this.renderer!.outOfRange;
         if (out !== (this.message.dataset.i18n === 'view3d.outOfRange')) {
@@ -153,12 +172,12 @@ export class View3D {
     if (!this.renderer) return;
     this.renderer.setScene(renderSceneOf(s));
     this.renderer.setOptions(renderOptionsOf(s));
-    this.renderer.setViewpoint(s.render.viewpoint === 'observer' ? s.observer : null, true);
+    this.renderer.setViewpoint(throughCamera(s.render) ? null : s.observer, true);
   }
 
   /** The camera the 3D view is seen from: the observer, or the scene's camera itself. */
   displayCamera(s: AppState = this.store.state): ViewCamera {
-    return s.render.viewpoint === 'camera' ? s.camera : s.observer;
+    return throughCamera(s.render) ? s.camera : s.observer;
   }
 
   /** The inset showing the scene camera's image, in CSS pixels from the canvas' top left, or null. */
@@ -244,7 +263,7 @@ export class View3D {
     svg.append(defs);
     const presenter = document.body.classList.contains('presenter');
     const labels = new LabelPlacer(r.width, r.height, presenter ? 26 : 17);
-    const observer = s.render.viewpoint === 'observer';
+    const observer = !throughCamera(s.render);
     const proj = (p: ArrayLike<number>) => this.project(p, r);
     // the point and its vectors in world coordinates (N by (M^T)^-1), lit by the scene's eye
     const enabled = s.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
@@ -342,6 +361,38 @@ export class View3D {
       svg.append(dot);
     }
     this.drawAxes(s, proj, labels, len);
+    if (s.render.compare !== 'none' && !s.render.splitNormals) {
+      // the comparison: what each half shows, in words, and the largest difference over the image
+      const left = s.render.shading === 'flat' ? 'Flat' : s.render.shading === 'gouraud' ? 'Gouraud' : 'Phong';
+      const right = s.render.compare === 'gouraud' ? 'Gouraud' : 'Blinn-Phong';
+      const leftName = s.render.compare === 'blinn' ? (s.render.reflectionModel === 'blinn' ? 'Blinn-Phong' : 'Phong (R·V)') : left;
+      for (const [x, text, anchor] of [[8, leftName, 'start'], [r.width - 8, right, 'end']] as const) {
+        const label = document.createElementNS(SVG, 'text');
+        label.setAttribute('x', String(x));
+        label.setAttribute('y', '22');
+        label.setAttribute('text-anchor', anchor);
+        label.classList.add('split-label');
+        label.textContent = text;
+        svg.append(label);
+      }
+      const divider = document.createElementNS(SVG, 'line');
+      divider.setAttribute('x1', String(r.width / 2));
+      divider.setAttribute('x2', String(r.width / 2));
+      divider.setAttribute('y1', '0');
+      divider.setAttribute('y2', String(r.height));
+      divider.classList.add('split-divider');
+      svg.append(divider);
+      if (this.compareDiff !== null) {
+        const diff = document.createElementNS(SVG, 'text');
+        diff.setAttribute('x', String(r.width / 2));
+        diff.setAttribute('y', '44');
+        diff.setAttribute('text-anchor', 'middle');
+        diff.classList.add('split-label', 'compare-diff');
+        diff.dataset.value = String(this.compareDiff);
+        diff.textContent = t(s.lang, 'view3d.compareDiff', { value: formatNumber(this.compareDiff, s.lang, 1) });
+        svg.append(diff);
+      }
+    }
     if (s.render.splitNormals) {
       // the split's two labels: words, not colour alone
       for (const [x, text, anchor] of [[8, s.lang === 'de' ? 'Normalen × M (falsch)' : 'normals × M (wrong)', 'start'], [r.width - 8, s.lang === 'de' ? 'Normalen × (Mᵀ)⁻¹ (richtig)' : 'normals × (Mᵀ)⁻¹ (right)', 'end']] as const) {
@@ -567,7 +618,7 @@ export class View3D {
   /** Turns the eye around the target: yaw about the up vector, pitch towards it (kept below 89°). */
   orbit(yaw: number, pitch: number): void {
     this.store.update((d) => {
-      const { eye, target, up } = d.render.viewpoint === 'camera' ? d.camera : d.observer;
+      const { eye, target, up } = throughCamera(d.render) ? d.camera : d.observer;
       const u: Vec3 = [0, 0, 0];
       normalize(u, up);
       const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
@@ -591,7 +642,7 @@ export class View3D {
 
   zoom(factor: number): void {
     this.store.update((d) => {
-      const { eye, target } = d.render.viewpoint === 'camera' ? d.camera : d.observer;
+      const { eye, target } = throughCamera(d.render) ? d.camera : d.observer;
       const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
       const r = Math.hypot(off[0], off[1], off[2]);
       const next = Math.max(0.2, Math.min(200, r * factor));
@@ -668,6 +719,7 @@ export class View3D {
   }
 
   dispose(): void {
+    clearTimeout(this.compareTimer);
     this.visibility?.disconnect();
     this.unsubscribe();
     this.renderer?.dispose();

@@ -80,3 +80,40 @@ test('Blinn-Phong draws H in the 3D view and the 2D lab', async ({ page }) => {
   await expect(page.locator('svg.lab2d line.arrow.sym-H')).toHaveCount(1);
   await expect(page.locator('.readouts [data-readout="NdotH"]')).toHaveCount(1);
 });
+
+for (const [compare, param, value] of [['gouraud', 'shading', 'gouraud'], ['blinn', 'model', 'blinn']] as const) {
+  test(`side by side with ${compare}: each half is that method's own image, and the largest difference is written beside it`, async ({ page }) => {
+    await page.goto('/');
+    await settle(page);
+    await choosePreset(page, 'sphere');
+    await page.locator('select[data-param="viewpoint"]').selectOption('camera');
+    await page.locator('select[data-param="shading"]').selectOption('phong');
+    await settle(page);
+    const read = () => page.evaluate(() => Array.from((window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas()));
+    const width = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { canvas: HTMLCanvasElement } } } }).phongLab.view.renderer.canvas.width);
+    const phong = await read();
+    await page.locator(`select[data-param="${param}"]`).first().selectOption(value);
+    await settle(page);
+    const other = await read();
+    await page.locator(`select[data-param="${param}"]`).first().selectOption(param === 'shading' ? 'phong' : 'phong');
+    await page.locator('select[data-param="compare"]').selectOption(compare);
+    await settle(page);
+    const split = await read();
+    const half = Math.floor(width / 2);
+    let leftBad = 0, rightBad = 0, worst = 0;
+    for (let i = 0; i < split.length; i += 4) {
+      const x = (i / 4) % width;
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(phong[i + c] - other[i + c]));
+      if (x < half - 1) { for (let c = 0; c < 3; c++) if (split[i + c] !== phong[i + c]) leftBad++; }
+      else if (x > half + 3) { for (let c = 0; c < 3; c++) if (split[i + c] !== other[i + c]) rightBad++; }
+    }
+    expect(leftBad, 'left half = the chosen method').toBe(0);
+    expect(rightBad, `right half = ${compare}`).toBe(0);
+    expect(worst, 'the two methods differ here').toBeGreaterThan(2);
+    const diff = page.locator('.view3d-overlay .compare-diff');
+    await expect(diff).toHaveCount(1);
+    const reported = Number(await diff.getAttribute('data-value'));
+    expect(Math.abs(reported - worst), `reported ${reported}/255, 8-bit images ${worst}/255`).toBeLessThanOrEqual(1);
+    await expect(diff).toContainText('/255');
+  });
+}
