@@ -38,7 +38,7 @@ const de = {
   'intro.p3': 'Alle Vektoren liegen in Kamerakoordinaten. Verschiebe Normale, Licht und Kamera und beobachte, wie sich jede Zahl der Gleichung verändert.',
   'view3d.heading': '3D-Ansicht',
   'view3d.label': '3D-Ansicht der beleuchteten Oberfläche. Ziehen dreht die Kamera, Mausrad zoomt, Klick wählt einen Punkt. Tastatur: Pfeiltasten drehen, Plus und Minus zoomen, Eingabe wählt die Bildmitte.',
-  'view3d.help': 'Ziehen: Ansicht drehen · Rad: Zoom · Klick: Punkt wählen · Licht oder Auge ziehen: verschieben (Umschalt: entlang einer Achse) · unten rechts: das Bild der Kamera',
+  'view3d.help': 'Ziehen: Ansicht drehen · Rad: Zoom · Klick: Punkt wählen · Licht oder Auge ziehen: verschieben (Umschalt: längs einer Achse) · unten rechts: Bild der Kamera',
   'view3d.insetLabel': 'Bild der Kamera',
   'view3d.compareDiff': 'größte Abweichung im Bild: {value}/255',
   'view3d.eyeLabel': 'Kamera (Auge)',

@@ -178,12 +178,12 @@ test('the page opens with where to start, and its navigation reaches every part,
   await page.locator('nav.sections a[href="#shader-lab"]').focus();
   await page.keyboard.press('Enter');
   await expect(page.locator('#shader-lab')).toBeInViewport();
-  // the 3D view is large at projector size: at least 30 % of a 1280×720 screen above the fold
+  // the 3D view is large at projector size: at least 35 % of a 1280×720 screen above the fold
   await page.goto('/');
   await settle(page);
   const box = (await page.locator('.panel-view').boundingBox())!;
   const visible = box.width * Math.max(0, Math.min(box.y + box.height, 720) - Math.max(box.y, 0));
-  expect(visible / (1280 * 720)).toBeGreaterThan(0.3);
+  expect(visible / (1280 * 720)).toBeGreaterThanOrEqual(0.35);
 });
 
 test('off screen the 3D view is not drawn in every frame of a drag elsewhere, and is current once the drag pauses', async ({ page }) => {
