@@ -118,7 +118,7 @@ async function interact(page: Page, what: Interaction): Promise<boolean> {
     case 'number typed': {
       const field = page.locator('#controls input[data-param="n-value"]');
       await field.focus();
-      for (const text of ['12', '48', '7', '100', '32']) {
+      for (const text of ['12', '48', '7', '100', '64']) {
         await field.fill('');
         await page.keyboard.type(text, { delay: 30 });
         await page.keyboard.press('Enter');
@@ -199,6 +199,11 @@ try {
           // every interaction starts from the preset's own view (an orbit before it would move the eye off screen)
           await page.locator('#preset').selectOption(preset === 'sphere' ? 'reflection' : 'sphere');
           await page.locator('#preset').selectOption(preset);
+          // and from the top of the page (a focused field in the controls may have scrolled it)
+          await page.evaluate(() => {
+            (document.activeElement as HTMLElement | null)?.blur();
+            window.scrollTo(0, 0);
+          });
           await settle(page);
           const sample = await measure(page, what);
           await settle(page);
