@@ -63,7 +63,7 @@ function v3(v: readonly number[], lang: Language, digits = 3): string {
  * frame with the same formula and other numbers can patch the digits in place
  * instead of typesetting the whole line again (see renderLive).
  */
-function num(x: number, lang: Language, digits = 3): string {
+export function num(x: number, lang: Language, digits = 3): string {
   return `\\htmlClass{lv}{\\text{${formatNumber(x, lang, digits).replace('-', '\u2212')}}}`;
 }
 
@@ -120,27 +120,43 @@ export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: 
   const old = [...el.children].filter((c): c is HTMLElement => c instanceof HTMLElement && c.classList.contains('live-line'));
   const keep = old.length === lines.length && !el.querySelector(':scope > :not(.live-line)');
   const divs = lines.map((tex, i) => {
-    const shape = `${breakLong ? 'b' : 'w'}|${shapeOf(tex)}`;
-    const values = [...tex.matchAll(liveNumber)].map((m) => m[1]);
     const div = keep ? old[i] : document.createElement('div');
-    if (div.dataset.shape === shape && patchNumbers(div, values)) {
-      const source = div.querySelector('.katex-mathml annotation');
-      if (source) source.textContent = alignedTeX(tex, breakLong);
-      return div;
-    }
     div.className = 'live-line';
-    div.dataset.shape = shape;
-    katex.render(alignedTeX(tex, breakLong), div, { ...katexOptions, displayMode: false });
+    typesetLive(div, alignedTeX(tex, breakLong));
     return div;
   });
   if (!keep) el.replaceChildren(...divs);
 }
 
-/** Replaces the digits of a typeset live line; false when its boxes do not match (then it is typeset anew). */
-function patchNumbers(div: HTMLElement, values: string[]): boolean {
+const shown = new WeakMap<HTMLElement, { shape: string; values: string[] }>();
+
+/**
+ * Typesets TeX whose numbers are live (see num) into `div`: when the div
+ * already shows the same formula with other numbers, only the digits are
+ * replaced, in the visible HTML and in the MathML for screen readers.
+ */
+export function typesetLive(div: HTMLElement, tex: string, options: { throwOnError?: boolean } = {}): void {
+  const shape = shapeOf(tex);
+  const values = [...tex.matchAll(liveNumber)].map((m) => m[1]);
+  const before = shown.get(div);
+  if (before && before.shape === shape && patchNumbers(div, before.values, values)) {
+    const source = div.querySelector('.katex-mathml annotation');
+    if (source) source.textContent = tex;
+    before.values = values;
+    return;
+  }
+  katex.render(tex, div, { ...katexOptions, throwOnError: options.throwOnError ?? katexOptions.throwOnError, displayMode: false });
+  shown.set(div, { shape, values });
+}
+
+/** Replaces the digits of a typeset line; false when its boxes do not match (then it is typeset anew). */
+function patchNumbers(div: HTMLElement, old: string[], values: string[]): boolean {
   const boxes = div.querySelectorAll('.katex-html .lv > .text > .mord');
-  const mtext = div.querySelectorAll('.katex-mathml mtext');
-  if (boxes.length !== values.length || mtext.length !== values.length) return false;
+  if (boxes.length !== values.length) return false;
+  // the MathML's number texts, told from other \text by their old values, in order
+  const mtext: Element[] = [];
+  for (const m of div.querySelectorAll('.katex-mathml mtext')) if (mtext.length < old.length && m.textContent === old[mtext.length]) mtext.push(m);
+  if (mtext.length !== values.length) return false;
   values.forEach((v, i) => {
     if (boxes[i].textContent !== v) boxes[i].textContent = v;
     if (mtext[i].textContent !== v) mtext[i].textContent = v;

@@ -43,6 +43,7 @@ export class Lab2D {
   private basis: Basis | null = null;
   private basisKey = '';
   private dragging: 'N' | 'light' | 'eye' | null = null;
+  private focusAfterDrag: string | null = null;
   private last: { state: AppState; point: SolvedPoint | null } | null = null;
 
   constructor(container: HTMLElement, private store: Store) {
@@ -80,6 +81,9 @@ export class Lab2D {
 
   private endDrag(): void {
     this.dragging = null;
+    // focus moves back to the dragged handle once, not in every frame of the drag (focus() forces a layout)
+    if (this.focusAfterDrag) (this.svg.querySelector(`[data-handle="${this.focusAfterDrag}"]`) as SVGElement | null)?.focus();
+    this.focusAfterDrag = null;
   }
 
   private redraw(): void {
@@ -214,7 +218,8 @@ export class Lab2D {
     this.renderReadouts(s, p, term, b, view);
     this.renderPlots(s, term);
     this.renderSteps(lang, N, L);
-    if (focused) (svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
+    if (focused && this.dragging) this.focusAfterDrag = focused;
+    else if (focused) (svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
   }
 
   private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {

@@ -3,19 +3,20 @@
  * positions (world), the vertex and its normal (object), Model and View,
  * find N, L, R and V in camera coordinates, one step at a time.
  */
-import katex from 'katex';
 import { createPointShading, shade, type CameraLight } from '../math/lighting';
 import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint } from '../math/mat4';
 import { reflectLecture } from '../math/reflect';
 import { normalize, type Vec3 } from '../math/vec3';
-import { formatNumber, t, type Language, type MessageKey } from './i18n';
+import { t, type Language, type MessageKey } from './i18n';
+import { num as liveNum, typesetLive } from './equation';
 import type { AppState, Store } from './state';
 
 const steps = ['given', 'vertex', 'light', 'L', 'N', 'V', 'R', 'result'] as const;
 type Step = (typeof steps)[number];
 
+/** Numbers as live boxes (equation.ts), so a drag patches the stepper's digits instead of typesetting it again. */
 function num(x: number, lang: Language, digits = 3): string {
-  return formatNumber(x, lang, digits).replace(',', '{,}');
+  return liveNum(x, lang, digits);
 }
 function col(v: readonly number[], lang: Language): string {
   return `\\begin{pmatrix}${v.map((x) => num(x, lang)).join('\\\\')}\\end{pmatrix}`;
@@ -129,9 +130,11 @@ export class Stepper {
     progress.textContent = `${this.revealed} / ${steps.length}`;
     this.nav.append(progress);
 
+    // the lines typeset last time, reused in order: one with the same formula only gets new digits
+    const reuse = [...this.body.querySelectorAll<HTMLElement>('.step-line')];
     this.body.replaceChildren();
     const lights = s.lights.filter((l) => l.enabled);
-    const tex = (el: HTMLElement, src: string) => katex.render(src, el, { throwOnError: false, displayMode: false, output: 'htmlAndMathml' });
+    const tex = (el: HTMLElement, src: string) => typesetLive(el, src, { throwOnError: false });
     const add = (step: Step, build: (div: HTMLElement) => void) => {
       const div = document.createElement('section');
       div.className = `step step-${step}`;
@@ -143,8 +146,9 @@ export class Stepper {
       this.body.append(div);
     };
     const line = (div: HTMLElement, src: string, data?: Record<string, string>) => {
-      const p = document.createElement('div');
+      const p = reuse.shift() ?? document.createElement('div');
       p.className = 'step-line';
+      for (const k of Object.keys(p.dataset)) delete p.dataset[k];
       if (data) Object.assign(p.dataset, data);
       tex(p, src);
       div.append(p);
