@@ -15,6 +15,8 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto('/');
   await settle(page);
+  // the shader lab loads on its own once the page is idle: part of the start, not growth during the run
+  await page.locator('.lab-editor .cm-editor').waitFor();
   /** ms per frame: the median of 41 samples of four draws and one read-back (which waits for them), divided by four */
   const frameMs = (p: Page = page) => p.evaluate(() => {
     const r = (window as unknown as { phongLab: { view: { renderer: { draw(): void; gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
