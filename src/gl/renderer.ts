@@ -415,29 +415,50 @@ export class Renderer {
 
   /**
    * The largest difference between the two halves' methods over the whole
-   * camera image, in 1/255 of I clamped to [0, 1] (as displayed), from float
-   * renders of both at width×height (the canvas' pixels by default); null
-   * without float targets.
+   * camera image, in 1/255 of the displayed 8-bit colour: both methods drawn
+   * into one 8-bit target at the canvas' size (2 MB read back, not float
+   * G-buffers); null when it cannot be measured.
    */
   compareDifference(width = this.canvas.width, height = this.canvas.height): number | null {
     if (this.options.compare === 'none' || !this.mesh || this.lost) return null;
+    const gl = this.gl;
     const saved = this.options;
+    const fbo = gl.createFramebuffer();
+    const colour = gl.createRenderbuffer();
+    const depth = gl.createRenderbuffer();
     try {
-      this.options = { ...saved, compare: 'none' };
-      const a = this.renderGBuffer(width, height, 'specialised');
-      this.options = this.comparedOptions(saved);
-      const b = this.renderGBuffer(width, height, 'specialised');
+      gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return null;
+      const images = [{ ...saved, compare: 'none' as const }, this.comparedOptions(saved)].map((o) => {
+        this.options = o;
+        const chosen = this.chooseProgram(false);
+        gl.viewport(0, 0, width, height);
+        const bg = o.background;
+        gl.clearColor(bg[0], bg[1], bg[2], 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        this.drawMesh(chosen.program, chosen.lights, chosen.generic, this.frame(width / height));
+        const px = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return px;
+      });
       let worst = 0;
-      const clamp = (x: number) => Math.min(1, Math.max(0, x));
-      for (let i = 0; i < a.color.length; i += 4) {
-        if (a.position[i + 3] === 0 && b.position[i + 3] === 0) continue;
-        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(clamp(a.color[i + c]) - clamp(b.color[i + c])));
-      }
-      return worst * 255;
+      for (let i = 0; i < images[0].length; i++) if ((i & 3) !== 3) worst = Math.max(worst, Math.abs(images[0][i] - images[1][i]));
+      return worst;
     } catch {
       return null;
     } finally {
       this.options = saved;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(fbo);
+      gl.deleteRenderbuffer(colour);
+      gl.deleteRenderbuffer(depth);
+      gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     }
   }
 

@@ -11,7 +11,8 @@ test.setTimeout((seconds + 600) * 1000);
 
 test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`, async ({ page }) => {
   const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
+  // with the stack, so a failure here says where
+  page.on('pageerror', (e) => errors.push(`${String(e)}\n${e.stack ?? ''}`));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto('/');
   await settle(page);
