@@ -259,12 +259,15 @@ export function startApp(doc: Document): App {
   // the selected point's numbers: computed once per frame, for the equation, table and lab;
   // each panel is drawn when it is on screen, the others when seen or when the interaction pauses
   let solved: SolvedPoint | null = null;
+  // the state those numbers belong to: a panel drawn later (off screen, after the pause) draws this pair,
+  // never newer state with older numbers (a light added since would have no row of numbers)
+  let solvedFor: AppState = store.state;
   let frame = 0;
   const panels = new LazyPanels();
   panels.add({
     element: $('live-equation'),
     render: () => {
-      const s = store.state;
+      const s = solvedFor;
       if (!solved) return;
       const k = enabledIndex(s, s.selectedLight);
       const live = $('live-equation');
@@ -277,15 +280,16 @@ export function startApp(doc: Document): App {
       }
     },
   });
-  panels.add({ element: $('table'), render: () => { if (solved) renderTable($('table'), store.state, solved); } });
-  panels.add({ element: $('lab2d'), render: () => lab.render(store.state, solved) });
-  panels.add({ element: $('stepper'), render: () => stepper.render(store.state) });
+  panels.add({ element: $('table'), render: () => { if (solved) renderTable($('table'), solvedFor, solved); } });
+  panels.add({ element: $('lab2d'), render: () => lab.render(solvedFor, solved) });
+  panels.add({ element: $('stepper'), render: () => stepper.render(solvedFor) });
   const refresh = () => {
     frame = 0;
     const s = store.state;
     applyLanguage(s);
     // the numbers of the picture: Blinn-Phong's N·H and the normals × M pitfall follow the mode
     solved = solveScene(sceneOf(s), { highlight: s.render.reflectionModel, normals: s.render.normalMatrix }).points[0];
+    solvedFor = s;
     panels.refresh();
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
     const preset = matchingPreset(s);
