@@ -248,16 +248,30 @@ export class Renderer {
    */
   visible = true;
   hiddenDelayMs = 150;
+  /**
+   * Set by the app: calls its argument once the student's interaction is
+   * over (a pointer still held counts as going on). Off screen, a frame waits
+   * for it, so a drag elsewhere on the page draws nothing here until it ends.
+   */
+  whenQuiet: ((fn: () => void) => void) | null = null;
   private hiddenTimer: ReturnType<typeof setTimeout> | null = null;
+  private hiddenWaiting = false;
 
   /** Schedules one frame; several requests before it collapse into one. */
   requestDraw(): void {
     if (this.lost) return;
     if (!this.visible) {
       if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+      this.hiddenWaiting = true;
       this.hiddenTimer = setTimeout(() => {
         this.hiddenTimer = null;
-        this.requestNow();
+        const go = () => {
+          if (!this.hiddenWaiting) return;
+          this.hiddenWaiting = false;
+          this.requestNow();
+        };
+        if (this.whenQuiet) this.whenQuiet(go);
+        else go();
       }, this.hiddenDelayMs);
       return;
     }
@@ -275,16 +289,17 @@ export class Renderer {
   /** The canvas came on screen or left it. */
   setVisible(visible: boolean): void {
     this.visible = visible;
-    if (visible && this.hiddenTimer !== null) {
-      clearTimeout(this.hiddenTimer);
+    if (visible && this.hiddenWaiting) {
+      if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
       this.hiddenTimer = null;
+      this.hiddenWaiting = false;
       this.requestNow();
     }
   }
 
   /** Whether a frame is scheduled (for tests: the app is idle when false). */
   get pending(): boolean {
-    return this.frameRequest !== 0 || this.hiddenTimer !== null || this.warmQueue.length > 0;
+    return this.frameRequest !== 0 || this.hiddenWaiting || this.warmQueue.length > 0;
   }
 
   /** Draws one frame now. */

@@ -20,6 +20,7 @@ import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import type { ShaderLab } from './shader-lab';
 import { LazyPanels } from './lazy-panels';
+import { Interaction } from './interaction';
 
 const symbols: Array<[string, string]> = [
   ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
@@ -42,6 +43,8 @@ export interface App {
   loadShaderLab: () => Promise<ShaderLab>;
   /** the panels drawn on demand; `pending` while one shows older numbers than the state */
   panels: LazyPanels;
+  /** whether the student is dragging or typing (what is off screen waits for the end) */
+  interaction: Interaction;
 }
 
 export function startApp(doc: Document): App {
@@ -77,7 +80,10 @@ export function startApp(doc: Document): App {
   };
 
   if (fromLink && !fromLink.ok) showMessage(t(store.state.lang, 'permalink.bad', { reason: fromLink.error }), 'error');
+  // a drag or keys held anywhere: what is off screen waits until it is over
+  const interaction = new Interaction(window);
   const view = new View3D($('view3d'), store, showMessage);
+  if (view.renderer) view.renderer.whenQuiet = (fn) => interaction.whenOver(fn);
   const lab = new Lab2D($('lab2d'), store);
   new Controls($('controls'), store, showMessage);
   new Controls($('model-controls'), store, showMessage, [{ title: 'stepper.model', params: modelParams }]);
@@ -263,7 +269,7 @@ export function startApp(doc: Document): App {
   // never newer state with older numbers (a light added since would have no row of numbers)
   let solvedFor: AppState = store.state;
   let frame = 0;
-  const panels = new LazyPanels();
+  const panels = new LazyPanels(150, (fn) => interaction.whenOver(fn));
   panels.add({
     element: $('live-equation'),
     render: () => {
@@ -336,7 +342,7 @@ export function startApp(doc: Document): App {
   });
   if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction };
   // once the first screen is up and the page is idle, the shader lab loads too (a link to it, or scrolling near it, loads it sooner)
   const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
   const later = () => void loadShaderLab().catch(() => {});

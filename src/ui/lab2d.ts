@@ -15,6 +15,7 @@ import { formatNumber, formatSmart, t, type Language } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
 import { argumentSeparator } from './equation';
 import { LabelPlacer } from './labels';
+import { patchChildren } from './patch';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 440, H = 300, CX = 220, CY = 205, U = 105;
@@ -26,6 +27,13 @@ function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string,
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
   parent?.append(e);
   return e;
+}
+
+/** Sets an attribute (or, with null, the text) only when it differs: an unchanged write still invalidates layout. */
+function setText(e: Element, attribute: string | null, value: string): void {
+  if (attribute === null) {
+    if (e.textContent !== value) e.textContent = value;
+  } else if (e.getAttribute(attribute) !== value) e.setAttribute(attribute, value);
 }
 
 /** Camera-space vector back to world coordinates (View is a rotation plus translation). */
@@ -45,6 +53,13 @@ export class Lab2D {
   private dragging: 'N' | 'light' | 'eye' | null = null;
   private focusAfterDrag: string | null = null;
   private last: { state: AppState; point: SolvedPoint | null } | null = null;
+  /** the drawing of this frame, built detached and then patched into the page's SVG (only changed attributes and text touch the page) */
+  private draft: SVGSVGElement = document.createElementNS(SVG, 'svg');
+  /** the drawing's place on the page, read once when a drag starts (reading it per move forced a layout of the changed page) */
+  private dragRect: DOMRect | null = null;
+  /** where this frame's handles and angle labels are (kept free of arrow labels) */
+  private handleSpots: Array<[number, number]> = [];
+  private angleSpots: Array<[number, number]> = [];
 
   constructor(container: HTMLElement, private store: Store) {
     this.svg = document.createElementNS(SVG, 'svg');
@@ -74,6 +89,22 @@ export class Lab2D {
     drawing.className = 'lab-drawing';
     drawing.append(options, this.svg);
     container.append(drawing, readoutsBox, this.plots, this.steps);
+    // handles are found by delegation: the page keeps its handle elements across frames, the draft's copies have no listeners
+    this.svg.addEventListener('pointerdown', (e) => {
+      const g = (e.target as Element).closest?.('g.handle') as SVGGElement | null;
+      const name = g?.dataset.handle as 'N' | 'light' | 'eye' | undefined;
+      if (!g || !name) return;
+      e.preventDefault();
+      this.dragging = name;
+      this.dragRect = this.svg.getBoundingClientRect();
+      this.svg.setPointerCapture(e.pointerId);
+      g.focus();
+    });
+    this.svg.addEventListener('keydown', (e) => {
+      const g = (e.target as Element).closest?.('g.handle') as SVGGElement | null;
+      const name = g?.dataset.handle as 'N' | 'light' | 'eye' | undefined;
+      if (name) this.onKey(name, e);
+    });
     this.svg.addEventListener('pointermove', (e) => this.onMove(e));
     this.svg.addEventListener('pointerup', () => this.endDrag());
     this.svg.addEventListener('pointercancel', () => this.endDrag());
@@ -81,6 +112,7 @@ export class Lab2D {
 
   private endDrag(): void {
     this.dragging = null;
+    this.dragRect = null;
     // focus moves back to the dragged handle once, not in every frame of the drag (focus() forces a layout)
     if (this.focusAfterDrag) (this.svg.querySelector(`[data-handle="${this.focusAfterDrag}"]`) as SVGElement | null)?.focus();
     this.focusAfterDrag = null;
@@ -138,13 +170,16 @@ export class Lab2D {
   render(s: AppState, p: SolvedPoint | null): void {
     this.last = { state: s, point: p };
     const lang = s.lang;
-    this.svg.setAttribute('aria-label', t(lang, 'lab.label'));
-    (this.constructionBox.nextElementSibling as HTMLElement).textContent = t(lang, 'lab.construction');
-    const svg = this.svg;
+    setText(this.svg, 'aria-label', t(lang, 'lab.label'));
+    setText(this.constructionBox.nextElementSibling as HTMLElement, null, t(lang, 'lab.construction'));
     const active = document.activeElement;
-    const focused = active && svg.contains(active) ? active.getAttribute('data-handle') : null;
+    const focused = active && this.svg.contains(active) ? active.getAttribute('data-handle') : null;
+    const svg = this.draft;
     svg.replaceChildren();
-    if (!p) return;
+    if (!p) {
+      this.svg.replaceChildren();
+      return;
+    }
     const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up) as number[];
     const b = this.ensureBasis(s, p, view);
     const k = enabledIndex(s, s.selectedLight);
@@ -170,6 +205,8 @@ export class Lab2D {
     }
 
     // labels are placed after every line, arc and handle is down, so that none lies on another or on a mark
+    this.handleSpots.length = 0;
+    this.angleSpots.length = 0;
     const labels = new LabelPlacer(W, H, 17);
     const pending: Array<{ label: string; cls: string; from: [number, number]; end: [number, number]; size: number }> = [];
     labels.block(CX, CY, 6);
@@ -209,17 +246,18 @@ export class Lab2D {
     if (k >= 0) this.handle('light', this.toScreen(b, s.lights[s.selectedLight].position), t(lang, 'lab.handleLight', { light: s.selectedLight + 1 }), 'sym-L', String(s.selectedLight + 1));
     this.handle('eye', this.toScreen(b, s.camera.eye), t(lang, 'lab.handleEye'), 'sym-V', 'eye');
     this.handle('N', at(n2, U), t(lang, 'lab.handleN'), 'sym-N', '');
-    for (const h of svg.querySelectorAll('g.handle')) {
-      const m = /translate\(([^,]+),([^)]+)\)/.exec(h.getAttribute('transform') ?? '');
-      if (m) labels.block(Number(m[1]), Number(m[2]), 12);
-    }
-    for (const a of this.svg.querySelectorAll('text.angle-label')) labels.block(Number(a.getAttribute('x')) + 4, Number(a.getAttribute('y')) - 4, 7);
+    for (const [x, y] of this.handleSpots) labels.block(x, y, 12);
+    for (const [x, y] of this.angleSpots) labels.block(x + 4, y - 4, 7);
     for (const p of pending) labels.place(svg, p.label, `arrow-label sym ${p.cls}`, p.from, p.end, p.size);
+    patchChildren(this.svg, [...svg.childNodes]);
     this.renderReadouts(s, p, term, b, view);
     this.renderPlots(s, term);
     this.renderSteps(lang, N, L);
-    if (focused && this.dragging) this.focusAfterDrag = focused;
-    else if (focused) (svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
+    // a handle that was replaced (the drawing changed its shape) gets the focus back
+    if (focused && !this.svg.contains(document.activeElement)) {
+      if (this.dragging) this.focusAfterDrag = focused;
+      else (this.svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
+    }
   }
 
   private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {
@@ -229,17 +267,20 @@ export class Lab2D {
     while (d < -Math.PI) d += 2 * Math.PI;
     if (Math.abs(d) < 1e-3 || !Number.isFinite(d)) return;
     const p1 = [CX + Math.cos(a1) * r, CY - Math.sin(a1) * r], p2 = [CX + Math.cos(a2) * r, CY - Math.sin(a2) * r];
-    el('path', { d: `M${p1[0]},${p1[1]} A${r},${r} 0 0 ${d > 0 ? 0 : 1} ${p2[0]},${p2[1]}`, class: cls, fill: 'none' }, this.svg);
+    el('path', { d: `M${p1[0]},${p1[1]} A${r},${r} 0 0 ${d > 0 ? 0 : 1} ${p2[0]},${p2[1]}`, class: cls, fill: 'none' }, this.draft);
     const mid = a1 + d / 2;
-    const tx = el('text', { x: CX + Math.cos(mid) * (r + 10) - 4, y: CY - Math.sin(mid) * (r + 10) + 4, class: `angle-label ${cls}` }, this.svg);
+    const x = CX + Math.cos(mid) * (r + 10) - 4, y = CY - Math.sin(mid) * (r + 10) + 4;
+    this.angleSpots.push([x, y]);
+    const tx = el('text', { x, y, class: `angle-label ${cls}` }, this.draft);
     tx.textContent = label;
   }
 
   private handle(name: 'N' | 'light' | 'eye', pos: [number, number], label: string, cls: string, text: string): void {
     const x = Math.max(12, Math.min(W - 12, pos[0])), y = Math.max(12, Math.min(H - 12, pos[1]));
+    this.handleSpots.push([x, y]);
     // a slider whose value is the handle's direction in the drawing (degrees from the surface), as a screen reader reads it
     const angle = Math.round((Math.atan2(CY - pos[1], pos[0] - CX) * 180) / Math.PI);
-    const g = el('g', { class: `handle ${cls}`, tabindex: 0, role: 'slider', 'aria-label': label, 'aria-valuemin': -180, 'aria-valuemax': 180, 'aria-valuenow': angle, 'aria-valuetext': `${angle}°`, 'data-handle': name, transform: `translate(${x},${y})` }, this.svg);
+    const g = el('g', { class: `handle ${cls}`, tabindex: 0, role: 'slider', 'aria-label': label, 'aria-valuemin': -180, 'aria-valuemax': 180, 'aria-valuenow': angle, 'aria-valuetext': `${angle}°`, 'data-handle': name, transform: `translate(${x},${y})` }, this.draft);
     el('circle', { r: 11 }, g);
     if (text === 'eye') {
       // an eye: lid outline and pupil
@@ -249,31 +290,26 @@ export class Lab2D {
       const tx = el('text', { y: 5, 'text-anchor': 'middle' }, g);
       tx.textContent = text;
     }
-    g.addEventListener('pointerdown', (e) => {
-      e.preventDefault();
-      this.dragging = name;
-      this.svg.setPointerCapture(e.pointerId);
-      g.focus();
-    });
-    g.addEventListener('keydown', (e) => {
-      const big = e.shiftKey;
-      const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-      const m = moves[e.key];
-      if (!m) return;
-      e.preventDefault();
-      if (name === 'N') {
-        const deg = (big ? 5 : 1) * (m[0] !== 0 ? -m[0] : m[1]);
-        this.rotateNormal((deg * Math.PI) / 180);
-      } else {
-        const step = big ? 0.25 : 0.05;
-        this.moveInPlane(name, m[0] * step, m[1] * step);
-      }
-    });
+  }
+
+  private onKey(name: 'N' | 'light' | 'eye', e: KeyboardEvent): void {
+    const big = e.shiftKey;
+    const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const m = moves[e.key];
+    if (!m) return;
+    e.preventDefault();
+    if (name === 'N') {
+      const deg = (big ? 5 : 1) * (m[0] !== 0 ? -m[0] : m[1]);
+      this.rotateNormal((deg * Math.PI) / 180);
+    } else {
+      const step = big ? 0.25 : 0.05;
+      this.moveInPlane(name, m[0] * step, m[1] * step);
+    }
   }
 
   private onMove(e: PointerEvent): void {
     if (!this.dragging || !this.basis) return;
-    const r = this.svg.getBoundingClientRect();
+    const r = this.dragRect ?? this.svg.getBoundingClientRect();
     const x = ((e.clientX - r.left) / r.width) * W, y = ((e.clientY - r.top) / r.height) * H;
     const b = this.basis;
     const u = (x - CX) / b.scale, v = (CY - y) / b.scale;
@@ -347,7 +383,7 @@ export class Lab2D {
     }
     const Vw = toWorld(view, p.V);
     const out = dot(Vw, b.e3);
-    this.readouts.replaceChildren();
+    const nodes: Node[] = [];
     for (const [cls, label, key, value] of items) {
       const dt = document.createElement('dt');
       dt.className = `sym ${cls}`;
@@ -356,15 +392,16 @@ export class Lab2D {
       dd.dataset.readout = key;
       dd.dataset.value = String(value);
       dd.textContent = key === 'theta' || key === 'alpha' ? `${formatNumber(value!, lang, 1)}°` : formatSmart(value!, lang, 4);
-      this.readouts.append(dt, dd);
+      nodes.push(dt, dd);
     }
-    this.note.textContent = t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) });
+    patchChildren(this.readouts, nodes);
+    setText(this.note, null, t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) }));
   }
 
   private renderPlots(s: AppState, term: SolvedPoint['lights'][number] | undefined): void {
     const lang = s.lang;
-    this.plots.replaceChildren();
-    if (!term) return;
+    const plots: Node[] = [];
+    if (!term) return patchChildren(this.plots, plots);
     const plot = (title: string, xs: number[], ys: number[], x0: number, y0: number, xLabel: string, cls: string) => {
       const w = 200, h = 110, pad = 22;
       const svg = document.createElementNS(SVG, 'svg');
@@ -386,7 +423,7 @@ export class Lab2D {
       xl.textContent = xLabel;
       const one = el('text', { x: pad - 4, y: Y(1) + 4, 'text-anchor': 'end', class: 'plot-axis' }, svg);
       one.textContent = '1';
-      this.plots.append(svg);
+      plots.push(svg);
     };
     const n = s.material.n;
     const alphas = Array.from({ length: 181 }, (_, i) => -90 + i);
@@ -396,12 +433,13 @@ export class Lab2D {
     const dmax = Math.max(1, term.d * 2);
     const ds = Array.from({ length: 101 }, (_, i) => (i / 100) * dmax);
     plot(t(lang, 'lab.attPlot'), ds, ds.map((d) => attenuation(light.attenuation[0], light.attenuation[1], light.attenuation[2], d)), term.d, term.fatt, 'd', 'sym-fatt');
+    patchChildren(this.plots, plots);
   }
 
   /** Both ways to R, step by step with the current numbers (world coordinates, as drawn). */
   private renderSteps(lang: Language, N: Vec3, L: Vec3 | null): void {
-    this.steps.replaceChildren();
-    if (!L) return;
+    const blocks: Node[] = [];
+    if (!L) return patchChildren(this.steps, blocks);
     const f = (v: ArrayLike<number>) => `(${Array.from(v).map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
     const cos = dot(L, N);
     const nc = scale([0, 0, 0], N, cos);
@@ -423,7 +461,7 @@ export class Lab2D {
         ol.append(li);
       }
       div.append(h, ol);
-      this.steps.append(div);
+      blocks.push(div);
     };
     block(t(lang, 'lab.rLecture'), [
       `cos θ = L·N = ${formatNumber(cos, lang, 4)}`,
@@ -436,5 +474,6 @@ export class Lab2D {
       `N·I = ${formatNumber(NI, lang, 4)}`,
       `R = reflect(I, N) = I − 2·(N·I)·N = ${f(R2)}`,
     ], 'glsl');
+    patchChildren(this.steps, blocks);
   }
 }

@@ -24,10 +24,15 @@ export class LazyPanels {
   private entries: Entry[] = [];
   private observer: IntersectionObserver | null = null;
   private quietTimer: ReturnType<typeof setTimeout> | null = null;
+  private waiting = false;
   /** how many panel draws were done, and how many were deferred (for tests and the benchmark) */
   readonly stats = { drawn: 0, deferred: 0 };
 
-  constructor(private quietMs = 150) {
+  /**
+   * @param quietMs how long after the last change a panel off screen is drawn
+   * @param whenQuiet calls its argument once the student's interaction is over (a held pointer defers the off-screen panels further)
+   */
+  constructor(private quietMs = 150, private whenQuiet: ((fn: () => void) => void) | null = null) {
     if (typeof IntersectionObserver === 'function') {
       // a margin so that a panel scrolled just into view is already current
       this.observer = new IntersectionObserver((records) => {
@@ -66,6 +71,7 @@ export class LazyPanels {
   flush(): void {
     if (this.quietTimer !== null) clearTimeout(this.quietTimer);
     this.quietTimer = null;
+    this.waiting = false;
     for (const e of this.entries) if (e.stale) this.draw(e);
   }
 
@@ -76,9 +82,16 @@ export class LazyPanels {
 
   private scheduleQuiet(): void {
     if (this.quietTimer !== null) clearTimeout(this.quietTimer);
+    this.waiting = true;
     this.quietTimer = setTimeout(() => {
       this.quietTimer = null;
-      this.flush();
+      const go = () => {
+        if (!this.waiting) return;
+        this.waiting = false;
+        this.flush();
+      };
+      if (this.whenQuiet) this.whenQuiet(go);
+      else go();
     }, this.quietMs);
   }
 

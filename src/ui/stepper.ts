@@ -93,6 +93,8 @@ export class Stepper {
   private guessValues = ['', '', ''];
   private body: HTMLElement;
   private nav: HTMLElement;
+  /** what decides the stepper's elements (steps shown, lights, feedback); while it stays the same, only digits change */
+  private structure = '';
 
   constructor(container: HTMLElement, private store: Store) {
     this.nav = document.createElement('div');
@@ -109,7 +111,15 @@ export class Stepper {
     const mv = mat4Multiply(mat4Identity(), view, s.model);
     const nm = new Array<number>(9).fill(0);
     normalMatrix(nm, mv);
-    this.nav.replaceChildren();
+    const lights = s.lights.filter((l) => l.enabled);
+    // the same structure as drawn: the page keeps its elements and each line gets its new digits in place
+    // (a drag elsewhere rebuilt the whole stepper in every frame before)
+    const structure = JSON.stringify([lang, this.revealed, this.guess, lights.length, r.singular, r.determinant < 0]);
+    const patching = structure === this.structure;
+    this.structure = structure;
+    // the lines typeset last time, reused in order: one with the same formula only gets new digits
+    const reuse = [...this.body.querySelectorAll<HTMLElement>('.step-line')];
+    if (!patching) this.nav.replaceChildren();
     const button = (key: MessageKey, fn: () => void, disabled = false) => {
       const b = document.createElement('button');
       b.type = 'button';
@@ -122,20 +132,13 @@ export class Stepper {
       this.nav.append(b);
       return b;
     };
-    button('stepper.back', () => { this.revealed = Math.max(1, this.revealed - 1); }, this.revealed <= 1);
-    button('stepper.next', () => { this.revealed = Math.min(steps.length, this.revealed + 1); }, this.revealed >= steps.length).dataset.action = 'next';
-    button('stepper.all', () => { this.revealed = steps.length; this.guess = this.guess === 'none' ? 'wrong' : this.guess; });
-    const progress = document.createElement('span');
-    progress.className = 'stepper-progress';
-    progress.textContent = `${this.revealed} / ${steps.length}`;
-    this.nav.append(progress);
-
-    // the lines typeset last time, reused in order: one with the same formula only gets new digits
-    const reuse = [...this.body.querySelectorAll<HTMLElement>('.step-line')];
-    this.body.replaceChildren();
-    const lights = s.lights.filter((l) => l.enabled);
+    if (!patching) this.renderNav(button);
+    if (!patching) this.body.replaceChildren();
+    // in place, the sections and texts are built into a scratch element and dropped; only the lines are used
+    const scratch = document.createElement('div');
     const tex = (el: HTMLElement, src: string) => typesetLive(el, src, { throwOnError: false });
     const add = (step: Step, build: (div: HTMLElement) => void) => {
+      if (patching) return build(scratch);
       const div = document.createElement('section');
       div.className = `step step-${step}`;
       div.dataset.step = step;
@@ -148,16 +151,34 @@ export class Stepper {
     const line = (div: HTMLElement, src: string, data?: Record<string, string>) => {
       const p = reuse.shift() ?? document.createElement('div');
       p.className = 'step-line';
-      for (const k of Object.keys(p.dataset)) delete p.dataset[k];
-      if (data) Object.assign(p.dataset, data);
+      for (const k of Object.keys(p.dataset)) if (!data || !(k in data)) delete p.dataset[k];
+      if (data) for (const [k, v] of Object.entries(data)) if (p.dataset[k] !== v) p.dataset[k] = v;
       tex(p, src);
-      div.append(p);
+      if (!patching) div.append(p);
     };
     const text = (div: HTMLElement, key: MessageKey, vars: Record<string, string> = {}) => {
       const p = document.createElement('p');
       p.textContent = t(lang, key, vars);
       div.append(p);
     };
+    this.renderSteps(s, r, view, mv, nm, lights, add, line, text);
+  }
+
+  private renderNav(button: (key: MessageKey, fn: () => void, disabled?: boolean) => HTMLButtonElement): void {
+    button('stepper.back', () => { this.revealed = Math.max(1, this.revealed - 1); }, this.revealed <= 1);
+    button('stepper.next', () => { this.revealed = Math.min(steps.length, this.revealed + 1); }, this.revealed >= steps.length).dataset.action = 'next';
+    button('stepper.all', () => { this.revealed = steps.length; this.guess = this.guess === 'none' ? 'wrong' : this.guess; });
+    const progress = document.createElement('span');
+    progress.className = 'stepper-progress';
+    progress.textContent = `${this.revealed} / ${steps.length}`;
+    this.nav.append(progress);
+  }
+
+  private renderSteps(s: AppState, r: StepperResult, view: ArrayLike<number>, mv: ArrayLike<number>, nm: number[], lights: AppState['lights'],
+    add: (step: Step, build: (div: HTMLElement) => void) => void,
+    line: (div: HTMLElement, src: string, data?: Record<string, string>) => void,
+    text: (div: HTMLElement, key: MessageKey, vars?: Record<string, string>) => void): void {
+    const lang = s.lang;
     const shown = steps.slice(0, this.revealed);
     if (shown.includes('given')) add('given', (div) => {
       text(div, 'stepper.givenText');

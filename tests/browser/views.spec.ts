@@ -186,7 +186,7 @@ test('the page opens with where to start, and its navigation reaches every part,
   expect(visible / (1280 * 720)).toBeGreaterThanOrEqual(0.35);
 });
 
-test('off screen the 3D view is not drawn in every frame of a drag elsewhere, and is current once the drag pauses', async ({ page }) => {
+test('off screen the 3D view is not drawn during a drag elsewhere, even when the pointer rests, and is current once the drag ends', async ({ page }) => {
   await page.goto('/');
   await settle(page);
   const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
@@ -201,12 +201,14 @@ test('off screen the 3D view is not drawn in every frame of a drag elsewhere, an
   await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
   await page.mouse.down();
   for (let i = 1; i <= 20; i++) await page.mouse.move(b.x + b.width / 2 - i * 3, b.y + b.height / 2 + i, { steps: 1 });
+  // the pointer held still longer than the pause: the drag is not over yet, so still nothing is drawn there
+  await page.waitForTimeout(500);
   const during = (await frames()) - f0;
   await page.mouse.up();
   await settle(page);
   const after = (await frames()) - f0;
   expect((await appState(page)).lights[0].position, 'the drag moved the light').not.toEqual(p0);
-  expect(during, 'frames drawn during the drag').toBeLessThanOrEqual(3);
+  expect(during, 'frames drawn during the drag').toBe(0);
   expect(after, 'the view is brought up to date after it').toBeGreaterThan(during);
   // and it shows the light where the state has it: back on screen, nothing more to draw
   await page.evaluate(() => window.scrollTo(0, 0));
