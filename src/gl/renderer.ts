@@ -40,6 +40,10 @@ export interface RenderStats {
   genericFrames: number;
   /** off-screen warm-up draws of upcoming variants */
   warmups: number;
+  /** frames drawn at reduced resolution during an interaction (progressive refinement) */
+  reducedFrames: number;
+  /** lastFrameMs of the last full-quality frame: what decides whether the next interaction frame is reduced */
+  fullFrameMs: number;
 }
 
 export interface VariantInfo {
@@ -150,7 +154,7 @@ export class Renderer {
   gl: WebGL2RenderingContext;
   scene: RenderScene;
   options: RenderOptions;
-  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0, lastFrameMs: 0 };
+  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0, lastFrameMs: 0, reducedFrames: 0, fullFrameMs: 0 };
   /** called with each measured frame time */
   onFrameTime: ((ms: number) => void) | null = null;
   /** the variant used by the last frame */
@@ -299,21 +303,125 @@ export class Renderer {
 
   /** Whether a frame is scheduled (for tests: the app is idle when false). */
   get pending(): boolean {
-    return this.frameRequest !== 0 || this.hiddenWaiting || this.warmQueue.length > 0;
+    return this.frameRequest !== 0 || this.hiddenWaiting || this.refineTimer !== null || this.warmQueue.length > 0;
   }
 
-  /** Draws one frame now. */
+  /**
+   * Progressive refinement. Set by the app: whether the student is dragging
+   * or typing right now. While so, and while the last full-quality frame took
+   * longer than `frameBudgetMs`, frames are drawn at 1/`reduction` of the
+   * resolution and scaled up; `refineDelayMs` after the last such frame comes
+   * one full-quality frame, the same pixels as a frame drawn without any
+   * interaction. Idle, nothing is drawn at all.
+   */
+  interacting: (() => boolean) | null = null;
+  frameBudgetMs = 34;
+  reduction = 2;
+  refineDelayMs = 120;
+  private refineTimer: ReturnType<typeof setTimeout> | null = null;
+  private lowRes: { fbo: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+  /** the size of what this frame draws into: the canvas, or the reduced target */
+  private reducedNow = false;
+  private targetWidth = 1;
+  private targetHeight = 1;
+
+  private shouldReduce(): boolean {
+    return this.reduction > 1 && !!this.interacting?.() && this.stats.fullFrameMs > this.frameBudgetMs && this.canvas.width >= 2 * this.reduction;
+  }
+
+  /** The reduced-resolution target for this canvas size (made on first use, remade when the canvas changes size). */
+  private lowResTarget(width: number, height: number): WebGLFramebuffer {
+    const gl = this.gl;
+    if (this.lowRes && (this.lowRes.width !== width || this.lowRes.height !== height)) this.releaseLowRes();
+    if (!this.lowRes) {
+      const fbo = gl.createFramebuffer()!, color = gl.createRenderbuffer()!, depth = gl.createRenderbuffer()!;
+      gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+      this.lowRes = { fbo, color, depth, width, height };
+    }
+    return this.lowRes.fbo;
+  }
+
+  private releaseLowRes(): void {
+    if (!this.lowRes) return;
+    this.gl.deleteFramebuffer(this.lowRes.fbo);
+    this.gl.deleteRenderbuffer(this.lowRes.color);
+    this.gl.deleteRenderbuffer(this.lowRes.depth);
+    this.lowRes = null;
+  }
+
+  /** Draws one frame now: at full quality, or reduced during an interaction whose frames are too slow. */
   draw(): void {
     if (this.lost || !this.mesh) return;
     const started = performance.now();
     const gl = this.gl;
+    const reduced = this.shouldReduce();
+    if (this.refineTimer !== null) clearTimeout(this.refineTimer);
+    this.refineTimer = null;
+    if (reduced) {
+      this.targetWidth = Math.max(1, Math.floor(this.canvas.width / this.reduction));
+      this.targetHeight = Math.max(1, Math.floor(this.canvas.height / this.reduction));
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.lowResTarget(this.targetWidth, this.targetHeight));
+    } else {
+      this.targetWidth = this.canvas.width;
+      this.targetHeight = this.canvas.height;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    }
+    this.reducedNow = reduced;
+    try {
+      this.drawScene();
+    } finally {
+      this.reducedNow = false;
+    }
+    if (reduced) {
+      // scaled up into the canvas; the full-quality frame follows once the input pauses
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.lowRes!.fbo);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.blitFramebuffer(0, 0, this.targetWidth, this.targetHeight, 0, 0, this.canvas.width, this.canvas.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      this.stats.reducedFrames++;
+      this.refineTimer = setTimeout(() => {
+        this.refineTimer = null;
+        // still going on: the next input's frame re-arms this; a pause: one full frame
+        if (this.interacting?.()) this.refineTimer = setTimeout(() => this.refine(), this.refineDelayMs);
+        else this.refine();
+      }, this.refineDelayMs);
+      this.targetWidth = this.canvas.width;
+      this.targetHeight = this.canvas.height;
+    }
+    requestAnimationFrame(() => {
+      this.stats.lastFrameMs = performance.now() - started;
+      if (!reduced) this.stats.fullFrameMs = this.stats.lastFrameMs;
+      this.onFrameTime?.(this.stats.lastFrameMs);
+    });
+  }
+
+  /** The full-quality frame after reduced ones (the interaction has paused). */
+  private refine(): void {
+    this.refineTimer = null;
+    const saved = this.interacting;
+    this.interacting = null;
+    try {
+      this.draw();
+    } finally {
+      this.interacting = saved;
+    }
+  }
+
+  /** Everything of one frame, into the bound framebuffer of targetWidth × targetHeight. */
+  private drawScene(): void {
+    const gl = this.gl;
     const program = this.chooseProgram(false);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.viewport(0, 0, this.targetWidth, this.targetHeight);
     const bg = this.options.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const frame = this.viewFrame(this.canvas.width / this.canvas.height);
+    const frame = this.viewFrame(this.targetWidth / this.targetHeight);
     // what conditioning cannot bring into float32 would make every pixel NaN: draw nothing rather than garbage
     this.outOfRange = !fitsFloat32([...frame.modelView, ...frame.projection, ...frame.normalMatrix]);
     if (this.outOfRange) {
@@ -323,7 +431,7 @@ export class Renderer {
     }
     if (this.options.compare !== 'none' && !this.options.splitNormals) {
       // side by side: the left half as chosen, the right half with the other shading or highlight
-      const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);
+      const w = this.targetWidth, h = this.targetHeight, half = Math.floor(w / 2);
       gl.enable(gl.SCISSOR_TEST);
       gl.scissor(0, 0, half, h);
       this.drawMesh(program.program, program.lights, program.generic, frame);
@@ -336,7 +444,7 @@ export class Renderer {
       gl.disable(gl.SCISSOR_TEST);
     } else if (this.options.splitNormals) {
       // side by side: the left half with normals × M (wrong), the right half with (M^T)^-1
-      const w = this.canvas.width, h = this.canvas.height, half = Math.floor(w / 2);
+      const w = this.targetWidth, h = this.targetHeight, half = Math.floor(w / 2);
       const saved = this.options.normalMatrix;
       gl.enable(gl.SCISSOR_TEST);
       this.options.normalMatrix = 'model';
@@ -352,7 +460,7 @@ export class Renderer {
     }
     if (this.options.hedgehog) this.drawHedgehog(frame);
     if (this.options.gizmos) this.drawGizmos(frame);
-    const inset = this.insetRect();
+    const inset = this.insetRect(this.targetWidth, this.targetHeight);
     if (inset) {
       // the image as the scene's camera sees it: the numbers' own viewpoint, always on screen
       gl.enable(gl.SCISSOR_TEST);
@@ -361,15 +469,11 @@ export class Renderer {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       this.drawMesh(program.program, program.lights, program.generic, this.frame(inset.width / inset.height));
       gl.disable(gl.SCISSOR_TEST);
-      gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+      gl.viewport(0, 0, this.targetWidth, this.targetHeight);
     }
     this.stats.frames++;
     if (program.generic) this.stats.genericFrames++;
     this.onFrame?.();
-    requestAnimationFrame(() => {
-      this.stats.lastFrameMs = performance.now() - started;
-      this.onFrameTime?.(this.stats.lastFrameMs);
-    });
   }
 
   /**
@@ -559,9 +663,8 @@ export class Renderer {
   }
 
   /** The inset's rectangle in canvas pixels (GL: from the lower left), or null when there is none. */
-  insetRect(): { x: number; y: number; width: number; height: number } | null {
+  insetRect(w = this.canvas.width, h = this.canvas.height): { x: number; y: number; width: number; height: number } | null {
     if (!this.observer || !this.showInset) return null;
-    const w = this.canvas.width, h = this.canvas.height;
     const width = Math.max(2, Math.round(w * 0.3)), height = Math.max(2, Math.round((width * h) / w));
     const margin = Math.round(Math.min(w, h) * 0.02);
     return { x: w - width - margin, y: margin, width, height };
@@ -718,7 +821,8 @@ export class Renderer {
     if (!this.programs.poll(p)) return;
     gl.useProgram(p.program);
     gl.uniformMatrix4fv(p.uniforms.get('u_projection') ?? null, false, identity4);
-    gl.uniform1f(p.uniforms.get('u_size') ?? null, 14 * Math.min(2, window.devicePixelRatio || 1));
+    // in pixels of the target: a reduced frame draws them smaller, so they are scaled up to the same size
+    gl.uniform1f(p.uniforms.get('u_size') ?? null, 14 * Math.min(2, window.devicePixelRatio || 1) * (this.reducedNow ? this.targetWidth / this.canvas.width : 1));
     gl.uniform1i(p.uniforms.get('u_round') ?? null, 1);
     gl.disable(gl.DEPTH_TEST);
     this.scene.lights.forEach((l) => {
@@ -840,7 +944,9 @@ export class Renderer {
   dispose(): void {
     cancelAnimationFrame(this.frameRequest);
     if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+    if (this.refineTimer !== null) clearTimeout(this.refineTimer);
     clearTimeout(this.warmTimer);
+    this.releaseLowRes();
     this.resizeObserver?.disconnect();
     for (const off of this.listeners) off();
     this.releaseGeometry();

@@ -83,7 +83,11 @@ export function startApp(doc: Document): App {
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
   const view = new View3D($('view3d'), store, showMessage);
-  if (view.renderer) view.renderer.whenQuiet = (fn) => interaction.whenOver(fn);
+  if (view.renderer) {
+    view.renderer.whenQuiet = (fn) => interaction.whenOver(fn);
+    // progressive refinement: cheaper frames while input keeps coming, one full frame when it pauses
+    view.renderer.interacting = () => interaction.recent;
+  }
   const lab = new Lab2D($('lab2d'), store);
   new Controls($('controls'), store, showMessage);
   new Controls($('model-controls'), store, showMessage, [{ title: 'stepper.model', params: modelParams }]);

@@ -46,6 +46,11 @@ export class Interaction {
     return this.pointers.size > 0 || this.now() - this.last < this.quietMs;
   }
 
+  /** True when the last input was less than quietMs ago (a pointer held still is not an input). */
+  get recent(): boolean {
+    return this.now() - this.last < this.quietMs;
+  }
+
   /** Milliseconds until the interaction counts as over (0 when it is; Infinity while a pointer is down). */
   get remaining(): number {
     if (this.pointers.size > 0) return Infinity;

@@ -25,3 +25,14 @@ export async function choosePreset(page: Page, name: string): Promise<void> {
 export function shown(text: string | null): number {
   return Number((text ?? '').trim().replace('−', '-').replace(',', '.').replace('°', ''));
 }
+
+/** A digest of the 3D view's pixels as drawn (FNV-1a over RGBA, with the size), to compare frames without moving them over the protocol. */
+export async function canvasDigest(page: Page): Promise<string> {
+  return page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { canvas: HTMLCanvasElement; readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    let h = 0x811c9dc5;
+    for (let i = 0; i < px.length; i++) h = Math.imul(h ^ px[i], 0x01000193) >>> 0;
+    return `${r.canvas.width}x${r.canvas.height}:${h.toString(16)}`;
+  });
+}

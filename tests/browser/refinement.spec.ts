@@ -1,0 +1,94 @@
+/**
+ * Progressive refinement of the 3D view (issue 15): while input keeps coming
+ * and full frames are over the budget, frames are drawn at reduced
+ * resolution; when the input pauses, one full-quality frame, the same
+ * pixels as a frame drawn without any interaction; idle, nothing.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { canvasDigest, settle } from './helpers';
+
+type Win = { phongLab: { view: { renderer: { frameBudgetMs: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; interacting: (() => boolean) | null; draw(): void } } } };
+const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
+
+test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
+  await page.goto('/');
+  await settle(page);
+  // SwiftShader here may or may not be over the budget: every full frame counts as too slow for this test
+  await page.evaluate(() => { (window as unknown as Win).phongLab.view.renderer.frameBudgetMs = -1; });
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const x = box.x + 20, y = box.y + box.height - 30;
+  const s0 = await stats(page);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 25; i++) await page.mouse.move(x + i * 6, y - i * 2);
+  const during = await stats(page);
+  expect(during.reducedFrames - s0.reducedFrames, 'frames drawn at reduced resolution during the drag').toBeGreaterThan(0);
+  // resting with the button held is no input: the full frame comes within the delay anyway
+  await page.waitForTimeout(400);
+  const rested = await stats(page);
+  expect(rested.frames, 'a full frame after the pause').toBeGreaterThan(during.frames);
+  expect(rested.reducedFrames).toBe(during.reducedFrames);
+  const whileHeld = await canvasDigest(page);
+  await page.mouse.up();
+  await settle(page);
+  const after = await canvasDigest(page);
+  expect(after).toBe(whileHeld);
+
+  // idle: nothing is drawn
+  const idle0 = (await stats(page)).frames;
+  await page.waitForTimeout(1000);
+  expect((await stats(page)).frames, 'no frames while idle').toBe(idle0);
+
+  // the same frame drawn without any interaction, on this page and on a fresh one opened with the same state
+  await page.evaluate(() => {
+    const r = (window as unknown as Win).phongLab.view.renderer;
+    r.interacting = null;
+    r.draw();
+  });
+  expect(await canvasDigest(page)).toBe(after);
+  await page.waitForTimeout(500); // the URL follows the state (debounced)
+  const url = page.url();
+  expect(url).toContain('#');
+  const fresh = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await fresh.goto(url);
+  await settle(fresh);
+  expect((await stats(fresh)).reducedFrames).toBe(0);
+  expect(await canvasDigest(fresh), 'a fresh page with the same state draws the same pixels').toBe(after);
+  await fresh.close();
+});
+
+test('the budget decides: fast full frames are never reduced; a reduced frame differs from the full one that follows', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const drag = async (budget: number) => {
+    await page.evaluate((b) => { (window as unknown as Win).phongLab.view.renderer.frameBudgetMs = b; }, budget);
+    const before = (await stats(page)).reducedFrames;
+    await page.mouse.move(box.x + 20, box.y + box.height - 30);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; i++) await page.mouse.move(box.x + 20 + i * 5, box.y + box.height - 30);
+    // the frame on the canvas once the last move is drawn, still during the drag
+    await page.evaluate(() => new Promise<void>((ok) => requestAnimationFrame(() => requestAnimationFrame(() => {
+      (window as unknown as { __mid: Uint8Array }).__mid = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas();
+      ok();
+    }))));
+    await page.mouse.up();
+    await settle(page);
+    // against the full frame of the same state after the drag: how many pixels differ
+    const differing = await page.evaluate(() => {
+      const mid = (window as unknown as { __mid: Uint8Array }).__mid;
+      const now = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas();
+      let n = 0;
+      for (let i = 0; i < now.length; i += 4) if (now[i] !== mid[i] || now[i + 1] !== mid[i + 1] || now[i + 2] !== mid[i + 2]) n++;
+      return n;
+    });
+    return { reduced: (await stats(page)).reducedFrames - before, differing };
+  };
+  const never = await drag(1e9);
+  expect(never.reduced, 'full frames under the budget: none reduced').toBe(0);
+  expect(never.differing, 'at full quality the drag\'s last frame is already the final one').toBe(0);
+  const always = await drag(-1);
+  expect(always.reduced).toBeGreaterThan(0);
+  // edges and the highlight at half resolution: a visible share of the pixels changes when the full frame comes
+  expect(always.differing, 'the reduced frame differs from the full one').toBeGreaterThan(500);
+});
