@@ -126,11 +126,46 @@ export class ShaderLab {
     });
     // the editor scrolls: focusable for the keyboard (its text is named in render)
     this.editor.scrollDOM.tabIndex = 0;
+    // the lab's own WebGL context exists only while the lab is on screen: made for a compile, released
+    // a moment after the panel leaves the view (a second context kept alive all session slowed the main view)
+    if (typeof IntersectionObserver === 'function') {
+      new IntersectionObserver((records) => {
+        const visible = records[records.length - 1].isIntersecting;
+        clearTimeout(this.releaseTimer);
+        if (!visible) this.releaseTimer = window.setTimeout(() => this.releaseContext(), this.releaseDelayMs);
+      }).observe(root);
+    }
+  }
+
+  /** how long after the panel left the view its WebGL context is released */
+  releaseDelayMs = 1000;
+  private releaseTimer = 0;
+  private noWebGL = false;
+
+  /** Whether the lab holds a WebGL context now (tests read it). */
+  get hasContext(): boolean {
+    return this.lab !== null;
+  }
+
+  /** The lab's context, made on first use after a release; null without WebGL2. */
+  private context(): ShaderLabGL | null {
+    // a context the browser took away is replaced by a new one
+    if (this.lab?.lost) this.lab = null;
+    if (this.lab || this.noWebGL) return this.lab;
     try {
       this.lab = new ShaderLabGL(160);
     } catch {
+      this.noWebGL = true;
       this.lab = null;
     }
+    return this.lab;
+  }
+
+  /** Gives the context back to the browser (its programs, targets and buffers with it). */
+  releaseContext(): void {
+    if (!this.lab) return;
+    this.lab.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    this.lab = null;
   }
 
   get stage(): Stage {
@@ -179,7 +214,8 @@ export class ShaderLab {
     const lang = this.lang;
     const status = this.els.status;
     this.editor.dispatch({ effects: setErrorLines.of([]) });
-    if (!this.lab) {
+    const lab = this.context();
+    if (!lab) {
       status.textContent = t(lang, 'view3d.noWebGL');
       return null;
     }
@@ -193,20 +229,20 @@ export class ShaderLab {
       this.showProblems([{ line: null, message: stage.requires.message[lang] }]);
       return null;
     }
-    const result = this.lab.compile(this.code, stage);
+    const result = lab.compile(this.code, stage);
     this.compiles++;
     if (!result.ok) {
       this.showProblems(result.problems);
       return null;
     }
-    if (!this.lab.floatTargets) {
-      this.lab.gl.deleteProgram(result.program);
+    if (!lab.floatTargets) {
+      lab.gl.deleteProgram(result.program);
       status.className = 'lab-status lab-status-error';
       status.textContent = t(lang, 'lab.noFloat');
       return null;
     }
-    const images = this.lab.render(result.program, stage);
-    this.lab.gl.deleteProgram(result.program);
+    const images = lab.render(result.program, stage);
+    lab.gl.deleteProgram(result.program);
     const grade = gradeImages(images, stage);
     this.lastGrade = grade;
     this.showGrade(images, grade);

@@ -124,3 +124,30 @@ test('a link opens a stage, and a file can be imported', async ({ page }) => {
   await page.locator('.lab-import input').setInputFiles({ name: 'mine.glsl', mimeType: 'text/plain', buffer: Buffer.from(stages[2].solution) });
   await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
 });
+
+test('the lab holds its WebGL context only while it is on screen: released when scrolled away, made again for the next compile', async ({ page }) => {
+  type Win = { phongLab: { shaderLab: { hasContext: boolean; releaseDelayMs: number } | null; loadShaderLab(): Promise<unknown> } };
+  await page.evaluate(() => (window as unknown as Win).phongLab.loadShaderLab());
+  await page.locator('#shader-lab').scrollIntoViewIfNeeded();
+  await openStage(page, 2);
+  await type(page, stages[1].solution);
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+  const has = () => page.evaluate(() => (window as unknown as Win).phongLab.shaderLab!.hasContext);
+  expect(await has()).toBe(true);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await expect.poll(has, { timeout: 5000 }).toBe(false);
+  // the images stay on the page without the context
+  const drawn = await page.locator('.lab-images canvas[data-image="student"]').evaluate((c: HTMLCanvasElement) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 30) lit++;
+    return lit;
+  });
+  expect(drawn).toBeGreaterThan(1000);
+  // back: a wrong answer is graded with a fresh context
+  await page.locator('#shader-lab').scrollIntoViewIfNeeded();
+  await type(page, stages[1].solution.replace('max(0.0, dot(N, L))', 'dot(N, L)'));
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'false');
+  await expect(page.locator('.lab-hints [data-hint="lab.hint.noMaxDiffuse"]')).toBeVisible();
+  expect(await has()).toBe(true);
+});
