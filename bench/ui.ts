@@ -170,6 +170,30 @@ const quantile = (xs: number[], q: number) => {
   return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
 };
 
+/**
+ * What this browser and machine can do at best, measured in the same run: the
+ * frame interval of a page that changes one small element per frame (every
+ * DOM change goes through the compositor, which SwiftShader runs on the CPU),
+ * and of one that only clears a WebGL canvas of the 3D view's size.
+ */
+async function floor(browser: import('@playwright/test').Browser, what: 'DOM' | 'WebGL'): Promise<number[]> {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await page.setContent('<body style="margin:0"><div id="d" style="width:40px;height:20px"></div><canvas id="c" width="560" height="440"></canvas></body>');
+  const frames = await page.evaluate(`new Promise((ok) => {
+    const d = document.getElementById('d'), gl = document.getElementById('c').getContext('webgl2');
+    const f = []; let last = performance.now();
+    const tick = (t) => {
+      f.push(t - last); last = t;
+      if (${what === 'WebGL'}) { gl.clearColor(f.length % 2, 0, 0, 1); gl.clear(gl.COLOR_BUFFER_BIT); }
+      else d.style.background = 'rgb(' + (f.length % 255) + ',0,0)';
+      if (f.length < 90) requestAnimationFrame(tick); else ok(f.slice(10));
+    };
+    requestAnimationFrame(tick);
+  })`) as number[];
+  await page.close();
+  return frames;
+}
+
 const builds: Array<{ name: string; dir: string }> = [{ name: 'current', dir: build(root) }];
 let worktree: string | null = null;
 if (baselineRev) {
@@ -182,8 +206,10 @@ if (baselineRev) {
 const servers = await Promise.all(builds.map((b) => serve(b.dir)));
 const browser = await chromium.launch({ executablePath: findChromium(), args: chromiumArgs });
 const results: Record<string, Record<string, Record<string, Sample[]>>> = {};
+const floors: Record<'DOM' | 'WebGL', number[][]> = { DOM: [], WebGL: [] };
 try {
   for (let round = 0; round < rounds; round++) {
+    for (const what of ['DOM', 'WebGL'] as const) floors[what].push(await floor(browser, what));
     // the builds alternate which goes first, so drift over the run falls on both alike
     const order = builds.map((_, i) => i);
     if (round % 2 === 1) order.reverse();
@@ -240,6 +266,11 @@ for (const [sceneName] of scenes) {
     rows.push(`| ${sceneName} | ${what} | ${cells.map(fmt).join(' | ')} |`);
   }
 }
+const floorRows = (['DOM', 'WebGL'] as const).map((what) => {
+  const all = floors[what].flat(), perRound = floors[what].map((f) => quantile(f, 0.5));
+  summary[`floor ${what}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
+  return `| ${what === 'DOM' ? 'one small element changed per frame' : 'a 560×440 WebGL canvas cleared per frame'} | ${quantile(all, 0.5).toFixed(0)} (${Math.min(...perRound).toFixed(0)}–${Math.max(...perRound).toFixed(0)}) | ${quantile(all, 0.95).toFixed(0)} |`;
+});
 mkdirSync(join(root, 'bench/results'), { recursive: true });
 writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify({ date: new Date().toISOString(), rounds, builds: builds.map((b) => b.name), summary }, null, 1)}\n`);
 const head = builds.map((b) => `${b.name}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ');
@@ -249,6 +280,12 @@ const section = [
   `Measured on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${rounds} rounds${baselineRev ? `, the builds interleaved (order alternating per round)` : ''}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
   '',
   `Rerun: \`npm run bench:ui\`${baselineRev ? ` (this table: \`npm run bench:ui -- --baseline ${baselineRev} --rounds ${rounds}\`)` : ''}. Raw numbers: \`bench/results/ui.json\`.`,
+  '',
+  'The floor: what this browser on this machine gives a page that does almost nothing per frame, measured in the same run. Where the floor is above 17 ms, no page can be faster than it here.',
+  '',
+  '| floor page | frame p50 ms (per-round range) | p95 ms |',
+  '|---|---|---|',
+  ...floorRows,
   '',
   `| scene | interaction | ${head} |`,
   `|---|---|${builds.map(() => '---|---|---|---|').join('')}`,

@@ -156,6 +156,23 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     endFrame = Math.min(endFrame, await frameMs(page));
     freshFrame = Math.min(freshFrame, await frameMs(fresh));
   }
+  // the same view: the same state in both pages (a setting left over from the soak would make the comparison say nothing)
+  const stateOf = (p: Page) => p.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { phongLab: { store: { state: Record<string, unknown> } } }).phongLab.store.state)) as Record<string, unknown>);
+  const [soakedState, freshState] = [await stateOf(page), await stateOf(fresh)];
+  const differing = Object.keys({ ...soakedState, ...freshState }).filter((k) => JSON.stringify(soakedState[k]) !== JSON.stringify(freshState[k]));
+  console.log(`soak: state differing from the fresh page's: ${differing.map((k) => `${k}: ${JSON.stringify(soakedState[k]).slice(0, 200)} vs ${JSON.stringify(freshState[k]).slice(0, 200)}`).join('; ') || 'none'}`);
+  // what the used page holds that a fresh one does not: its cached programs. Released, measured again (a diagnosis, reported)
+  const programs = async (p: Page) => p.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { programs: { size: number } } } } }).phongLab.view.renderer.programs.size);
+  const [soakedPrograms, freshPrograms] = [await programs(page), await programs(fresh)];
+  await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { programs: { clear(): void } } } } }).phongLab.view.renderer.programs.clear());
+  await settle(page);
+  await frameMs(page);
+  let releasedFrame = Infinity, freshAgain = Infinity;
+  for (let k = 0; k < 5; k++) {
+    releasedFrame = Math.min(releasedFrame, await frameMs(page));
+    freshAgain = Math.min(freshAgain, await frameMs(fresh));
+  }
+  console.log(`soak: programs cached ${soakedPrograms} (fresh page ${freshPrograms}); with them released the used page draws in ${releasedFrame.toFixed(1)} ms, the fresh one in ${freshAgain.toFixed(1)} ms (${(releasedFrame / freshAgain).toFixed(2)}×)`);
   await fresh.close();
   const growthMB = (samples[samples.length - 1][1] - samples[0][1]) / 1e6;
   // the trend: a least-squares line through the samples, over the whole run
