@@ -12,7 +12,7 @@ import { mulberry32 } from './random';
 
 export type TaskId = 'lecture' | number;
 
-/** Absolute tolerance for entered factors (they lie in [0, 1]). */
+/** Absolute tolerance for entered answers (factors lie in [0, 1]; f_att, a light's share and I are given to three places). */
 export const tolerance = 0.005;
 
 export interface Task {
@@ -22,37 +22,63 @@ export interface Task {
   kinds: LightKind[];
 }
 
-export type LightKind = 'headOn' | 'grazing' | 'behind' | 'mirror' | 'far' | 'general';
+export type LightKind = 'headOn' | 'grazing' | 'behind' | 'mirror' | 'far';
+
+/**
+ * What each kind of light must give, so that every answer tests something:
+ * no factor is 0 or 1 (typing a guess does not pass) except for the light
+ * behind the surface, whose point is exactly that both are 0; the specular
+ * factors spread over the range; the far light is visibly attenuated.
+ */
+export const kindRanges: Record<LightKind, { diffuse: [number, number]; specular: [number, number]; d?: [number, number]; fatt?: [number, number] }> = {
+  headOn: { diffuse: [0.8, 0.98], specular: [0.02, 0.4] },
+  grazing: { diffuse: [0.05, 0.3], specular: [0.02, 0.5] },
+  behind: { diffuse: [0, 0], specular: [0, 0] },
+  mirror: { diffuse: [0.3, 0.9], specular: [0.6, 0.97] },
+  far: { diffuse: [0.2, 0.8], specular: [0.15, 0.85], d: [8, 14], fatt: [0.1, 0.7] },
+};
+
+/** Whether a solved light has the qualities of its kind (the behind light also needs R·V < 0, so both answers are 0 for a reason). */
+export function fitsKind(kind: LightKind, s: SolvedLight): boolean {
+  const r = kindRanges[kind];
+  const within = (x: number, [lo, hi]: [number, number]) => x >= lo && x <= hi;
+  if (kind === 'behind') return s.NdotL <= -0.2 && s.RdotV <= -0.1;
+  return within(s.diffuseFactor, r.diffuse) && within(s.specularFactor, r.specular) && (!r.d || within(s.d, r.d)) && (!r.fatt || within(s.fatt, r.fatt));
+}
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
-function taskScene(eye: XYZ, n: number, lights: SceneLight[]): Scene {
+/** Grey lights and material, so that every intensity is one number; the lights' colours tell them apart in the 3D view only through their gizmos. */
+function taskScene(P: XYZ, eye: XYZ, n: number, lights: SceneLight[]): Scene {
   return {
-    ambient: [0.1, 0.1, 0.1],
-    material: { ka: [0.5, 0.5, 0.5], kd: [0.6, 0.6, 0.6], ks: [0.8, 0.8, 0.8], n },
+    ambient: [0.2, 0.2, 0.2],
+    material: { ka: [0.5, 0.5, 0.5], kd: [0.6, 0.6, 0.6], ks: [0.4, 0.4, 0.4], n },
     lights,
-    camera: { eye, target: [0, 0, 0], up: Math.abs(eye[0]) + Math.abs(eye[2]) > 1e-9 ? [0, 1, 0] : [0, 0, -1] },
+    camera: { eye, target: [...P], up: [0, 1, 0] },
     model: [...identity],
-    points: [{ position: [0, 0, 0], normal: [0, 1, 0] }],
+    points: [{ position: P, normal: [0, 1, 0] }],
     options: { specular: 'lecture', reflect: 'lecture' },
   };
 }
 
 const light = (i: number, position: XYZ, attenuation: XYZ = [1, 0, 0]): SceneLight => ({
-  name: `Licht ${i + 1}`, position, Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation,
+  name: `Licht ${i + 1}`, position, Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5], attenuation,
 });
 
-/** The lecture's five lights around the point (0,0,0) with N = (0,1,0), eye at (2, 2, 1). */
+/**
+ * The lecture's five lights at the point P = (1, 0, 0) with N = (0, 1, 0) and
+ * the eye at (3, 2, 1) (so V = (2, 2, 1)/3), n = 8. The preset "Übung: fünf
+ * Lichtquellen" is this scene, so the projected numbers are the answers.
+ */
 export function lectureTask(): Task {
-  const eye: XYZ = [2, 2, 1];
   return {
     id: 'lecture',
-    scene: taskScene(eye, 16, [
+    scene: taskScene([1, 0, 0], [3, 2, 1], 8, [
       light(0, [0, 3, 0]),
-      light(1, [3, 0.3, 0]),
-      light(2, [0, -2, 1]),
-      light(3, [-2, 2, -1.2]),
-      light(4, [0, 12, 4], [1, 0.1, 0.02]),
+      light(1, [-2.5, 0.5, 0]),
+      light(2, [1, -3, 1]),
+      light(3, [-2, 2, -1]),
+      light(4, [-10, 5, -2], [1, 0.1, 0.01]),
     ]),
     kinds: ['headOn', 'grazing', 'behind', 'mirror', 'far'],
   };
@@ -60,36 +86,70 @@ export function lectureTask(): Task {
 
 const round = (x: number, step: number) => Math.round(x / step) * step;
 
-/** A random task for a seed: the five kinds in a shuffled order, with edge cases (N·L = 0, n = 0). */
+/**
+ * A random task for a seed: the five kinds in a shuffled order, each light
+ * drawn (from the seed alone) until it has its kind's qualities; a setting in
+ * which some kind cannot be met draws a new eye and n.
+ */
 export function randomTask(seed: number): Task {
   const rnd = mulberry32(seed);
   const pick = <T>(xs: readonly T[]) => xs[Math.floor(rnd() * xs.length)];
-  const theta = 0.3 + rnd() * 0.9, phi = rnd() * 2 * Math.PI, dist = 2 + Math.floor(rnd() * 4);
-  const eye: XYZ = [round(dist * Math.sin(theta) * Math.cos(phi), 0.5), round(dist * Math.cos(theta), 0.5), round(dist * Math.sin(theta) * Math.sin(phi), 0.5)];
-  if (eye[1] <= 0) eye[1] = 1;
-  const n = pick([0, 1, 2, 4, 8, 16, 32, 64]);
+  const span = (lo: number, hi: number) => lo + rnd() * (hi - lo);
   const kinds: LightKind[] = ['headOn', 'grazing', 'behind', 'mirror', 'far'];
   for (let i = kinds.length - 1; i > 0; i--) {
     const j = Math.floor(rnd() * (i + 1));
     [kinds[i], kinds[j]] = [kinds[j], kinds[i]];
   }
-  const lights = kinds.map((kind, i) => {
-    const d = 2 + Math.floor(rnd() * 3);
-    const a = rnd() * 2 * Math.PI;
-    switch (kind) {
-      case 'headOn': return light(i, [0, d, 0]);
-      // exactly in the tangent plane: N·L = 0
-      case 'grazing': return light(i, [round(d * Math.cos(a), 0.5) || d, 0, round(d * Math.sin(a), 0.5)]);
-      case 'behind': return light(i, [round(Math.cos(a), 0.5), -d, round(Math.sin(a), 0.5)]);
-      case 'mirror': {
-        // near the mirror image of the eye about N, so R·V is close to 1
-        return light(i, [round(-eye[0] + 0.3 * (rnd() - 0.5), 0.1), eye[1], round(-eye[2] + 0.3 * (rnd() - 0.5), 0.1)]);
+  let last: Task | null = null;
+  for (let attempt = 0; attempt < 200; attempt++) {
+    const P: XYZ = [round(span(-1, 1), 0.5) + 0, 0, round(span(-1, 1), 0.5) + 0];
+    const theta = span(0.5, 1.1), phi = span(0, 2 * Math.PI), dist = 2 + Math.floor(rnd() * 3);
+    const eye: XYZ = [P[0] + round(dist * Math.sin(theta) * Math.cos(phi), 0.5), round(dist * Math.cos(theta), 0.5), P[2] + round(dist * Math.sin(theta) * Math.sin(phi), 0.5)];
+    if (eye[1] < 1) eye[1] = 1;
+    const n = pick([4, 8, 16, 32]);
+    // the mirror direction of V about N = (0, 1, 0): where a light gives the highlight
+    const v = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
+    const vl = Math.hypot(v[0], v[1], v[2]);
+    const mirror = [-v[0] / vl, v[1] / vl, -v[2] / vl];
+    const candidate = (kind: LightKind, i: number): SceneLight => {
+      const a = span(0, 2 * Math.PI);
+      switch (kind) {
+        case 'headOn': return light(i, [P[0] + round(span(-1.5, 1.5), 0.5), round(span(2, 4), 0.5), P[2] + round(span(-1.5, 1.5), 0.5)]);
+        case 'grazing': {
+          const r = span(2, 4);
+          return light(i, [P[0] + round(r * Math.cos(a), 0.5), round(span(0.5, 1), 0.5), P[2] + round(r * Math.sin(a), 0.5)]);
+        }
+        case 'behind': return light(i, [P[0] + round(span(-2, 2), 0.5), -round(span(1, 3), 0.5), P[2] + round(span(-2, 2), 0.5)]);
+        case 'mirror': {
+          const r = span(2.5, 4);
+          return light(i, [0, 1, 2].map((k) => round(P[k] + r * mirror[k] + span(-0.6, 0.6), 0.5) + 0) as XYZ);
+        }
+        case 'far': {
+          const r = span(8, 13);
+          const pos = [0, 1, 2].map((k) => round(P[k] + r * mirror[k] + span(-3, 3), 1) + 0) as XYZ;
+          return light(i, pos, [1, pick([0.05, 0.1]), pick([0.01, 0.02])]);
+        }
       }
-      case 'far': return light(i, [round(4 * Math.cos(a), 1), 10 + Math.floor(rnd() * 6), round(4 * Math.sin(a), 1)], [1, pick([0.05, 0.1, 0.2]), pick([0.01, 0.02, 0.05])]);
-      default: return light(i, [1, 1, 1]);
+    };
+    const lights: SceneLight[] = [];
+    let ok = true;
+    for (let i = 0; i < kinds.length && ok; i++) {
+      ok = false;
+      for (let tries = 0; tries < 150; tries++) {
+        const l = candidate(kinds[i], i);
+        const s = solveScene({ ...taskScene(P, eye, n, [l]) }).points[0].lights[0];
+        if (fitsKind(kinds[i], s)) {
+          lights.push(l);
+          ok = true;
+          break;
+        }
+      }
     }
-  });
-  return { id: seed, scene: taskScene(eye, n, lights), kinds };
+    last = { id: seed, scene: taskScene(P, eye, n, lights), kinds };
+    if (ok) return last;
+  }
+  // not reached for any seed tested (tests/unit/lesson: 1000 seeds); a task with fewer lights rather than none
+  return { ...last!, kinds: kinds.slice(0, last!.scene.lights.length) };
 }
 
 export function taskFor(id: TaskId): Task {
@@ -114,6 +174,68 @@ export function solveTask(task: Task): SolvedLight[] {
   return solveScene(task.scene).points[0].lights;
 }
 
+/**
+ * The answers a typical mistake gives for one light, computed from the task
+ * (float64, src/math): a typed answer that equals one of them (within the
+ * tolerance) while the right answer is different gets that mistake's hint.
+ * Ordered: the first model that explains an answer names it.
+ */
+export function mistakeModels(task: Task, i: number): { diffuse: Array<[string, number]>; specular: Array<[string, number]> } {
+  const e = solveTask(task)[i];
+  const l = task.scene.lights[i];
+  const P = task.scene.points[0].position, N = task.scene.points[0].normal;
+  const n = task.scene.material.n;
+  const V: XYZ = [0, 0, 0];
+  direction(V, P, task.scene.camera.eye);
+  // as a calculator gives it: no clamp to 1 (an unnormalised vector gives a huge number)
+  const raw = (x: number) => (n === 0 ? 1 : Math.pow(Math.max(0, x), n));
+  const spec = (R: ArrayLike<number>) => raw(R[0] * V[0] + R[1] * V[1] + R[2] * V[2]);
+  const toLight = [l.position[0] - P[0], l.position[1] - P[1], l.position[2] - P[2]];
+  // L not normalised: N·(p_L − P), and R built from it
+  const NdotLu = N[0] * toLight[0] + N[1] * toLight[1] + N[2] * toLight[2];
+  const Ru = N.map((c, k) => 2 * c * NdotLu - toLight[k]);
+  // the light's position taken as the direction (P not subtracted)
+  const Lw: XYZ = [0, 0, 0];
+  direction(Lw, [0, 0, 0], l.position);
+  const NdotLw = N[0] * Lw[0] + N[1] * Lw[1] + N[2] * Lw[2];
+  const Rw = reflectLecture([0, 0, 0], N, Lw);
+  // the angle in degrees put into a cosine that expects radians, or radians into one that expects degrees
+  const theta = Math.acos(Math.max(-1, Math.min(1, e.NdotL))), alpha = Math.acos(Math.max(-1, Math.min(1, e.RdotV)));
+  const deg = 180 / Math.PI;
+  return {
+    diffuse: [
+      ['hint.maxDiffuse', e.NdotL],
+      ['hint.lDirection', -e.NdotL],
+      ['hint.fattIncluded', e.fatt * e.diffuseFactor],
+      ['hint.unnormalisedL', NdotLu],
+      ['hint.lightAsDirection', Math.max(0, NdotLw)],
+      ['hint.degRad', Math.cos(theta * deg)],
+      ['hint.degRad', Math.cos(theta / deg)],
+    ],
+    specular: [
+      ['hint.power', Math.max(0, e.RdotV)],
+      ['hint.maxSpecular', Math.pow(Math.abs(e.RdotV), n)],
+      ['hint.fattIncluded', e.fatt * e.specularFactor],
+      ['hint.reflectSign', raw(-e.RdotV)],
+      ['hint.NdotLForSpecular', raw(e.NdotL)],
+      ['hint.unnormalisedL', spec(Ru)],
+      ['hint.lightAsDirection', spec(Rw)],
+      ['hint.degRad', Math.pow(Math.max(0, Math.cos(alpha * deg)), n)],
+      ['hint.degRad', Math.pow(Math.max(0, Math.cos(alpha / deg)), n)],
+      ['hint.zeroPower', 0],
+    ],
+  };
+}
+
+/** The first mistake that explains a wrong answer, or the generic hint. */
+function explain(value: number, expected: number, models: Array<[string, number]>, generic: string): string {
+  if (!Number.isFinite(value)) return 'hint.notNumber';
+  for (const [key, wrong] of models) {
+    if (Number.isFinite(wrong) && Math.abs(wrong - expected) > tolerance && Math.abs(value - wrong) <= tolerance) return key;
+  }
+  return generic;
+}
+
 export function grade(task: Task, answers: ReadonlyArray<{ diffuse: string; specular: string }>): Graded[] {
   const solved = solveTask(task);
   const n = task.scene.material.n;
@@ -123,22 +245,71 @@ export function grade(task: Task, answers: ReadonlyArray<{ diffuse: string; spec
     const hints: string[] = [];
     const diffuseOk = Math.abs(d - e.diffuseFactor) <= tolerance;
     const specularOk = Math.abs(s - e.specularFactor) <= tolerance;
-    if (!diffuseOk) {
-      if (!Number.isFinite(d)) hints.push('hint.notNumber');
-      else if (e.NdotL < 0 && Math.abs(d - e.NdotL) <= tolerance) hints.push('hint.maxDiffuse');
-      else if (Math.abs(d + e.NdotL) <= tolerance) hints.push('hint.lDirection');
-      else hints.push('hint.diffuse');
-    }
+    const models = mistakeModels(task, i);
+    if (!diffuseOk) hints.push(explain(d, e.diffuseFactor, models.diffuse, 'hint.diffuse'));
     if (!specularOk) {
-      if (!Number.isFinite(s)) hints.push('hint.notNumber');
-      else if (n !== 1 && Math.abs(s - Math.max(0, e.RdotV)) <= tolerance) hints.push('hint.power');
-      else if (e.RdotV < 0 && Math.abs(s - Math.pow(Math.abs(e.RdotV), n)) <= tolerance) hints.push('hint.maxSpecular');
-      else if (n === 0 && Math.abs(s) <= tolerance) hints.push('hint.zeroPower');
-      else if (e.NdotL <= 0 && Math.abs(s) <= tolerance && e.specularFactor > tolerance) hints.push('hint.behind');
-      else hints.push('hint.specular');
+      // x⁰ = 1 only matters with n = 0, which the tasks no longer use; kept for scenes a lecturer makes
+      const specModels = models.specular.filter(([k]) => k !== 'hint.zeroPower' || n === 0);
+      const hint = explain(s, e.specularFactor, specModels, 'hint.specular');
+      hints.push(hint === 'hint.specular' && e.NdotL <= 0 && Math.abs(s) <= tolerance && e.specularFactor > tolerance ? 'hint.behind' : hint);
     }
-    return { diffuseOk, specularOk, expected: e, hints };
+    return { diffuseOk, specularOk, expected: e, hints: [...new Set(hints)] };
   });
+}
+
+/** The index of the task's far, attenuated light (the one asked for f_att and its share), or -1. */
+export function farLight(task: Task): number {
+  return task.kinds.indexOf('far');
+}
+
+export interface ExtraAnswers { fatt: string; share: string; total: string }
+
+export interface GradedExtra {
+  /** f_att of the far light, its share f_att·(I_d·k_d·max(0, N·L) + I_s·k_s·max(0, R·V)^n), and I at the point */
+  fatt: { ok: boolean; expected: number; hint: string | null };
+  share: { ok: boolean; expected: number; hint: string | null };
+  total: { ok: boolean; expected: number; hint: string | null };
+}
+
+/** The far light's share of I and the whole I, one number each (the task's intensities and coefficients are grey). */
+export function extraAnswers(task: Task): { fatt: number; share: number; total: number; ambient: number; shares: number[] } {
+  const point = solveScene(task.scene).points[0];
+  // the solver's diffuse and specular parts already carry f_att
+  const shares = point.lights.map((l) => l.diffuse[0] + l.specular[0]);
+  const k = farLight(task);
+  return { fatt: k >= 0 ? point.lights[k].fatt : NaN, share: k >= 0 ? shares[k] : NaN, total: point.I[0], ambient: point.ambient[0], shares };
+}
+
+export function gradeExtra(task: Task, answers: ExtraAnswers): GradedExtra {
+  const x = extraAnswers(task);
+  const k = farLight(task);
+  const point = solveScene(task.scene).points[0];
+  const far = k >= 0 ? point.lights[k] : null;
+  const l = k >= 0 ? task.scene.lights[k] : null;
+  const one = (text: string, expected: number, models: Array<[string, number]>, generic: string) => {
+    const v = parseAnswer(text);
+    const ok = Math.abs(v - expected) <= tolerance;
+    return { ok, expected, hint: ok ? null : explain(v, expected, models, generic) };
+  };
+  const fattModels: Array<[string, number]> = far && l ? [
+    // 1/(c1 + c2·d + c3·d²) with d² and d swapped, or with the distance squared twice
+    ['hint.fattForm', 1 / (l.attenuation[0] + l.attenuation[1] * far.d * far.d + l.attenuation[2] * far.d)],
+    ['hint.fattForm', l.attenuation[0] + l.attenuation[1] * far.d + l.attenuation[2] * far.d * far.d],
+  ] : [];
+  const shareModels: Array<[string, number]> = far ? [
+    ['hint.shareNoFatt', (far.diffuse[0] + far.specular[0]) / far.fatt],
+    ['hint.shareOnlyDiffuse', far.diffuse[0]],
+    ['hint.shareFactors', far.fatt * (far.diffuseFactor + far.specularFactor)],
+  ] : [];
+  const totalModels: Array<[string, number]> = [
+    ['hint.totalNoAmbient', x.total - x.ambient],
+    ['hint.totalNoFatt', point.ambient[0] + point.lights.reduce((a, li) => a + (li.fatt > 0 ? (li.diffuse[0] + li.specular[0]) / li.fatt : 0), 0)],
+  ];
+  return {
+    fatt: one(answers.fatt, x.fatt, fattModels, 'hint.fatt'),
+    share: one(answers.share, x.share, shareModels, 'hint.share'),
+    total: one(answers.total, x.total, totalModels, 'hint.total'),
+  };
 }
 
 /** The worked solution for one light, in world coordinates (as the task is given). */

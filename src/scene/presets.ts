@@ -3,6 +3,7 @@
  * presets in the app, fixtures in the tests and pictures in the README.
  */
 import type { Scene, SceneLight } from './types';
+import { lectureTask } from '../lesson/exercise';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 const s = Math.SQRT1_2;
@@ -41,22 +42,11 @@ export const presets: Record<PresetName, () => Scene> = {
     points: [unitPoint(0.3, 0.22, 0.93)],
     options: { specular: 'lecture', reflect: 'lecture' },
   }),
-  /** Five lights, each teaching something: head-on, grazing, behind, mirror direction, far and attenuated. */
-  fiveLights: () => ({
-    ambient: [0.1, 0.1, 0.1],
-    material: { ka: [0.5, 0.5, 0.5], kd: [0.6, 0.6, 0.6], ks: [0.8, 0.8, 0.8], n: 16 },
-    lights: [
-      light('Licht 1', [0, 3, 0], [0.5, 0.5, 0.5]),
-      light('Licht 2', [3, 0.3, 0], [0.5, 0.3, 0.3]),
-      light('Licht 3', [0, -2, 1], [0.3, 0.5, 0.3]),
-      light('Licht 4', [-2, 2, 1.2], [0.3, 0.3, 0.5]),
-      light('Licht 5', [0, 12, 4], [1, 1, 1], [1, 1, 1], [1, 0.1, 0.02]),
-    ],
-    camera: { eye: [2, 2, 1.2], target: [0, 0, 0], up: [0, 1, 0] },
-    model: [...identity],
-    points: [{ position: [0, 0, 0], normal: [0, 1, 0] }],
-    options: { specular: 'lecture', reflect: 'lecture' },
-  }),
+  /**
+   * The exercise itself (src/lesson/exercise.ts, lectureTask): head-on, grazing, behind, mirror
+   * direction, far and attenuated. One definition, so the projected numbers are the answers.
+   */
+  fiveLights: () => lectureTask().scene,
   /** A shiny surface under three coloured lights. */
   shinyThree: () => ({
     ambient: [0.08, 0.08, 0.08],

@@ -3,7 +3,7 @@
  * max(0, N·L) and the specular factor max(0, R·V)^n; answers are graded with
  * a stated tolerance, and a worked solution is revealed on request.
  */
-import { grade, solutionSteps, taskFor, tolerance, type Graded, type Task, type TaskId } from '../lesson/exercise';
+import { farLight, grade, gradeExtra, solutionSteps, taskFor, tolerance, type ExtraAnswers, type Graded, type GradedExtra, type Task, type TaskId } from '../lesson/exercise';
 import { loadProgress, saveProgress, type Progress } from '../lesson/progress';
 import { questions, isCorrect, type Question } from '../lesson/quiz';
 import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
@@ -24,6 +24,8 @@ export class ExercisePanel {
   private task: Task = taskFor('lecture');
   private answers: Array<{ diffuse: string; specular: string }> = [];
   private graded: Graded[] | null = null;
+  private extra: ExtraAnswers = { fatt: '', share: '', total: '' };
+  private gradedExtra: GradedExtra | null = null;
   private shownSolutions = new Set<number>();
   private progress: Progress;
   private lang: Language = 'de';
@@ -42,6 +44,8 @@ export class ExercisePanel {
     this.task = taskFor(id);
     this.answers = this.task.scene.lights.map(() => ({ diffuse: '', specular: '' }));
     this.graded = null;
+    this.extra = { fatt: '', share: '', total: '' };
+    this.gradedExtra = null;
     this.shownSolutions.clear();
     this.render(this.lang);
     this.onTaskChange();
@@ -90,7 +94,11 @@ export class ExercisePanel {
     const given = el('p', { class: 'exercise-given' }, t(lang, 'exercise.given', {
       P: v(s.points[0].position, 0), N: v(s.points[0].normal, 0), eye: v(s.camera.eye, 2), n: f(s.material.n, 0), tol: f(tolerance, 3),
     }));
-    root.append(title, given);
+    const m = s.material, l0 = s.lights[0];
+    const material = el('p', { class: 'exercise-given exercise-material' }, t(lang, 'exercise.material', {
+      Ia: f(s.ambient[0], 2), ka: f(m.ka[0], 2), kd: f(m.kd[0], 2), ks: f(m.ks[0], 2), Il: f(l0?.Id[0] ?? 0, 2),
+    }));
+    root.append(title, given, material);
 
     const table = el('table', { class: 'exercise-table' });
     const head = el('tr');
@@ -148,18 +156,48 @@ export class ExercisePanel {
     const wrap = el('div', { class: 'table-wrap' });
     wrap.append(table);
     root.append(wrap);
+    // the far light's f_att and share, and the whole I: the parts of the equation the factors leave out
+    const far = farLight(this.task);
+    const extra = el('fieldset', { class: 'exercise-extra' });
+    extra.append(el('legend', {}, t(lang, 'exercise.extraHeading')));
+    const fields: Array<[keyof ExtraAnswers, string]> = [
+      ...(far >= 0 ? [['fatt', t(lang, 'exercise.fattLabel', { light: String(far + 1) })], ['share', t(lang, 'exercise.shareLabel', { light: String(far + 1) })]] as Array<[keyof ExtraAnswers, string]> : []),
+      ['total', t(lang, 'exercise.totalLabel')],
+    ];
+    for (const [key, label] of fields) {
+      const row = el('div', { class: 'extra-row', 'data-extra': key });
+      const id = `exercise-extra-${key}`;
+      const lab = el('label', { for: id }, label);
+      const input = el('input', { id, type: 'text', inputmode: 'decimal', class: 'answer', 'data-answer': key }) as HTMLInputElement;
+      input.value = this.extra[key];
+      input.addEventListener('input', () => { this.extra[key] = input.value; });
+      row.append(lab, input);
+      const g = this.gradedExtra?.[key];
+      if (g) {
+        row.append(el('span', { class: g.ok ? 'ok' : 'wrong' }, g.ok ? '✓' : '✗'));
+        if (g.hint) row.append(el('div', { class: 'hint', 'data-hint': g.hint }, t(lang, g.hint as MessageKey)));
+      }
+      extra.append(row);
+    }
+    root.append(extra);
+    const summaryText = () => {
+      if (!this.graded) return '';
+      const right = this.graded.filter((g) => g.diffuseOk && g.specularOk).length;
+      const extraRight = this.gradedExtra ? fields.filter(([k]) => this.gradedExtra![k].ok).length : 0;
+      return `${t(lang, 'exercise.summary', { right: String(right), total: String(this.graded.length) })} ${t(lang, 'exercise.extraSummary', { right: String(extraRight), total: String(fields.length) })}`;
+    };
     const check = el('button', { type: 'button', class: 'check-button', 'data-action': 'check' }, t(lang, 'exercise.check'));
     check.addEventListener('click', () => {
       this.graded = grade(this.task, this.answers);
-      const right = this.graded.filter((g) => g.diffuseOk && g.specularOk).length;
+      this.gradedExtra = gradeExtra(this.task, this.extra);
       this.progress.exercises[String(this.taskId)] = this.graded.map((g) => [g.diffuseOk, g.specularOk]);
       saveProgress(this.progress);
       this.render(lang);
       const summary = this.root.querySelector('.exercise-summary');
-      if (summary) summary.textContent = t(lang, 'exercise.summary', { right: String(right), total: String(this.graded.length) });
+      if (summary) summary.textContent = summaryText();
     });
     const summary = el('p', { class: 'exercise-summary', role: 'status' });
-    if (this.graded) summary.textContent = t(lang, 'exercise.summary', { right: String(this.graded.filter((g) => g.diffuseOk && g.specularOk).length), total: String(this.graded.length) });
+    summary.textContent = summaryText();
     root.append(check, summary);
   }
 }

@@ -8,28 +8,50 @@ test.beforeEach(async ({ page }) => {
   await settle(page);
 });
 
-test('the five-light exercise: right answers are graded right, wrong ones say which and why; the solution matches phong-lab solve', async ({ page }) => {
+test('the five-light exercise: right answers are graded right, typical mistakes are named; the solution matches phong-lab solve', async ({ page }) => {
   const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: JSON.stringify(lectureTask().scene), encoding: 'utf8' });
   expect(cli.status, cli.stderr).toBe(0);
-  const solved = JSON.parse(cli.stdout).points[0].lights as Array<{ diffuseFactor: number; specularFactor: number; NdotL: number; RdotV: number; fatt: number }>;
+  const point = JSON.parse(cli.stdout).points[0] as { I: number[]; ambient: number[]; lights: Array<{ diffuseFactor: number; specularFactor: number; NdotL: number; RdotV: number; fatt: number; diffuse: number[]; specular: number[] }> };
+  const solved = point.lights;
+  const typed = (x: number) => x.toFixed(3).replace('.', ',');
   const rows = page.locator('.exercise-table tbody tr[data-light]');
   await expect(rows).toHaveCount(5);
   for (let i = 0; i < 5; i++) {
-    await rows.nth(i).locator('[data-answer="diffuse"]').fill(solved[i].diffuseFactor.toFixed(3).replace('.', ','));
+    await rows.nth(i).locator('[data-answer="diffuse"]').fill(typed(solved[i].diffuseFactor));
     await rows.nth(i).locator('[data-answer="specular"]').fill(solved[i].specularFactor.toFixed(3));
   }
+  // the far light's f_att and share, and I, typed as a student types them
+  const far = solved[4];
+  await page.locator('[data-answer="fatt"]').click();
+  await page.keyboard.type(typed(far.fatt));
+  await page.locator('[data-answer="share"]').fill(typed(far.diffuse[0] + far.specular[0]));
+  await page.locator('[data-answer="total"]').fill(typed(point.I[0]));
   await page.locator('[data-action="check"]').click();
-  await expect(page.locator('.exercise-summary')).toHaveText('5 von 5 Lichtquellen vollständig richtig.');
+  await expect(page.locator('.exercise-summary')).toHaveText('5 von 5 Lichtquellen vollständig richtig. 3 von 3 weiteren Antworten richtig.');
   await expect(page.locator('.exercise-table .result .wrong')).toHaveCount(0);
   await expect(page.locator('.exercise-table .result .ok')).toHaveCount(10);
-  // wrong answers: the raw negative cosine for the light behind, R·V without the power for the mirror light
+  // typical mistakes: the raw negative cosine behind the surface, R·V without the power, max(0, N·L)ⁿ for the highlight,
+  // f_att in a factor, reflect(L, N); f_att left out of the share; I without the ambient part
+  const n = lectureTask().scene.material.n;
   await rows.nth(2).locator('[data-answer="diffuse"]').fill(solved[2].NdotL.toFixed(3));
   await rows.nth(3).locator('[data-answer="specular"]').fill(solved[3].RdotV.toFixed(3));
+  await rows.nth(0).locator('[data-answer="specular"]').fill(typed(Math.pow(solved[0].NdotL, n)));
+  await rows.nth(4).locator('[data-answer="specular"]').fill(typed(far.fatt * far.specularFactor));
+  await rows.nth(1).locator('[data-answer="specular"]').fill(typed(Math.pow(Math.max(0, -solved[1].RdotV), n)));
+  await page.locator('[data-answer="share"]').fill(typed((far.diffuse[0] + far.specular[0]) / far.fatt));
+  await page.locator('[data-answer="total"]').fill(typed(point.I[0] - point.ambient[0]));
   await page.locator('[data-action="check"]').click();
-  await expect(page.locator('.exercise-summary')).toHaveText('3 von 5 Lichtquellen vollständig richtig.');
+  await expect(page.locator('.exercise-summary')).toHaveText('0 von 5 Lichtquellen vollständig richtig. 1 von 3 weiteren Antworten richtig.');
   await expect(rows.nth(2).locator('.wrong')).toHaveText('✗ diffus');
   await expect(rows.nth(2).locator('[data-hint="hint.maxDiffuse"]')).toContainText('hinter der Fläche');
   await expect(rows.nth(3).locator('[data-hint="hint.power"]')).toContainText('hoch n');
+  await expect(rows.nth(0).locator('[data-hint="hint.NdotLForSpecular"]')).toContainText('zwischen R und V');
+  await expect(rows.nth(4).locator('[data-hint="hint.fattIncluded"]')).toContainText('ohne f_att');
+  // light 2: reflect(L, N) makes R·V negative here, so the student's 0 is explained by the sign
+  await expect(rows.nth(1).locator('[data-hint="hint.reflectSign"]')).toContainText('reflect(−L, N)');
+  await expect(page.locator('[data-extra="share"] [data-hint="hint.shareNoFatt"]')).toBeVisible();
+  await expect(page.locator('[data-extra="total"] [data-hint="hint.totalNoAmbient"]')).toContainText('I_a·k_a');
+  await expect(page.locator('[data-extra="fatt"] .ok')).toHaveText('✓');
   // the worked solution's numbers are the solver's
   await rows.nth(3).locator('[data-action="solution"]').click();
   const step = async (key: string) => JSON.parse((await page.locator(`[data-solution="3"] [data-step="${key}"]`).getAttribute('data-value'))!);
@@ -40,7 +62,33 @@ test('the five-light exercise: right answers are graded right, wrong ones say wh
   await page.reload();
   await settle(page);
   const stored = await page.evaluate(() => JSON.parse(localStorage.getItem('phong-lab.progress.v1')!));
-  expect(stored.exercises.lecture).toEqual([[true, true], [true, true], [false, true], [true, false], [true, true]]);
+  expect(stored.exercises.lecture).toEqual([[true, false], [true, false], [false, true], [true, false], [true, false]]);
+});
+
+test('the preset "Übung: fünf Lichtquellen" is the exercise: its table shows the answer key, and "In der Szene zeigen" selects it', async ({ page }) => {
+  const cli = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: JSON.stringify(lectureTask().scene), encoding: 'utf8' });
+  expect(cli.status, cli.stderr).toBe(0);
+  const key = JSON.parse(cli.stdout).points[0].lights as Array<{ diffuseFactor: number; specularFactor: number }>;
+  const tableValues = async () => page.locator('#table tbody tr[data-light]').evaluateAll((rows) => rows.map((r) => ({
+    diffuseFactor: Number((r.querySelector('.col-diffuseFactor') as HTMLElement).dataset.value),
+    specularFactor: Number((r.querySelector('.col-specularFactor') as HTMLElement).dataset.value),
+  })));
+  await choosePreset(page, 'fiveLights');
+  const shown = await tableValues();
+  expect(shown).toHaveLength(5);
+  shown.forEach((row, i) => {
+    expect(Math.abs(row.diffuseFactor - key[i].diffuseFactor), `light ${i + 1} diffuse`).toBeLessThan(1e-12);
+    expect(Math.abs(row.specularFactor - key[i].specularFactor), `light ${i + 1} specular`).toBeLessThan(1e-12);
+  });
+  // the 0 and 1 guesses do not pass for any light but the one behind the surface
+  expect(key.filter((l) => l.specularFactor > 0.05).length).toBe(4);
+  // from the exercise panel: the same scene, and the menu says so
+  await choosePreset(page, 'sphere');
+  await page.locator('.exercise-bar [data-action="show"]').click();
+  await settle(page);
+  await expect(page.locator('#preset')).toHaveValue('fiveLights');
+  const again = await tableValues();
+  again.forEach((row, i) => expect(Math.abs(row.specularFactor - key[i].specularFactor)).toBeLessThan(1e-12));
 });
 
 test('a seed gives the same task every time, and the seed travels in the link', async ({ page }) => {
