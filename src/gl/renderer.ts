@@ -165,6 +165,7 @@ export class Renderer {
 
   private programs: ProgramCache;
   private mesh: Mesh | null = null;
+  private meshGeneration = 0;
   private meshRadius = 1;
   private meshClosed = false;
   private meshCenter: [number, number, number] = [0, 0, 0];
@@ -227,6 +228,7 @@ export class Renderer {
 
   setMesh(mesh: Mesh): void {
     this.mesh = mesh;
+    this.meshGeneration++;
     const b = bounds(mesh);
     this.meshCenter = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as [number, number, number];
     this.meshRadius = Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) / 2);
@@ -325,8 +327,44 @@ export class Renderer {
   private targetWidth = 1;
   private targetHeight = 1;
 
+  /**
+   * Whether reduced frames are worth it here, measured: where a frame's cost
+   * is not in its pixels (SwiftShader: per draw and per vertex), a reduced
+   * frame plus its upscale costs as much as a full one, and reducing stops.
+   * Decided anew when the canvas size or the mesh changes. Tests switch the
+   * measuring off to force reduced frames.
+   */
+  adaptiveReduction = true;
+  private reducedCost = { sum: 0, count: 0, key: '' };
+
   private shouldReduce(): boolean {
-    return this.reduction > 1 && !!this.interacting?.() && this.stats.fullFrameMs > this.frameBudgetMs && this.canvas.width >= 2 * this.reduction;
+    if (!(this.reduction > 1 && !!this.interacting?.() && this.stats.fullFrameMs > this.frameBudgetMs && this.canvas.width >= 2 * this.reduction)) return false;
+    if (!this.adaptiveReduction) return true;
+    const key = `${this.canvas.width}x${this.canvas.height}|${this.meshGeneration}`;
+    if (this.reducedCost.key !== key) this.reducedCost = { sum: 0, count: 0, key };
+    // after three reduced frames: keep reducing only if they took clearly less than a full one
+    return this.reducedCost.count < 3 || this.reducedCost.sum / this.reducedCost.count < 0.8 * this.stats.fullFrameMs;
+  }
+
+  /**
+   * The inset (the scene camera's image) does not change when only the
+   * observer moves (an orbit drag): it is kept in a texture and copied back
+   * instead of drawing the mesh a second time. Anything else that changes
+   * (scene, options, mesh, size, program) draws it anew.
+   */
+  private insetCache: { fbo: WebGLFramebuffer; color: WebGLRenderbuffer; width: number; height: number; key: string } | null = null;
+  /** frames whose inset came from the cache (tests) */
+  insetReuses = 0;
+
+  private insetKey(program: Program, inset: { width: number; height: number }): string {
+    return `${inset.width}x${inset.height}|${this.meshGeneration}|${program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
+  }
+
+  private releaseInsetCache(): void {
+    if (!this.insetCache) return;
+    this.gl.deleteFramebuffer(this.insetCache.fbo);
+    this.gl.deleteRenderbuffer(this.insetCache.color);
+    this.insetCache = null;
   }
 
   /** The reduced-resolution target for this canvas size (made on first use, remade when the canvas changes size). */
@@ -397,6 +435,10 @@ export class Renderer {
     requestAnimationFrame(() => {
       this.stats.lastFrameMs = performance.now() - started;
       if (!reduced) this.stats.fullFrameMs = this.stats.lastFrameMs;
+      else {
+        this.reducedCost.sum += this.stats.lastFrameMs;
+        this.reducedCost.count++;
+      }
       this.onFrameTime?.(this.stats.lastFrameMs);
     });
   }
@@ -463,13 +505,41 @@ export class Renderer {
     const inset = this.insetRect(this.targetWidth, this.targetHeight);
     if (inset) {
       // the image as the scene's camera sees it: the numbers' own viewpoint, always on screen
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(inset.x, inset.y, inset.width, inset.height);
-      gl.viewport(inset.x, inset.y, inset.width, inset.height);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      this.drawMesh(program.program, program.lights, program.generic, this.frame(inset.width / inset.height));
-      gl.disable(gl.SCISSOR_TEST);
-      gl.viewport(0, 0, this.targetWidth, this.targetHeight);
+      const key = this.reducedNow ? '' : this.insetKey(program.program, inset);
+      const cache = this.insetCache;
+      const target = this.reducedNow ? this.lowRes!.fbo : null;
+      if (key && cache && cache.key === key) {
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, cache.fbo);
+        gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, target);
+        gl.blitFramebuffer(0, 0, inset.width, inset.height, inset.x, inset.y, inset.x + inset.width, inset.y + inset.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+        this.insetReuses++;
+      } else {
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(inset.x, inset.y, inset.width, inset.height);
+        gl.viewport(inset.x, inset.y, inset.width, inset.height);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        this.drawMesh(program.program, program.lights, program.generic, this.frame(inset.width / inset.height));
+        gl.disable(gl.SCISSOR_TEST);
+        gl.viewport(0, 0, this.targetWidth, this.targetHeight);
+        if (key) {
+          // kept for the next frame that only moves the observer
+          if (cache && (cache.width !== inset.width || cache.height !== inset.height)) this.releaseInsetCache();
+          if (!this.insetCache) {
+            const fbo = gl.createFramebuffer()!, color = gl.createRenderbuffer()!;
+            gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+            gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, inset.width, inset.height);
+            gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+            gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+            this.insetCache = { fbo, color, width: inset.width, height: inset.height, key: '' };
+          }
+          gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+          gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, this.insetCache.fbo);
+          gl.blitFramebuffer(inset.x, inset.y, inset.x + inset.width, inset.y + inset.height, 0, 0, inset.width, inset.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+          gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+          this.insetCache.key = key;
+        }
+      }
     }
     this.stats.frames++;
     if (program.generic) this.stats.genericFrames++;
@@ -930,6 +1000,9 @@ export class Renderer {
     this.programs = new ProgramCache(this.gl);
     this.smooth = this.flat = this.hedgehog = null;
     this.warmTarget = null;
+    // targets of the lost context are gone with it
+    this.lowRes = null;
+    this.insetCache = null;
     this.warmed.clear();
     this.warmQueue = [];
     this.warmGeneric();
@@ -947,6 +1020,7 @@ export class Renderer {
     if (this.refineTimer !== null) clearTimeout(this.refineTimer);
     clearTimeout(this.warmTimer);
     this.releaseLowRes();
+    this.releaseInsetCache();
     this.resizeObserver?.disconnect();
     for (const off of this.listeners) off();
     this.releaseGeometry();

@@ -6,7 +6,7 @@
  * ("mistake models") and finding the one the student's image matches.
  */
 import { createPointShading, shade, type CameraLight } from '../math/lighting';
-import { lookAt, mat4Identity, mat4Multiply, transformPoint } from '../math/mat4';
+import { lookAt, mat4Identity, mat4Multiply, normalMatrix, transformPoint } from '../math/mat4';
 import type { Stage } from './shader-stages';
 
 /** A stage passes when every interior pixel is within this of the reference. */
@@ -50,7 +50,8 @@ export function cameraLights(stage: Stage): CameraLight[] {
   return stage.scene.lights.map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
 }
 
-type Mistake = 'noNormalize' | 'reversedL' | 'noMaxDiffuse' | 'noMaxSpecular' | 'normalsByM' | 'lightWorld' | 'noAttenuation' | 'noSpecularPower';
+type Mistake = 'noNormalize' | 'reversedL' | 'noMaxDiffuse' | 'noMaxSpecular' | 'normalsByM' | 'lightWorld' | 'noAttenuation' | 'noSpecularPower'
+  | 'reflectLN' | 'vFromP' | 'plusL' | 'lNotNormalized' | 'IdKdDot' | 'inverseNoTranspose' | 'lightByModelView' | 'noMinFatt';
 
 /** One pixel under a mistake model, float64 (the lecture's terms with one thing done wrong). */
 function mistakeColor(kind: Mistake, stage: Stage, P: number[], Nraw: number[], nObj: number[], lights: CameraLight[], mv: number[], out: number[]): void {
@@ -59,42 +60,68 @@ function mistakeColor(kind: Mistake, stage: Stage, P: number[], Nraw: number[], 
   let N = Nraw;
   if (kind === 'normalsByM') {
     N = [0, 1, 2].map((r) => mv[r] * nObj[0] + mv[4 + r] * nObj[1] + mv[8 + r] * nObj[2]);
+  } else if (kind === 'inverseNoTranspose') {
+    // normalMatrix gives (M⁻¹)ᵀ column by column, so its rows read as columns are M⁻¹
+    const nm = new Array<number>(9).fill(0);
+    normalMatrix(nm, mv);
+    N = [0, 1, 2].map((r) => nm[r * 3] * nObj[0] + nm[r * 3 + 1] * nObj[1] + nm[r * 3 + 2] * nObj[2]);
   }
   const len = Math.hypot(N[0], N[1], N[2]) || 1;
   if (kind !== 'noNormalize') N = N.map((x) => x / len);
   const lenP = Math.hypot(P[0], P[1], P[2]) || 1;
-  const V = P.map((x) => -x / lenP);
+  // V = normalize(P): from the eye to the point instead of back
+  const V = P.map((x) => (kind === 'vFromP' ? x : -x) / lenP);
   for (let c = 0; c < 3; c++) out[c] = t.ambient ? s.ambient[c] * s.ka[c] : 0;
   lights.forEach((l, i) => {
-    const lp = kind === 'lightWorld' ? s.lights[i].position : l.position;
+    const w = s.lights[i].position;
+    // the world position as it is, or multiplied by Model·View instead of View
+    const lp = kind === 'lightWorld' ? w : kind === 'lightByModelView' ? [0, 1, 2].map((r) => mv[r] * w[0] + mv[4 + r] * w[1] + mv[8 + r] * w[2] + mv[12 + r]) : l.position;
     let toL = [lp[0] - P[0], lp[1] - P[1], lp[2] - P[2]];
     if (kind === 'reversedL') toL = toL.map((x) => -x);
     const d = Math.hypot(toL[0], toL[1], toL[2]) || 1;
-    const L = toL.map((x) => x / d);
+    const L = kind === 'lNotNormalized' ? toL : toL.map((x) => x / d);
     const NdotL = N[0] * L[0] + N[1] * L[1] + N[2] * L[2];
-    const R = [0, 1, 2].map((k) => 2 * N[k] * NdotL - L[k]);
+    // reflect(L, N) = L − 2(N·L)N is −R; R = 2N(N·L) + L has the wrong sign on L
+    const R = [0, 1, 2].map((k) => (kind === 'reflectLN' ? L[k] - 2 * N[k] * NdotL : kind === 'plusL' ? 2 * N[k] * NdotL + L[k] : 2 * N[k] * NdotL - L[k]));
     const RdotV = R[0] * V[0] + R[1] * V[1] + R[2] * V[2];
     const c = l.attenuation;
-    const fatt = kind === 'noAttenuation' ? 1 : Math.min(1, 1 / (c[0] + c[1] * d + c[2] * d * d));
+    const denominator = c[0] + c[1] * d + c[2] * d * d;
+    const fatt = kind === 'noAttenuation' ? 1 : kind === 'noMinFatt' ? 1 / denominator : Math.min(1, 1 / denominator);
     const diff = kind === 'noMaxDiffuse' ? NdotL : Math.max(0, NdotL);
     // pow of a negative number is undefined in GLSL; some drivers give NaN, others |x|^n
     const spec = kind === 'noSpecularPower' ? Math.max(0, RdotV) : kind === 'noMaxSpecular' ? Math.pow(Math.abs(RdotV), s.n) : s.n === 0 ? 1 : Math.pow(Math.max(0, RdotV), s.n);
+    // I_d·k_d and I_s·k_s as dot products: one grey number instead of a colour
+    const dotDiffuse = l.Id[0] * s.kd[0] + l.Id[1] * s.kd[1] + l.Id[2] * s.kd[2], dotSpecular = l.Is[0] * s.ks[0] + l.Is[1] * s.ks[1] + l.Is[2] * s.ks[2];
     for (let k = 0; k < 3; k++) {
-      out[k] += fatt * ((t.diffuse ? l.Id[k] * s.kd[k] * diff : 0) + (t.specular ? l.Is[k] * s.ks[k] * spec : 0));
+      const id = kind === 'IdKdDot' ? dotDiffuse : l.Id[k] * s.kd[k], is = kind === 'IdKdDot' ? dotSpecular : l.Is[k] * s.ks[k];
+      out[k] += fatt * ((t.diffuse ? id * diff : 0) + (t.specular ? is * spec : 0));
     }
   });
 }
 
 const mistakesFor = (stage: Stage): Mistake[] => {
   const m: Mistake[] = [];
-  if (stage.terms.diffuse) m.push('noNormalize', 'reversedL', 'noMaxDiffuse');
-  if (stage.terms.specular) m.push('noSpecularPower', 'noMaxSpecular');
+  if (stage.terms.diffuse) m.push('noNormalize', 'reversedL', 'noMaxDiffuse', 'lNotNormalized', 'IdKdDot', 'lightWorld');
+  if (stage.terms.specular) m.push('noSpecularPower', 'noMaxSpecular', 'reflectLN', 'vFromP', 'plusL');
   if (stage.scene.lights.some((l) => l.attenuation[1] !== 0 || l.attenuation[2] !== 0 || l.attenuation[0] !== 1)) m.push('noAttenuation');
-  if (stage.vertexSide) m.push('normalsByM', 'lightWorld');
+  if (stage.scene.lights.some((l) => l.attenuation[0] < 1)) m.push('noMinFatt');
+  if (stage.vertexSide) m.push('normalsByM', 'inverseNoTranspose', 'lightByModelView');
   return m;
 };
 
-export function gradeImages(img: LabImages, stage: Stage): Grade {
+/**
+ * reflect(L, N) and V = normalize(P) give the same picture ((−R)·V = R·(−V)):
+ * the student's code says which of the two it is.
+ */
+function whichSign(code: string | undefined): Mistake | null {
+  if (!code) return null;
+  const c = code.replace(/\/\/[^\n]*|\/\*[\s\S]*?\*\//g, ' ');
+  if (/reflect\s*\(\s*L\s*,/.test(c)) return 'reflectLN';
+  if (/normalize\s*\(\s*P\s*\)/.test(c)) return 'vFromP';
+  return null;
+}
+
+export function gradeImages(img: LabImages, stage: Stage, code?: string): Grade {
   const { width, height, color, position, normal, object } = img;
   const lights = cameraLights(stage).slice(0, stage.terms.diffuse || stage.terms.specular ? undefined : 0);
   const s = stage.scene;
@@ -148,12 +175,14 @@ export function gradeImages(img: LabImages, stage: Stage): Grade {
         mistakeColor(kind, stage, Pp, [normal[p * 4], normal[p * 4 + 1], normal[p * 4 + 2]], [object[p * 4], object[p * 4 + 1], object[p * 4 + 2]], lights, modelView as number[], out);
         for (let c = 0; c < 3; c++) {
           const g = color[p * 4 + c];
-          if (Number.isFinite(g)) m = Math.max(m, Math.abs(g - out[c]) * 255);
+          // relative where the mistake makes I huge (R = 2N(N·L) + L raised to n): float32 keeps ~7 digits, not 1/255 of 1e11
+          if (Number.isFinite(g)) m = Math.max(m, (Math.abs(g - out[c]) * 255) / Math.max(1, Math.abs(out[c]) * 1e-4 * 255));
         }
         if (m > 4) break;
       }
       if (m <= 1.5 && (!best || m < best.max)) best = { kind, max: m };
     }
+    if (best && (best.kind === 'reflectLN' || best.kind === 'vFromP')) best.kind = whichSign(code) ?? best.kind;
     if (best) hints.push(`lab.hint.${best.kind}`);
     if (hints.length === 0) hints.push('lab.hint.generic');
   }

@@ -35,7 +35,8 @@ export interface Stage {
 const oneLight: StageScene['lights'] = [{ position: [2.5, 2.5, 2.5], Id: [0.9, 0.85, 0.8], Is: [1, 1, 1], attenuation: [1, 0, 0] }];
 const threeLights: StageScene['lights'] = [
   { position: [2.5, 2.5, 2.5], Id: [0.8, 0.3, 0.2], Is: [0.9, 0.9, 0.9], attenuation: [1, 0.05, 0.02] },
-  { position: [-3, 1, 2], Id: [0.2, 0.7, 0.3], Is: [0.6, 0.6, 0.6], attenuation: [0.5, 0.1, 0.05] },
+  // c₁ < 1: near this light the denominator drops below 1, so an f_att without min(1, ·) shows
+  { position: [-3, 1, 2], Id: [0.2, 0.7, 0.3], Is: [0.6, 0.6, 0.6], attenuation: [0.3, 0.05, 0.02] },
   { position: [0, -3, 3], Id: [0.2, 0.3, 0.9], Is: [0.5, 0.5, 0.8], attenuation: [1, 0, 0.04] },
 ];
 const material = { ambient: [0.2, 0.2, 0.2] as [number, number, number], ka: [0.5, 0.4, 0.4] as [number, number, number], kd: [0.7, 0.5, 0.4] as [number, number, number], ks: [0.8, 0.8, 0.8] as [number, number, number], n: 24 };

@@ -58,7 +58,9 @@ export function startApp(doc: Document): App {
   } catch {
     saved = null;
   }
-  const fromLink = decodeState(location.hash, null) ?? (saved ? decodeState(saved, null) : null);
+  // a fragment naming a part of the page (#shader-lab, #exercise) is navigation, not a scene: the saved scene stays
+  const navigation = /^#[A-Za-z][\w-]*$/.test(location.hash) && doc.getElementById(location.hash.slice(1)) !== null;
+  const fromLink = (navigation ? null : decodeState(location.hash, null)) ?? (saved ? decodeState(saved, null) : null);
   if (fromLink?.ok) store.replace(fromLink.state);
   const $ = (id: string) => doc.getElementById(id)!;
   const messagesEl = $('messages');

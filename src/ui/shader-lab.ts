@@ -68,6 +68,11 @@ export class ShaderLab {
   private pendingNotice = false;
   /** compiles so far (tests read it) */
   compiles = 0;
+  /** failed attempts per stage: after three the model solution is offered */
+  private failures: Record<string, number> = {};
+  private solutionShown = false;
+  /** after how many failed attempts "Lösung zeigen" appears (always in presenter mode) */
+  static readonly triesBeforeSolution = 3;
 
   constructor(root: HTMLElement, private onMessage: (text: string, kind: 'error' | 'info') => void) {
     let raw: string | null = null;
@@ -106,7 +111,10 @@ export class ShaderLab {
     const images = mk('div', 'lab-images', 'images');
     const metrics = mk('div', 'lab-metrics', 'metrics');
     const hints = mk('ul', 'lab-hints', 'hints');
-    root.append(bar, task, docs, editorBox, tools, status, images, metrics, hints);
+    const solution = mk('div', 'lab-solution', 'solution');
+    root.append(bar, task, docs, editorBox, tools, status, images, metrics, hints, solution);
+    // presenter mode offers the solution at once: the lecturer shows it when the room is stuck
+    new MutationObserver(() => this.renderSolution()).observe(document.body, { attributes: true, attributeFilter: ['class'] });
     for (let i = 0; i < 3; i++) {
       const fig = document.createElement('figure');
       const c = document.createElement('canvas');
@@ -196,6 +204,7 @@ export class ShaderLab {
   selectStage(i: number): void {
     this.save();
     this.stageIndex = i;
+    this.solutionShown = false;
     this.editor.dispatch({ changes: { from: 0, to: this.editor.state.doc.length, insert: this.codeFor(this.stage) } });
     this.render(this.lang);
     this.compileNow();
@@ -243,10 +252,51 @@ export class ShaderLab {
     }
     const images = lab.render(result.program, stage);
     lab.gl.deleteProgram(result.program);
-    const grade = gradeImages(images, stage);
+    const grade = gradeImages(images, stage, this.code);
     this.lastGrade = grade;
-    this.showGrade(images, grade);
+    // the untouched starting code is not an attempt: the images show the goal, the status stays neutral
+    const untouched = this.code.trim() === stage.start.trim();
+    if (!grade.passed && !untouched) this.failures[stage.id] = (this.failures[stage.id] ?? 0) + 1;
+    this.showGrade(images, grade, untouched);
+    this.renderSolution();
     return grade;
+  }
+
+  /** "Lösung zeigen" after three failed attempts at this stage, or in presenter mode; the model solution below it on request. */
+  private renderSolution(): void {
+    const box = this.els.solution;
+    if (!box) return;
+    const lang = this.lang;
+    const offered = (this.failures[this.stage.id] ?? 0) >= ShaderLab.triesBeforeSolution || document.body.classList.contains('presenter');
+    const key = `${offered}|${this.solutionShown}|${this.stage.id}|${lang}`;
+    if (box.dataset.key === key) return;
+    box.dataset.key = key;
+    box.replaceChildren();
+    if (!offered) return;
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.dataset.action = 'solution';
+    b.setAttribute('aria-expanded', String(this.solutionShown));
+    b.textContent = t(lang, this.solutionShown ? 'lab.hideSolution' : 'lab.showSolution');
+    b.addEventListener('click', () => {
+      this.solutionShown = !this.solutionShown;
+      this.renderSolution();
+    });
+    box.append(b);
+    if (this.solutionShown) {
+      const pre = document.createElement('pre');
+      pre.className = 'lab-solution-code';
+      pre.textContent = this.stage.solution;
+      const use = document.createElement('button');
+      use.type = 'button';
+      use.dataset.action = 'use-solution';
+      use.textContent = t(lang, 'lab.useSolution');
+      use.addEventListener('click', () => {
+        this.setCode(this.stage.solution);
+        this.compileNow();
+      });
+      box.append(pre, use);
+    }
   }
 
   private lineOf(word: string): number | null {
@@ -260,6 +310,8 @@ export class ShaderLab {
     const status = this.els.status;
     status.replaceChildren();
     status.className = 'lab-status lab-status-error';
+    // not compiled is not graded: no verdict of an earlier attempt stays on it
+    delete status.dataset.passed;
     const head = document.createElement('p');
     head.textContent = t(lang, 'lab.notCompiled');
     status.append(head);
@@ -277,20 +329,27 @@ export class ShaderLab {
     this.els.hints.replaceChildren();
   }
 
-  private showGrade(images: LabImages, g: Grade): void {
+  private showGrade(images: LabImages, g: Grade, untouched = false): void {
     const lang = this.lang;
     const status = this.els.status;
-    status.className = `lab-status ${g.passed ? 'lab-status-pass' : 'lab-status-fail'}`;
-    status.dataset.passed = String(g.passed);
-    status.textContent = g.passed ? `✓ ${t(lang, 'lab.passed')}` : `✗ ${t(lang, 'lab.failed', { tol: formatNumber(passTolerance255, lang, 1) })}`;
+    if (untouched && !g.passed) {
+      status.className = 'lab-status lab-status-neutral';
+      delete status.dataset.passed;
+      status.textContent = t(lang, 'lab.neutral');
+    } else {
+      status.className = `lab-status ${g.passed ? 'lab-status-pass' : 'lab-status-fail'}`;
+      status.dataset.passed = String(g.passed);
+      status.textContent = g.passed ? `✓ ${t(lang, 'lab.passed')}` : `✗ ${t(lang, 'lab.failed', { tol: formatNumber(passTolerance255, lang, 1) })}`;
+    }
     this.els.metrics.dataset.max = String(g.max255);
     this.els.metrics.dataset.mean = String(g.mean255);
     this.els.metrics.textContent = t(lang, 'lab.metrics', {
-      max: g.max255 < 0.01 ? g.max255.toExponential(1) : formatNumber(g.max255, lang, 2),
-      mean: g.mean255 < 0.01 ? g.mean255.toExponential(1) : formatNumber(g.mean255, lang, 3),
+      // beyond the 8-bit range a number says nothing more (a wrong formula gave "477122666/255")
+      max: !Number.isFinite(g.max255) || g.max255 > 255 ? '> 255' : g.max255 < 0.01 ? g.max255.toExponential(1) : formatNumber(g.max255, lang, 2),
+      mean: g.mean255 > 255 ? '> 255' : g.mean255 < 0.01 ? g.mean255.toExponential(1) : formatNumber(g.mean255, lang, 3),
       within: formatNumber(100 * g.within, lang, 1), tol: formatNumber(passTolerance255, lang, 1), nan: String(g.nonFinite),
     });
-    this.els.hints.replaceChildren(...g.hints.map((h) => {
+    this.els.hints.replaceChildren(...(untouched && !g.passed ? [] : g.hints).map((h) => {
       const li = document.createElement('li');
       li.dataset.hint = h;
       li.textContent = t(lang, h as MessageKey);
@@ -399,5 +458,6 @@ export class ShaderLab {
     link.textContent = t(lang, 'lab.link');
     link.dataset.action = 'link';
     tools.append(link);
+    this.renderSolution();
   }
 }

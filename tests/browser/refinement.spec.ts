@@ -7,14 +7,18 @@
 import { expect, test, type Page } from '@playwright/test';
 import { canvasDigest, settle } from './helpers';
 
-type Win = { phongLab: { view: { renderer: { frameBudgetMs: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; interacting: (() => boolean) | null; draw(): void } } } };
+type Win = { phongLab: { view: { renderer: { frameBudgetMs: number; adaptiveReduction: boolean; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; interacting: (() => boolean) | null; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
 
 test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
   await page.goto('/');
   await settle(page);
   // SwiftShader here may or may not be over the budget: every full frame counts as too slow for this test
-  await page.evaluate(() => { (window as unknown as Win).phongLab.view.renderer.frameBudgetMs = -1; });
+  await page.evaluate(() => {
+    const r = (window as unknown as Win).phongLab.view.renderer;
+    r.frameBudgetMs = -1;
+    r.adaptiveReduction = false;
+  });
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   const x = box.x + 20, y = box.y + box.height - 30;
   const s0 = await stats(page);
@@ -62,7 +66,11 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   await settle(page);
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   const drag = async (budget: number) => {
-    await page.evaluate((b) => { (window as unknown as Win).phongLab.view.renderer.frameBudgetMs = b; }, budget);
+    await page.evaluate((b) => {
+      const r = (window as unknown as Win).phongLab.view.renderer;
+      r.frameBudgetMs = b;
+      r.adaptiveReduction = false;
+    }, budget);
     const before = (await stats(page)).reducedFrames;
     await page.mouse.move(box.x + 20, box.y + box.height - 30);
     await page.mouse.down();
@@ -91,4 +99,32 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   expect(always.reduced).toBeGreaterThan(0);
   // edges and the highlight at half resolution: a visible share of the pixels changes when the full frame comes
   expect(always.differing, 'the reduced frame differs from the full one').toBeGreaterThan(500);
+});
+
+test('an orbit drag reuses the camera inset instead of drawing the mesh again, and its pixels are those of a fresh draw', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const reuses = () => page.evaluate(() => (window as unknown as Win).phongLab.view.renderer.insetReuses);
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const r0 = await reuses();
+  await page.mouse.move(box.x + 20, box.y + box.height - 30);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + 20 + i * 8, box.y + box.height - 30 - i * 2);
+  await page.mouse.up();
+  await settle(page);
+  expect(await reuses(), 'orbit frames copied the inset').toBeGreaterThan(r0);
+  const reused = await canvasDigest(page);
+  // the same frame with the inset drawn anew: identical
+  await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { insetCache: unknown; draw(): void } } } }).phongLab.view.renderer;
+    (r as unknown as { releaseInsetCache(): void }).releaseInsetCache();
+    r.draw();
+  });
+  expect(await canvasDigest(page)).toBe(reused);
+  // a change of the scene (n) draws the inset anew
+  const before = await reuses();
+  await page.locator('[data-param="n-value"]').fill('9');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await settle(page);
+  expect(await reuses()).toBe(before);
 });

@@ -32,10 +32,13 @@ test('the model solution of every stage passes', async ({ page }) => {
   }
 });
 
-test('the starting code does not pass, and the typical mistakes fail with their own hints', async ({ page }) => {
+test('the starting code is no attempt (neutral status), and the typical mistakes fail with their own hints', async ({ page }) => {
   await openStage(page, 1);
   await page.locator('.lab-tools [data-action="compile"]').click();
-  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'false');
+  // not a red "not yet" before anything was typed: the images show the goal
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-neutral/);
+  await expect(page.locator('.lab-status')).not.toHaveAttribute('data-passed', /.*/);
+  await expect(page.locator('.lab-hints li')).toHaveCount(0);
   const cases: Array<[number, (s: string) => string, string]> = [
     [2, (s) => s.replace('vec3 N = normalize(normal);', 'vec3 N = normal;'), 'lab.hint.noNormalize'],
     [2, (s) => s.replace('normalize(u_lightPosition[i] - P)', 'normalize(P - u_lightPosition[i])'), 'lab.hint.reversedL'],
@@ -45,6 +48,18 @@ test('the starting code does not pass, and the typical mistakes fail with their 
     [5, (s) => s.replace('return fatt * (diffuse + specular);', 'return diffuse + specular;'), 'lab.hint.noAttenuation'],
     [6, (s) => s.replace('transpose(inverse(mat3(u_modelView))) * nObject', 'mat3(u_modelView) * nObject'), 'lab.hint.normalsByM'],
     [6, (s) => s.replace('(u_view * vec4(u_lightWorld[i], 1.0)).xyz', 'u_lightWorld[i]'), 'lab.hint.lightWorld'],
+    // the light in world coordinates also before stage 6, where the template passes both
+    [2, (s) => s.replace('normalize(u_lightPosition[i] - P)', 'normalize(u_lightWorld[i] - P)'), 'lab.hint.lightWorld'],
+    [2, (s) => s.replace('normalize(u_lightPosition[i] - P)', '(u_lightPosition[i] - P)'), 'lab.hint.lNotNormalized'],
+    [2, (s) => s.replace('u_Id[i] * u_kd * max', 'vec3(dot(u_Id[i], u_kd)) * max'), 'lab.hint.IdKdDot'],
+    [3, (s) => s.replace('vec3 R = 2.0 * N * NdotL - L;', 'vec3 R = 2.0 * N * NdotL + L;'), 'lab.hint.plusL'],
+    [3, (s) => s.replace('vec3 V = normalize(-P);', 'vec3 V = normalize(P);'), 'lab.hint.vFromP'],
+    // stage 4's whole point: reflect wants the incident vector −L
+    [4, (s) => s.replace('reflect(-L, N)', 'reflect(L, N)'), 'lab.hint.reflectLN'],
+    // light 2 of stage 5 has c₁ < 1: without min(1, ·) f_att exceeds 1 near it
+    [5, (s) => s.replace('min(1.0, 1.0 / (c.x + c.y * d + c.z * d * d))', '1.0 / (c.x + c.y * d + c.z * d * d)'), 'lab.hint.noMinFatt'],
+    [6, (s) => s.replace('transpose(inverse(mat3(u_modelView))) * nObject', 'inverse(mat3(u_modelView)) * nObject'), 'lab.hint.inverseNoTranspose'],
+    [6, (s) => s.replace('(u_view * vec4(u_lightWorld[i], 1.0)).xyz', '(u_modelView * vec4(u_lightWorld[i], 1.0)).xyz'), 'lab.hint.lightByModelView'],
   ];
   for (const [stage, mutate, hint] of cases) {
     await openStage(page, stage);
@@ -150,4 +165,50 @@ test('the lab holds its WebGL context only while it is on screen: released when 
   await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'false');
   await expect(page.locator('.lab-hints [data-hint="lab.hint.noMaxDiffuse"]')).toBeVisible();
   expect(await has()).toBe(true);
+});
+
+test('after three failed attempts the solution is offered (at once in presenter mode); errors beyond 8 bits read "> 255"', async ({ page }) => {
+  await openStage(page, 3);
+  const solutionButton = page.locator('.lab-solution [data-action="solution"]');
+  // a wrong formula far off the range: the metric says "> 255", not a huge number
+  await type(page, stages[2].solution.replace('return diffuse + specular;', 'return (diffuse + specular) * 1.0e6;'));
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'false');
+  await expect(page.locator('.lab-metrics')).toContainText('> 255/255');
+  await expect(solutionButton).toHaveCount(0);
+  await type(page, stages[2].solution.replace('max(0.0, NdotL)', 'NdotL'));
+  await expect(solutionButton).toHaveCount(0);
+  await type(page, stages[2].solution.replace('u_n)', '2.0)'));
+  await expect(solutionButton).toBeVisible();
+  await solutionButton.click();
+  await expect(page.locator('.lab-solution-code')).toHaveText(stages[2].solution);
+  await page.locator('.lab-solution [data-action="use-solution"]').click();
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+  // another stage starts again at zero tries; the presenter sees the button at once
+  await openStage(page, 4);
+  await expect(solutionButton).toHaveCount(0);
+  await page.locator('body').press('p');
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  // offered at once (the lab's panel itself is not yet a step of presenter mode, so it is not on screen)
+  await expect(solutionButton).toHaveCount(1);
+  await page.locator('body').press('p');
+  await expect(solutionButton).toHaveCount(0);
+});
+
+test('a stage link opens that stage without an error and keeps the saved scene', async ({ page }) => {
+  // a scene of one's own, kept in storage
+  await page.locator('[data-param="n-value"]').fill('7');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await settle(page);
+  await page.waitForTimeout(500);
+  await page.goto('/?stage=3#shader-lab');
+  await settle(page);
+  await page.locator('.lab-editor .cm-editor').waitFor();
+  await expect(page.locator('.lab-stages [data-stage="3"]')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('.message-error')).toHaveCount(0);
+  expect(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { material: { n: number } } } } }).phongLab.store.state.material.n)).toBe(7);
+  // the section links of the page work the same way
+  await page.goto('/#exercise');
+  await settle(page);
+  await expect(page.locator('.message-error')).toHaveCount(0);
+  expect(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { material: { n: number } } } } }).phongLab.store.state.material.n)).toBe(7);
 });

@@ -85,7 +85,8 @@ test('the built site works from a sub-path with no request to any other origin',
   expect(lit).toBeGreaterThan(100);
   // a tour under the Content Security Policy: the shader lab compiles, the exercise grades, presenter mode
   await page.locator('.lab-tools [data-action="compile"]').click();
-  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', /true|false/);
+  // graded (the untouched starting code is graded into the neutral state)
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
   await page.locator('[data-action="check"]').click();
   await page.keyboard.press('p');
   await expect(page.locator('body')).toHaveClass(/presenter/);
@@ -116,5 +117,6 @@ test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab
   await page.goto(`${base}?stage=2#shader-lab`);
   await expect(page.locator('.lab-editor .cm-editor')).toBeVisible();
   await expect(page.locator('.lab-stages [data-stage="2"]')).toHaveAttribute('aria-pressed', 'true');
-  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', /true|false/);
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
+  await expect(page.locator('.message-error')).toHaveCount(0);
 });
