@@ -126,6 +126,8 @@ export function startApp(doc: Document): App {
   }
   const presenter = new Presenter(doc, () => renderEquation($('equation'), store.state.lang));
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
+  // PageDown walks the stepper's eight steps before presenter mode moves on
+  presenter.subSteps.implementation = stepper;
   $('permalink').addEventListener('click', async () => {
     const url = `${location.origin}${location.pathname}${location.search}${encodeState(store.state)}`;
     history.replaceState(null, '', url);

@@ -18,11 +18,21 @@ export const presenterSteps: ReadonlyArray<{ id: string; panel: string; title: M
 
 const key = 'phong-lab.presenter.v1';
 
+/** A step with steps of its own (the stepper's eight): PageDown and PageUp walk them before leaving the step. */
+export interface SubSteps {
+  /** shows one more; false when all are shown */
+  advance(): boolean;
+  /** shows one fewer; false when only the first is shown */
+  retreat(): boolean;
+}
+
 export class Presenter {
   on = false;
   step = 0;
   private caption: HTMLElement;
   private lang: Language = 'de';
+  /** sub-steps by step id (set by the app) */
+  readonly subSteps: Record<string, SubSteps> = {};
 
   constructor(private doc: Document, private onChange: () => void) {
     this.caption = doc.createElement('div');
@@ -52,11 +62,15 @@ export class Presenter {
       return;
     }
     if (!this.on) return;
+    const sub = this.subSteps[presenterSteps[this.step].id];
     if (e.key === 'PageDown' || e.key === '.') {
       e.preventDefault();
+      // a presentation remote reaches every sub-step: the step's own first, then the next step
+      if (sub?.advance()) return;
       this.go(this.step + 1);
     } else if (e.key === 'PageUp' || e.key === ',') {
       e.preventDefault();
+      if (sub?.retreat()) return;
       this.go(this.step - 1);
     } else if (e.key === 'Escape') {
       this.toggle();

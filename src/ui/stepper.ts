@@ -104,6 +104,27 @@ export class Stepper {
     container.append(this.nav, this.body);
   }
 
+  /** One more step shown (presenter mode's PageDown); false when all are. */
+  advance(): boolean {
+    if (this.revealed >= steps.length) return false;
+    this.revealed++;
+    this.render(this.store.state);
+    return true;
+  }
+
+  /** One step fewer (PageUp); false at the first. */
+  retreat(): boolean {
+    if (this.revealed <= 1) return false;
+    this.revealed--;
+    this.render(this.store.state);
+    return true;
+  }
+
+  /** How many of the steps are shown. */
+  get shown(): number {
+    return this.revealed;
+  }
+
   render(s: AppState): void {
     const lang = s.lang;
     const r = stepperResult(s);

@@ -148,7 +148,7 @@ test('presenter mode at 1280×720: large type, nothing cut off, every step by ke
     await settle(page);
     const step = await page.locator('body').getAttribute('data-presenter-step');
     seen.push(step!);
-    const check = await page.evaluate(() => {
+    const inspect = () => page.evaluate(() => {
       const panel = document.querySelector<HTMLElement>('.presenter-current')!;
       let smallest = Infinity;
       let small = '';
@@ -169,17 +169,40 @@ test('presenter mode at 1280×720: large type, nothing cut off, every step by ke
         .map((e) => `${e.tagName}.${e.getAttribute('class') ?? ''} in ${e.parentElement?.closest('[class]')?.getAttribute('class')}`).slice(0, 3);
       return { smallest, small, katexMin: Math.min(...katexSizes, Infinity), svgMin: Math.min(...svgText, Infinity), overflow, docWidth: document.documentElement.scrollWidth, win: innerWidth, caption: parseFloat(getComputedStyle(document.querySelector('.presenter-caption')!).fontSize) };
     });
-    expect(check.smallest, `${step}: "${check.small}"`).toBeGreaterThanOrEqual(24);
-    expect(check.katexMin, step!).toBeGreaterThanOrEqual(34);
-    expect(check.caption).toBeGreaterThanOrEqual(24);
-    expect(check.overflow, step!).toEqual([]);
-    expect(check.docWidth).toBeLessThanOrEqual(check.win);
+    const expectLegible = async (what: string) => {
+      const check = await inspect();
+      expect(check.smallest, `${what}: "${check.small}"`).toBeGreaterThanOrEqual(24);
+      expect(check.katexMin, what).toBeGreaterThanOrEqual(34);
+      expect(check.caption).toBeGreaterThanOrEqual(24);
+      expect(check.overflow, what).toEqual([]);
+      expect(check.docWidth).toBeLessThanOrEqual(check.win);
+    };
+    await expectLegible(step!);
     await page.screenshot({ path: `docs/screenshots/presenter-${i + 1}-${step}.png` });
+    if (step === 'implementation') {
+      // a presentation remote reaches the stepper's eight steps: PageDown reveals them one by one first
+      const progress = page.locator('.stepper-progress');
+      await expect(progress).toHaveText('1 / 8');
+      for (let k = 2; k <= 8; k++) {
+        await page.keyboard.press('PageDown');
+        await expect(progress).toHaveText(`${k} / 8`);
+        await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'implementation');
+      }
+      await settle(page);
+      await expectLegible('implementation, all eight steps');
+      // and PageUp walks back through them before leaving the step
+      await page.keyboard.press('PageUp');
+      await expect(progress).toHaveText('7 / 8');
+      await page.keyboard.press('PageDown');
+      await expect(progress).toHaveText('8 / 8');
+    }
     await page.keyboard.press('PageDown');
   }
   expect(seen).toEqual(['equation', 'coefficients', 'discussion', 'reflection', 'examples', 'implementation', 'normals']);
+  // back from the normals: into the stepper (all shown, so PageUp first hides its last step), then on to the examples
   await page.keyboard.press('PageUp');
-  await page.keyboard.press('PageUp');
+  await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'implementation');
+  for (let k = 0; k < 8; k++) await page.keyboard.press('PageUp');
   await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'examples');
   await page.reload();
   await settle(page);
