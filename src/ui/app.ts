@@ -128,6 +128,7 @@ export function startApp(doc: Document): App {
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
   // PageDown walks the stepper's eight steps before presenter mode moves on
   presenter.subSteps.implementation = stepper;
+  presenter.permalink = () => `${location.href.split('#')[0]}${encodeState(store.state)}`;
   $('permalink').addEventListener('click', async () => {
     const url = `${location.origin}${location.pathname}${location.search}${encodeState(store.state)}`;
     history.replaceState(null, '', url);

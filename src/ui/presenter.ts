@@ -33,6 +33,10 @@ export class Presenter {
   private lang: Language = 'de';
   /** sub-steps by step id (set by the app) */
   readonly subSteps: Record<string, SubSteps> = {};
+  /** the link to the current state (set by the app): what the QR code holds */
+  permalink: () => string = () => location.href;
+  private qrButton: HTMLButtonElement;
+  private qrBox: HTMLElement | null = null;
 
   constructor(private doc: Document, private onChange: () => void) {
     this.caption = doc.createElement('div');
@@ -40,6 +44,14 @@ export class Presenter {
     this.caption.setAttribute('role', 'status');
     this.caption.hidden = true;
     doc.body.prepend(this.caption);
+    // in presenter mode: the QR code of the projected state (key Q or this button), for students' phones
+    this.qrButton = doc.createElement('button');
+    this.qrButton.type = 'button';
+    this.qrButton.className = 'presenter-qr-button';
+    this.qrButton.dataset.action = 'qr';
+    this.qrButton.hidden = true;
+    this.qrButton.addEventListener('click', () => void this.toggleQr());
+    this.caption.after(this.qrButton);
     try {
       const saved = JSON.parse(localStorage.getItem(key) ?? 'null') as unknown;
       if (saved && typeof saved === 'object' && typeof (saved as { on: unknown }).on === 'boolean' && Number.isInteger((saved as { step: unknown }).step)) {
@@ -62,6 +74,16 @@ export class Presenter {
       return;
     }
     if (!this.on) return;
+    if (e.key === 'q' || e.key === 'Q') {
+      e.preventDefault();
+      void this.toggleQr();
+      return;
+    }
+    if (e.key === 'Escape' && this.qrBox) {
+      e.preventDefault();
+      this.closeQr();
+      return;
+    }
     const sub = this.subSteps[presenterSteps[this.step].id];
     if (e.key === 'PageDown' || e.key === '.') {
       e.preventDefault();
@@ -79,7 +101,42 @@ export class Presenter {
 
   toggle(): void {
     this.on = !this.on;
+    if (!this.on) this.closeQr();
     this.apply();
+  }
+
+  /** Shows the QR code of the current link, or hides it. Its code (uqr) loads on first use. */
+  async toggleQr(): Promise<void> {
+    if (this.qrBox) return this.closeQr();
+    const { qrSvg } = await import('./qr');
+    if (this.qrBox || !this.on) return;
+    const lang = this.lang;
+    const url = this.permalink();
+    const box = this.doc.createElement('div');
+    box.className = 'qr-overlay';
+    box.setAttribute('role', 'dialog');
+    box.setAttribute('aria-label', t(lang, 'presenter.qrTitle'));
+    box.dataset.url = url;
+    const title = this.doc.createElement('p');
+    title.className = 'qr-title';
+    title.textContent = t(lang, 'presenter.qrTitle');
+    const link = this.doc.createElement('p');
+    link.className = 'qr-url';
+    link.textContent = url.length > 90 ? `${url.slice(0, 60)}…${url.slice(-20)}` : url;
+    const close = this.doc.createElement('button');
+    close.type = 'button';
+    close.dataset.action = 'qr-close';
+    close.textContent = t(lang, 'presenter.qrClose');
+    close.addEventListener('click', () => this.closeQr());
+    box.append(title, qrSvg(this.doc, url, t(lang, 'presenter.qrLabel')), link, close);
+    this.doc.body.append(box);
+    this.qrBox = box;
+    close.focus();
+  }
+
+  closeQr(): void {
+    this.qrBox?.remove();
+    this.qrBox = null;
   }
 
   go(step: number): void {
@@ -95,6 +152,10 @@ export class Presenter {
     for (const s of presenterSteps) this.doc.querySelector(`.${s.panel}`)?.classList.toggle('presenter-current', this.on && s === current);
     body.dataset.presenterStep = this.on ? current.id : '';
     this.caption.hidden = !this.on;
+    this.qrButton.hidden = !this.on;
+    this.qrButton.textContent = t(lang, 'presenter.qr');
+    // an open code shows the state it was opened with; a change closes it, so it never shows an old link
+    if (this.qrBox && this.qrBox.dataset.url !== this.permalink()) this.closeQr();
     if (this.on) {
       this.caption.textContent = `${this.step + 1}/${presenterSteps.length} · ${t(lang, current.title)} — ${t(lang, current.note)} (${t(lang, 'presenter.keys')})`;
       window.scrollTo(0, 0);

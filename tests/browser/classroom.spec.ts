@@ -1,6 +1,8 @@
 import { expect, test } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
 import { lectureTask } from '../../src/lesson/exercise';
+import { decodeState } from '../../src/ui/permalink';
+import { qrPath } from '../../src/ui/qr';
 import { appState, choosePreset, settle } from './helpers';
 
 test.beforeEach(async ({ page }) => {
@@ -257,4 +259,46 @@ test('malformed links give a message and the default scene; nothing is inserted 
     expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
     expect(await page.locator('.message-error img, .message-error script').count()).toBe(0);
   }
+});
+
+test('presenter mode shows the QR code of the projected state: uqr\'s modules for the permalink, and the link opens the same state', async ({ page, browser }) => {
+  await choosePreset(page, 'fiveLights');
+  await page.locator('[data-param="n-value"]').fill('11');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await settle(page);
+  // out of the number field (keys typed into a field are the field's), then P
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press('p');
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  await expect(page.locator('[data-action="qr"]')).toBeVisible();
+  await page.keyboard.press('q');
+  const overlay = page.locator('.qr-overlay');
+  await expect(overlay).toBeVisible();
+  const url = (await overlay.getAttribute('data-url'))!;
+  // the text encoded is the permalink of the state on the projector
+  const state = await appState(page);
+  const decoded = decodeState(url.slice(url.indexOf('#')), null);
+  expect(decoded && decoded.ok && decoded.state).toEqual(state);
+  expect(url.startsWith('http://127.0.0.1:')).toBe(true);
+  // the modules drawn are the library's for exactly that text
+  expect(await overlay.locator('svg.qr-code path').getAttribute('d')).toBe(qrPath(url).d);
+  // large enough to scan from the back of the room
+  const box = (await overlay.locator('svg.qr-code').boundingBox())!;
+  expect(Math.min(box.width, box.height)).toBeGreaterThanOrEqual(400);
+  await page.screenshot({ path: 'docs/screenshots/presenter-qr.png' });
+  await page.keyboard.press('Escape');
+  await expect(overlay).toHaveCount(0);
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  await page.locator('[data-action="qr"]').click();
+  await expect(overlay).toBeVisible();
+  await page.locator('[data-action="qr-close"]').click();
+  await expect(overlay).toHaveCount(0);
+  // a student's phone opens the link: the same scene
+  const phone = await browser.newPage({ viewport: { width: 390, height: 844 } });
+  await phone.goto(url);
+  await settle(phone);
+  const opened = await appState(phone);
+  expect(opened).toEqual(state);
+  expect(opened.material.n).toBe(11);
+  await phone.close();
 });
