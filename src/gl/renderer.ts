@@ -26,6 +26,7 @@ import solidFrag from '../../shaders/solid.frag.glsl?raw';
 
 import type { RenderOptions, ShadingMethod } from './render-options';
 import { defaultRenderOptions } from './render-options';
+import { createTarget, deleteTarget, type Target } from './target';
 export { defaultRenderOptions, type RenderOptions, type ShadingMethod, type TermView, type ReflectionModel } from './render-options';
 
 /** What the renderer needs of a scene (points are for the solver only). */
@@ -321,7 +322,7 @@ export class Renderer {
   reduction = 2;
   refineDelayMs = 120;
   private refineTimer: ReturnType<typeof setTimeout> | null = null;
-  private lowRes: { fbo: WebGLFramebuffer; color: WebGLRenderbuffer; depth: WebGLRenderbuffer; width: number; height: number } | null = null;
+  private lowRes: Target | null = null;
   /** the size of what this frame draws into: the canvas, or the reduced target */
   private reducedNow = false;
   private targetWidth = 1;
@@ -352,7 +353,7 @@ export class Renderer {
    * instead of drawing the mesh a second time. Anything else that changes
    * (scene, options, mesh, size, program) draws it anew.
    */
-  private insetCache: { fbo: WebGLFramebuffer; color: WebGLRenderbuffer; width: number; height: number; key: string } | null = null;
+  private insetCache: (Target & { key: string }) | null = null;
   /** frames whose inset came from the cache (tests) */
   insetReuses = 0;
 
@@ -362,8 +363,7 @@ export class Renderer {
 
   private releaseInsetCache(): void {
     if (!this.insetCache) return;
-    this.gl.deleteFramebuffer(this.insetCache.fbo);
-    this.gl.deleteRenderbuffer(this.insetCache.color);
+    deleteTarget(this.gl, this.insetCache);
     this.insetCache = null;
   }
 
@@ -371,25 +371,13 @@ export class Renderer {
   private lowResTarget(width: number, height: number): WebGLFramebuffer {
     const gl = this.gl;
     if (this.lowRes && (this.lowRes.width !== width || this.lowRes.height !== height)) this.releaseLowRes();
-    if (!this.lowRes) {
-      const fbo = gl.createFramebuffer()!, color = gl.createRenderbuffer()!, depth = gl.createRenderbuffer()!;
-      gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
-      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-      this.lowRes = { fbo, color, depth, width, height };
-    }
+    if (!this.lowRes) this.lowRes = createTarget(gl, width, height, true);
     return this.lowRes.fbo;
   }
 
   private releaseLowRes(): void {
     if (!this.lowRes) return;
-    this.gl.deleteFramebuffer(this.lowRes.fbo);
-    this.gl.deleteRenderbuffer(this.lowRes.color);
-    this.gl.deleteRenderbuffer(this.lowRes.depth);
+    deleteTarget(this.gl, this.lowRes);
     this.lowRes = null;
   }
 
@@ -525,14 +513,7 @@ export class Renderer {
         if (key) {
           // kept for the next frame that only moves the observer
           if (cache && (cache.width !== inset.width || cache.height !== inset.height)) this.releaseInsetCache();
-          if (!this.insetCache) {
-            const fbo = gl.createFramebuffer()!, color = gl.createRenderbuffer()!;
-            gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-            gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, inset.width, inset.height);
-            gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-            gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-            this.insetCache = { fbo, color, width: inset.width, height: inset.height, key: '' };
-          }
+          this.insetCache ??= { ...createTarget(gl, inset.width, inset.height, false), key: '' };
           gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
           gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, this.insetCache.fbo);
           gl.blitFramebuffer(inset.x, inset.y, inset.x + inset.width, inset.y + inset.height, 0, 0, inset.width, inset.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
@@ -612,17 +593,8 @@ export class Renderer {
     if (this.options.compare === 'none' || !this.mesh || this.lost) return null;
     const gl = this.gl;
     const saved = this.options;
-    const fbo = gl.createFramebuffer();
-    const colour = gl.createRenderbuffer();
-    const depth = gl.createRenderbuffer();
+    const target = createTarget(gl, width, height, true);
     try {
-      gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
-      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
       if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return null;
       const images = [{ ...saved, compare: 'none' as const }, this.comparedOptions(saved)].map((o) => {
         this.options = o;
@@ -644,9 +616,7 @@ export class Renderer {
     } finally {
       this.options = saved;
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.deleteFramebuffer(fbo);
-      gl.deleteRenderbuffer(colour);
-      gl.deleteRenderbuffer(depth);
+      deleteTarget(gl, target);
       gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     }
   }
