@@ -15,7 +15,7 @@ import { View3D } from './view3d';
 import { Stepper } from './stepper';
 import { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
-import { ExercisePanel, QuizPanel } from './exercise-panel';
+import type { ExercisePanel, QuizPanel } from './exercise-panel';
 import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import type { ShaderLab } from './shader-lab';
@@ -45,6 +45,8 @@ export interface App {
   panels: LazyPanels;
   /** whether the student is dragging or typing (what is off screen waits for the end) */
   interaction: Interaction;
+  /** the exercise panel, once its chunk has loaded (right after the first screen) */
+  exercise: ExercisePanel | null;
 }
 
 export function startApp(doc: Document): App {
@@ -96,10 +98,20 @@ export function startApp(doc: Document): App {
   new Controls($('normal-controls'), store, showMessage, [{ title: 'normals.mode', params: normalModeParams }]);
   const stepper = new Stepper($('stepper'), store);
   const normalLab = new NormalLab($('normal-lab'), showMessage);
-  const exercise = new ExercisePanel($('exercise'), store, showMessage, () => store.update((d) => { d.task = exercise.taskId; }));
-  exercise.taskId = store.state.task;
-  exercise.setTask(store.state.task);
-  const quiz = new QuizPanel($('quiz'));
+  // the exercise and the quizzes lie below the fold: a chunk of their own, loaded right after the first screen
+  let exercise: ExercisePanel | null = null;
+  let quiz: QuizPanel | null = null;
+  void import('./exercise-panel').then(({ ExercisePanel: Exercise, QuizPanel: Quiz }) => {
+    const ex = new Exercise($('exercise'), store, showMessage, () => store.update((d) => { d.task = ex.taskId; }));
+    ex.taskId = store.state.task;
+    ex.setTask(store.state.task);
+    ex.render(store.state.lang);
+    const q = new Quiz($('quiz'));
+    q.render(store.state.lang);
+    exercise = ex;
+    quiz = q;
+    app.exercise = ex;
+  }).catch((e: unknown) => showMessage(t(store.state.lang, 'error.unexpected', { detail: e instanceof Error ? e.message.slice(0, 120) : String(e) }), 'error'));
   // the shader lab is a chunk of its own: CodeMirror and the grader are not needed for the first screen
   let shaderLab: ShaderLab | null = null;
   let shaderLabLoading: Promise<ShaderLab> | null = null;
@@ -259,8 +271,8 @@ export function startApp(doc: Document): App {
     }));
     axesSelect.value = s.render.axes;
     normalLab.render(s.lang);
-    exercise.render(s.lang);
-    quiz.render(s.lang);
+    exercise?.render(s.lang);
+    quiz?.render(s.lang);
     shaderLab?.render(s.lang);
     presenter.apply(s.lang);
   };
@@ -349,9 +361,8 @@ export function startApp(doc: Document): App {
     clearTimeout(urlTimer);
     urlTimer = window.setTimeout(keep, 300);
   });
-  if (store.state.task !== exercise.taskId) exercise.setTask(store.state.task);
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction, exercise: null };
   // once the first screen is up and the page is idle, the shader lab loads too (a link to it, or scrolling near it, loads it sooner)
   const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
   const later = () => void loadShaderLab().catch(() => {});

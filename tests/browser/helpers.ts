@@ -9,9 +9,10 @@ export async function appState(page: Page): Promise<AppState> {
 /** Waits until the app has drawn and is idle (no frame scheduled). */
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => {
-    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; panels: { pending: boolean }; view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
+    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; panels: { pending: boolean }; exercise: unknown; view: { renderer: { pending: boolean; stats: { frames: number } } | null } } }).phongLab;
     const r = app?.view.renderer;
-    return !!app && !app.store.pending && !app.panels.pending && (!r || (!r.pending && r.stats.frames > 0));
+    // the exercise panel is a chunk that loads right after the first screen
+    return !!app && !app.store.pending && !app.panels.pending && app.exercise !== null && (!r || (!r.pending && r.stats.frames > 0));
   }, null, { timeout: 30_000 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }

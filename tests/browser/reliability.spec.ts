@@ -117,14 +117,18 @@ test('a flood of 1000 slider events per second for 10 s queues at most one frame
       }
       await new Promise((res) => setTimeout(res, 4));
     }
+    // what may follow the flood is one full-quality frame after reduced ones (progressive refinement), no backlog
+    const stopped = performance.now();
+    while (app.view.renderer.pending && performance.now() - stopped < 2000) await new Promise((res) => setTimeout(res, 10));
+    const settleMs = performance.now() - stopped;
     running = false;
     await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
     const n = app.store.state.material.n;
-    const idle = !app.view.renderer.pending;
+    const idle = !app.view.renderer.pending && settleMs < 600;
     // the last value won: sending it once more changes nothing (the slider is logarithmic, so compare states)
     slider.value = String(last);
     slider.dispatchEvent(new Event('input', { bubbles: true }));
-    return { frames: app.view.renderer.stats.frames - start, rafs, events, n, again: app.store.state.material.n, idle, pendingAtFrame, seconds: (performance.now() - t0) / 1000 };
+    return { frames: app.view.renderer.stats.frames - start, rafs, events, n, again: app.store.state.material.n, idle, settleMs, pendingAtFrame, seconds: (performance.now() - t0) / 1000 };
   });
   console.log(`flood: ${r.events} events, ${r.rafs} animation frames, ${r.frames} frames drawn`);
   expect(r.events).toBe(10_000);
@@ -133,8 +137,8 @@ test('a flood of 1000 slider events per second for 10 s queues at most one frame
   expect(r.frames).toBeGreaterThan(0);
   expect(r.frames).toBeLessThanOrEqual(r.rafs + 1);
   expect(r.n).toBe(r.again);
-  // nothing is left queued once the flood stops
-  expect(r.idle).toBe(true);
+  // nothing is left queued once the flood stops (at most the refinement frame, within its delay)
+  expect(r.idle, `idle ${r.settleMs} ms after the flood`).toBe(true);
 });
 
 test('context loss in the middle of a mesh switch and of a variant warm-up is recovered', async ({ page }) => {
@@ -215,6 +219,8 @@ function scaledScene(k: number, attenuated = true) {
 
 async function importScene(page: Page, name: string, scene: unknown): Promise<Uint8Array> {
   await page.locator('#scene-import').setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  // the file is read asynchronously: the scene is in once its message is shown, then the view settles
+  await expect(page.locator('.message-info').filter({ hasText: name })).toBeVisible();
   await settle(page);
   return Uint8Array.from(await page.evaluate(() => Array.from((window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas())));
 }
