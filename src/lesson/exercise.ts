@@ -180,8 +180,8 @@ export function solveTask(task: Task): SolvedLight[] {
  * tolerance) while the right answer is different gets that mistake's hint.
  * Ordered: the first model that explains an answer names it.
  */
-export function mistakeModels(task: Task, i: number): { diffuse: Array<[string, number]>; specular: Array<[string, number]> } {
-  const e = solveTask(task)[i];
+export function mistakeModels(task: Task, i: number, solved: readonly SolvedLight[] = solveTask(task)): { diffuse: Array<[string, number]>; specular: Array<[string, number]> } {
+  const e = solved[i];
   const l = task.scene.lights[i];
   const P = task.scene.points[0].position, N = task.scene.points[0].normal;
   const n = task.scene.material.n;
@@ -245,7 +245,7 @@ export function grade(task: Task, answers: ReadonlyArray<{ diffuse: string; spec
     const hints: string[] = [];
     const diffuseOk = Math.abs(d - e.diffuseFactor) <= tolerance;
     const specularOk = Math.abs(s - e.specularFactor) <= tolerance;
-    const models = mistakeModels(task, i);
+    const models = mistakeModels(task, i, solved);
     if (!diffuseOk) hints.push(explain(d, e.diffuseFactor, models.diffuse, 'hint.diffuse'));
     if (!specularOk) {
       // x⁰ = 1 only matters with n = 0, which the tasks no longer use; kept for scenes a lecturer makes
@@ -272,8 +272,7 @@ export interface GradedExtra {
 }
 
 /** The far light's share of I and the whole I, one number each (the task's intensities and coefficients are grey). */
-export function extraAnswers(task: Task): { fatt: number; share: number; total: number; ambient: number; shares: number[] } {
-  const point = solveScene(task.scene).points[0];
+export function extraAnswers(task: Task, point = solveScene(task.scene).points[0]): { fatt: number; share: number; total: number; ambient: number; shares: number[] } {
   // the solver's diffuse and specular parts already carry f_att
   const shares = point.lights.map((l) => l.diffuse[0] + l.specular[0]);
   const k = farLight(task);
@@ -281,9 +280,9 @@ export function extraAnswers(task: Task): { fatt: number; share: number; total: 
 }
 
 export function gradeExtra(task: Task, answers: ExtraAnswers): GradedExtra {
-  const x = extraAnswers(task);
-  const k = farLight(task);
   const point = solveScene(task.scene).points[0];
+  const x = extraAnswers(task, point);
+  const k = farLight(task);
   const far = k >= 0 ? point.lights[k] : null;
   const l = k >= 0 ? task.scene.lights[k] : null;
   const one = (text: string, expected: number, models: Array<[string, number]>, generic: string) => {
