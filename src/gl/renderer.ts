@@ -176,7 +176,8 @@ export class Renderer {
   private frameRequest = 0;
   private warmed = new Set<string>();
   private warmQueue: Array<{ defines: Defines }> = [];
-  private warmTimer = 0;
+  /** cancels the scheduled warm-up step (an idle callback, or a timeout where there is none) */
+  private cancelWarm: (() => void) | null = null;
   private warmTarget: { fbo: WebGLFramebuffer; rb: WebGLRenderbuffer } | null = null;
   private resizeObserver: ResizeObserver | null = null;
   private listeners: Array<() => void> = [];
@@ -198,7 +199,7 @@ export class Renderer {
       this.lost = true;
       cancelAnimationFrame(this.frameRequest);
       this.frameRequest = 0;
-      clearTimeout(this.warmTimer);
+      this.stopWarm();
     };
     const restoredHandler = () => this.restore();
     canvas.addEventListener('webglcontextlost', lostHandler);
@@ -383,7 +384,7 @@ export class Renderer {
 
   /** Draws one frame now: at full quality, or reduced during an interaction whose frames are too slow. */
   draw(): void {
-    if (this.lost || !this.mesh) return;
+    if (this.contextGone || !this.mesh) return;
     const started = performance.now();
     const gl = this.gl;
     const reduced = this.shouldReduce();
@@ -590,7 +591,7 @@ export class Renderer {
    * G-buffers); null when it cannot be measured.
    */
   compareDifference(width = this.canvas.width, height = this.canvas.height): number | null {
-    if (this.options.compare === 'none' || !this.mesh || this.lost) return null;
+    if (this.options.compare === 'none' || !this.mesh || this.contextGone) return null;
     const gl = this.gl;
     const saved = this.options;
     const target = createTarget(gl, width, height, true);
@@ -905,21 +906,43 @@ export class Renderer {
   }
 
   private scheduleWarm(): void {
-    if (this.warmTimer || this.lost || this.warmQueue.length === 0) return;
+    if (this.cancelWarm || this.lost || this.warmQueue.length === 0) return;
     const run = () => {
-      this.warmTimer = 0;
+      this.cancelWarm = null;
       this.warmOne();
       if (this.warmQueue.length) this.scheduleWarm();
     };
     // after the current frame, when the page is idle
     const w = window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number };
-    this.warmTimer = w.requestIdleCallback ? w.requestIdleCallback(run, { timeout: 200 }) : window.setTimeout(run, 16);
+    // idle-callback ids and timeout ids are separate counters: each is cancelled by its own
+    // function (clearTimeout with an idle id cancels an unrelated timeout that has the same number)
+    if (w.requestIdleCallback && window.cancelIdleCallback) {
+      const id = w.requestIdleCallback(run, { timeout: 200 });
+      this.cancelWarm = () => window.cancelIdleCallback(id);
+    } else {
+      const id = window.setTimeout(run, 16);
+      this.cancelWarm = () => window.clearTimeout(id);
+    }
+  }
+
+  /**
+   * The context is lost, or is being lost: the webglcontextlost event comes a
+   * task after loseContext() (or the GPU process' reset), and in between every
+   * GL call fails (a link reports failure) without being an error of ours.
+   */
+  private get contextGone(): boolean {
+    return this.lost || this.gl.isContextLost();
+  }
+
+  private stopWarm(): void {
+    this.cancelWarm?.();
+    this.cancelWarm = null;
   }
 
   /** Compiles a variant and draws it once into a 1×1 target, so the driver builds its pipeline now. */
   private warmOne(): void {
     const item = this.warmQueue.shift();
-    if (!item || this.lost) return;
+    if (!item || this.contextGone) return;
     const gl = this.gl;
     const p = this.programs.get('mesh', meshVert, meshFrag, item.defines);
     if (!this.programs.poll(p)) {
@@ -988,7 +1011,7 @@ export class Renderer {
     cancelAnimationFrame(this.frameRequest);
     if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
     if (this.refineTimer !== null) clearTimeout(this.refineTimer);
-    clearTimeout(this.warmTimer);
+    this.stopWarm();
     this.releaseLowRes();
     this.releaseInsetCache();
     this.resizeObserver?.disconnect();

@@ -86,6 +86,44 @@ test('losing the WebGL context 20 times in a row leaks nothing and the image com
   expect(perRestore[perRestore.length - 1]).toBeLessThanOrEqual(6);
 });
 
+test('cancelling an idle callback never cancels somebody else\'s timeout (ids of the two are separate counters)', async ({ page }) => {
+  // every idle-callback id handed to the page is made equal to the id of a live "bystander" timeout:
+  // were the page to cancel an idle callback with clearTimeout, that bystander would never fire
+  await page.addInitScript(() => {
+    const ric = window.requestIdleCallback.bind(window), cic = window.cancelIdleCallback.bind(window);
+    const real = new Map<number, number>();
+    const bystanders = { scheduled: 0, fired: 0 };
+    (window as unknown as { bystanders: typeof bystanders }).bystanders = bystanders;
+    window.requestIdleCallback = (cb, o) => {
+      bystanders.scheduled++;
+      const id = window.setTimeout(() => bystanders.fired++, 100);
+      real.set(id, ric(cb, o));
+      return id;
+    };
+    window.cancelIdleCallback = (id) => { const r = real.get(id); if (r !== undefined) cic(r); };
+  });
+  await page.goto('/');
+  await settle(page);
+  const r = await page.evaluate(async () => {
+    const renderer = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
+    const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
+    const ext = renderer.gl.getExtension('WEBGL_lose_context')!;
+    for (let i = 0; i < 5; i++) {
+      ext.loseContext();
+      await wait(30);
+      ext.restoreContext();
+      await wait(120);
+    }
+    // warm-ups go on after the last restore: wait until every bystander had its time (at most 3 s)
+    const b = (window as unknown as { bystanders: { scheduled: number; fired: number } }).bystanders;
+    const t0 = performance.now();
+    while (b.fired < b.scheduled && performance.now() - t0 < 3000) await wait(50);
+    return { ...b };
+  });
+  expect(r.scheduled).toBeGreaterThan(0);
+  expect(r.fired).toBe(r.scheduled);
+});
+
 test('a flood of 1000 slider events per second for 10 s queues at most one frame of work per animation frame', async ({ page }) => {
   test.setTimeout(60_000);
   await page.goto('/');
