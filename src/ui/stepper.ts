@@ -89,7 +89,8 @@ export function worldCheck(s: AppState, stretch: number): { world: number[][]; s
 
 export class Stepper {
   private revealed = 1;
-  private guess: 'none' | 'right' | 'wrong' = 'none';
+  /** 'shown': every step was revealed without a guess, the answer is given without a verdict */
+  private guess: 'none' | 'right' | 'wrong' | 'shown' = 'none';
   private guessValues = ['', '', ''];
   private body: HTMLElement;
   private nav: HTMLElement;
@@ -188,7 +189,7 @@ export class Stepper {
   private renderNav(button: (key: MessageKey, fn: () => void, disabled?: boolean) => HTMLButtonElement): void {
     button('stepper.back', () => { this.revealed = Math.max(1, this.revealed - 1); }, this.revealed <= 1);
     button('stepper.next', () => { this.revealed = Math.min(steps.length, this.revealed + 1); }, this.revealed >= steps.length).dataset.action = 'next';
-    button('stepper.all', () => { this.revealed = steps.length; this.guess = this.guess === 'none' ? 'wrong' : this.guess; });
+    button('stepper.all', () => { this.revealed = steps.length; this.guess = this.guess === 'none' ? 'shown' : this.guess; });
     const progress = document.createElement('span');
     progress.className = 'stepper-progress';
     progress.textContent = `${this.revealed} / ${steps.length}`;
@@ -203,15 +204,15 @@ export class Stepper {
     const shown = steps.slice(0, this.revealed);
     if (shown.includes('given')) add('given', (div) => {
       text(div, 'stepper.givenText');
-      line(div, `M = ${mat(s.model, 4, lang)},\\quad V_{\\text{View}} = ${mat(view, 4, lang)}`);
+      line(div, `M = ${mat(s.model, 4, lang)},\\quad \\text{View} = ${mat(view, 4, lang)}`);
       line(div, `v_{\\text{obj}} = ${col([...s.point.position, 1], lang)},\\quad n_{\\text{obj}} = ${col([...s.point.normal, 0], lang)}` +
-        lights.map((l, i) => `,\\quad p_{L_${i + 1}}^{\\text{Welt}} = ${col([...l.position, 1], lang)}`).join(''));
+        lights.map((l, i) => `,\\quad p_{L_${i + 1}}^{\\text{${t(lang, 'stepper.worldSup')}}} = ${col([...l.position, 1], lang)}`).join(''));
     });
     if (shown.includes('vertex')) add('vertex', (div) => {
-      line(div, `P = V_{\\text{View}} \\cdot M \\cdot v_{\\text{obj}} = ${mat(mv, 4, lang)} \\cdot ${col([...s.point.position, 1], lang)} = ${col(r.P, lang)}`, { vector: 'P', value: JSON.stringify(r.P) });
+      line(div, `P = \\text{View} \\cdot M \\cdot v_{\\text{obj}} = ${mat(mv, 4, lang)} \\cdot ${col([...s.point.position, 1], lang)} = ${col(r.P, lang)}`, { vector: 'P', value: JSON.stringify(r.P) });
     });
     if (shown.includes('light')) add('light', (div) => {
-      r.lights.forEach((l, i) => line(div, `p_{L_${i + 1}} = V_{\\text{View}} \\cdot p_{L_${i + 1}}^{\\text{Welt}} = ${col(l.position, lang)}`, { vector: `light${i}`, value: JSON.stringify(l.position) }));
+      r.lights.forEach((l, i) => line(div, `p_{L_${i + 1}} = \\text{View} \\cdot p_{L_${i + 1}}^{\\text{${t(lang, 'stepper.worldSup')}}} = ${col(l.position, lang)}`, { vector: `light${i}`, value: JSON.stringify(l.position) }));
       if (r.lights.length === 0) text(div, 'equation.noLight');
     });
     if (shown.includes('L')) add('L', (div) => {
@@ -223,8 +224,9 @@ export class Stepper {
         line(div, `N = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
         return;
       }
-      line(div, `\\big((M_{3\\times3}^{\\text{MV}})^{T}\\big)^{-1} = ${mat(nm, 3, lang)},\\quad \\det = ${num(r.determinant, lang)}`);
-      line(div, `N = \\frac{(\\dots)^{-1} \\cdot n_{\\text{obj}}}{\\lVert\\dots\\rVert} = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
+      // the lecture's notation: T is the 3×3 part of Model·View, normals go by (T^T)^-1
+      line(div, `T = (\\text{View} \\cdot M)_{3\\times3},\\quad (T^T)^{-1} = ${mat(nm, 3, lang)},\\quad \\det T = ${num(r.determinant, lang)}`);
+      line(div, `N = \\frac{(T^T)^{-1} \\cdot n_{\\text{obj}}}{\\lVert (T^T)^{-1} \\cdot n_{\\text{obj}} \\rVert} = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
       if (r.determinant < 0) text(div, 'stepper.mirror');
     });
     if (shown.includes('V')) add('V', (div) => {
@@ -256,7 +258,7 @@ export class Stepper {
       if (this.guess !== 'none') {
         const p = document.createElement('p');
         p.className = `feedback feedback-${this.guess}`;
-        p.textContent = t(lang, this.guess === 'right' ? 'stepper.right' : 'stepper.wrong');
+        p.textContent = t(lang, this.guess === 'right' ? 'stepper.right' : this.guess === 'wrong' ? 'stepper.wrong' : 'stepper.answer');
         div.append(p);
         line(div, `V = \\frac{0 - P}{\\lVert 0 - P \\rVert} = ${col(r.V, lang)}`, { vector: 'V', value: JSON.stringify(r.V) });
       }

@@ -34,9 +34,8 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   const columns = columnsFor(state.render.reflectionModel === 'blinn', lang);
   const table = document.createElement('table');
   table.className = 'values';
-  const caption = document.createElement('caption');
-  caption.textContent = t(lang, 'table.heading');
-  table.append(caption);
+  // named by the panel's heading (a caption would show the same words a second time)
+  table.setAttribute('aria-labelledby', 'table-heading');
   const head = document.createElement('tr');
   head.append(cell('th', t(lang, 'table.light'), lang));
   for (const [key, label] of columns) {
@@ -86,7 +85,7 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   // it scrolls sideways on a phone: focusable, so the keyboard can scroll it too
   wrap.tabIndex = 0;
   wrap.setAttribute('role', 'region');
-  wrap.setAttribute('aria-label', t(lang, 'table.heading'));
+  wrap.setAttribute('aria-labelledby', 'table-heading');
   wrap.append(table);
   // in place while the lights stay the same: one table for the page, not one per frame
   patchChildren(el, [vectors, wrap]);

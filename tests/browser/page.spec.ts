@@ -52,3 +52,21 @@ test('the language toggle switches to English and back, and is remembered', asyn
   await page.getByRole('button', { name: 'Auf Deutsch umschalten' }).click();
   await expect(page.locator('#eq-heading')).toHaveText('Die Beleuchtungsgleichung');
 });
+
+test('every heading is shown once: no caption, legend or title repeats its panel\'s heading', async ({ page }) => {
+  for (const lang of ['de', 'en']) {
+    await page.goto('/');
+    if (lang === 'en') await page.locator('#lang-toggle').click();
+    await page.waitForFunction(() => (window as unknown as { phongLab?: { exercise: unknown } }).phongLab?.exercise);
+    const repeats = await page.evaluate(() => {
+      const seen = new Map<string, number>();
+      for (const el of document.querySelectorAll<HTMLElement>('h1, h2, h3, h4, caption, legend, figcaption')) {
+        if (!el.checkVisibility()) continue;
+        const text = el.textContent!.trim().replace(/\s+/g, ' ');
+        if (text) seen.set(text, (seen.get(text) ?? 0) + 1);
+      }
+      return [...seen].filter(([, n]) => n > 1).map(([text, n]) => `${n}× ${text}`);
+    });
+    expect(repeats, lang).toEqual([]);
+  }
+});

@@ -136,6 +136,14 @@ test('the pipeline stepper reveals step by step, asks where the camera is, and m
     close(await vector(`L${i}`), solved.lights[i].L);
     close(await vector(`R${i}`), solved.lights[i].R);
   }
+  // the lecture's notation: the view matrix is "View" (V is the view vector), the normal goes by (T^T)^-1, nothing abbreviated
+  const sources = await page.locator('.step annotation[encoding="application/x-tex"]').allTextContents();
+  expect(sources.length).toBeGreaterThan(8);
+  for (const src of sources) {
+    expect(src).not.toMatch(/V_\{\\text\{View\}\}|\\dots|\\ldots|…/);
+  }
+  expect(sources.some((src) => src.includes('P = \\text{View} \\cdot M \\cdot v_{\\text{obj}}'))).toBe(true);
+  expect(sources.some((src) => /N = \\frac\{\(T\^T\)\^\{-1\} \\cdot n_\{\\text\{obj\}\}\}/.test(src))).toBe(true);
   // rigid View: world and camera coordinates agree; a stretched View does not
   const check = JSON.parse((await page.locator('.step-line[data-check="0"]').getAttribute('data-value'))!);
   expect(Math.abs(check.world[0] - check.camera[0])).toBeLessThan(1e-12);
@@ -145,6 +153,9 @@ test('the pipeline stepper reveals step by step, asks where the camera is, and m
 
 test('a zero or negative model scale gives finite numbers and an explanation in the stepper', async ({ page }) => {
   await page.locator('.stepper-nav button', { hasText: 'Alle Schritte' }).click();
+  // all steps at once without a guess: the answer is given, with no verdict on a guess nobody made
+  await expect(page.locator('.feedback')).toHaveClass(/feedback-shown/);
+  await expect(page.locator('.feedback')).toContainText('Ursprung (0, 0, 0)');
   const scale = (axis: number, v: string) => page.locator(`#model-controls [data-param="scale-${axis}-value"]`).fill(v).then(() => page.locator(`#model-controls [data-param="scale-${axis}-value"]`).press('Enter'));
   await scale(1, '0');
   await settle(page);
