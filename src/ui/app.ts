@@ -19,6 +19,7 @@ import type { ExercisePanel, QuizPanel } from './exercise-panel';
 import { Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import type { ShaderLab } from './shader-lab';
+import type { OfflineStatus } from './offline';
 import { LazyPanels } from './lazy-panels';
 import { Interaction } from './interaction';
 
@@ -47,6 +48,8 @@ export interface App {
   interaction: Interaction;
   /** the exercise panel, once its chunk has loaded (right after the first screen) */
   exercise: ExercisePanel | null;
+  /** the service worker's state (null until its chunk loaded) */
+  offline: OfflineStatus | null;
 }
 
 export function startApp(doc: Document): App {
@@ -362,13 +365,15 @@ export function startApp(doc: Document): App {
     urlTimer = window.setTimeout(keep, 300);
   });
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction, exercise: null };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction, exercise: null, offline: null };
   // once the first screen is up and the page is idle, the shader lab loads too (a link to it, or scrolling near it, loads it sooner)
   const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
   const later = () => void loadShaderLab().catch(() => {});
   if (/(^|[?&])stage=/.test(location.search) || location.hash === '#shader-lab') later();
   else if (idle) idle(later, { timeout: 2000 });
   else setTimeout(later, 1000);
+  // offline use: the service worker's registration is a chunk of its own, loaded after the first screen
+  void import('./offline').then((m) => { app.offline = m.registerOffline($('messages').parentElement ?? doc.body, () => store.state.lang); }).catch(() => {});
   (window as unknown as { phongLab: App }).phongLab = app;
   return app;
 }

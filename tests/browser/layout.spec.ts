@@ -72,6 +72,8 @@ for (const [name, width, height] of sizes) {
 }
 
 test('no formula sticks out of its panel: every preset at 1280×720, 1440×900, 1920×1080, 390×844 and in presenter mode, Phong and Blinn-Phong', async ({ page }) => {
+  // 40 scenes at 4 sizes, each drawn and settled: about 45 s on SwiftShader, more on a busy machine
+  test.setTimeout(150_000);
   const outside = () => page.evaluate(() => {
     const bad: string[] = [];
     for (const k of document.querySelectorAll<HTMLElement>('#equation .katex, #live-equation .katex')) {

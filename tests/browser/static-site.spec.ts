@@ -11,14 +11,25 @@ import { extname, join, normalize } from 'node:path';
 let server: Server;
 let base = '';
 let outDir = '';
+/** the server's behaviour for the offline tests: 'down' refuses every request; 'newBuild' serves a changed sw.js */
+let mode: 'up' | 'down' | 'newBuild' = 'up';
+/** which build the server pretends to have (a number appended to sw.js) */
+let build = 1;
+/** requests that reached the server while it was down */
+const whileDown: string[] = [];
 
 test.beforeAll(async () => {
   const out = mkdtempSync(join(tmpdir(), 'phong-lab-dist-'));
   outDir = out;
   execFileSync('npx', ['vite', 'build', '--outDir', out, '--emptyOutDir', '--logLevel', 'error'], { stdio: 'inherit' });
-  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.json': 'application/json' };
+  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.json': 'application/json', '.webmanifest': 'application/manifest+json' };
   server = createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
+    if (mode === 'down') {
+      whileDown.push(url.pathname);
+      req.socket.destroy();
+      return;
+    }
     const prefix = '/courses/icg/phong-lab/';
     if (!url.pathname.startsWith(prefix)) {
       res.writeHead(404).end('not under the sub-path');
@@ -34,7 +45,10 @@ test.beforeAll(async () => {
       res.writeHead(404).end();
       return;
     }
-    res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+    let body = readFileSync(file);
+    // a newer build: the service worker's bytes differ, so the browser installs it beside the running one
+    if (mode === 'newBuild' && file.endsWith('sw.js')) body = Buffer.concat([body, Buffer.from(`\n// build ${build}\n`)]);
+    res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' }).end(body);
   });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const address = server.address() as { port: number };
@@ -43,6 +57,11 @@ test.beforeAll(async () => {
 
 test.afterAll(() => {
   server?.close();
+});
+
+test.afterEach(() => {
+  mode = 'up';
+  build = 1;
 });
 
 test('the built site works from a sub-path with no request to any other origin', async ({ page }) => {
@@ -119,4 +138,82 @@ test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab
   await expect(page.locator('.lab-stages [data-stage="2"]')).toHaveAttribute('aria-pressed', 'true');
   await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
   await expect(page.locator('.message-error')).toHaveCount(0);
+});
+
+/** Waits until the service worker has precached the build (the app's onOfflineReady). */
+async function untilOfflineReady(page: import('@playwright/test').Page): Promise<void> {
+  await page.waitForFunction(() => (window as unknown as { phongLab?: { offline: { ready: boolean } | null } }).phongLab?.offline?.ready === true, null, { timeout: 30_000 });
+}
+
+test('after the first visit the site works offline: the page, its fonts, the 3D view and the lazily loaded parts', async ({ page, context }) => {
+  await page.goto(base);
+  await untilOfflineReady(page);
+  const manifest = await page.evaluate(() => document.querySelector('link[rel="manifest"]')?.getAttribute('href'));
+  expect(manifest).toBe('./manifest.webmanifest');
+  // no network at all: the browser is offline and the server refuses every connection
+  whileDown.length = 0;
+  mode = 'down';
+  await context.setOffline(true);
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.reload();
+  await expect(page.locator('#equation .katex-display')).toBeVisible();
+  await page.waitForFunction(() => {
+    const r = (window as unknown as { phongLab?: { view: { renderer: { stats: { frames: number }; pending: boolean } | null } } }).phongLab?.view.renderer;
+    return !!r && r.stats.frames > 0 && !r.pending;
+  });
+  expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+  await page.evaluate(() => document.fonts.ready);
+  expect(await page.evaluate(() => document.fonts.check('20px KaTeX_Main'))).toBe(true);
+  const lit = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    const i = (Math.floor(r.canvas.height / 2) * r.canvas.width + Math.floor(r.canvas.width / 2)) * 4;
+    return px[i] + px[i + 1] + px[i + 2];
+  });
+  expect(lit).toBeGreaterThan(100);
+  // the exercise chunk came from the cache, and a stage link (a navigation with a query) opens the lazily loaded shader lab
+  await page.waitForFunction(() => (window as unknown as { phongLab: { exercise: unknown } }).phongLab.exercise !== null);
+  await page.goto(`${base}?stage=2#shader-lab`);
+  await expect(page.locator('.lab-editor .cm-editor')).toBeVisible();
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
+  expect(errors).toEqual([]);
+  // what reached the server while it was down: at most the browser's own update checks of the service worker
+  expect(whileDown.filter((p) => !p.endsWith('/sw.js'))).toEqual([]);
+  await context.setOffline(false);
+});
+
+test('a newer build is announced and used only when the user reloads; the scene stays', async ({ page }) => {
+  await page.goto(base);
+  await untilOfflineReady(page);
+  // a scene of the user's own: n = 77, kept in the link
+  const before = await page.evaluate(() => location.hash);
+  await page.locator('[data-param="n-value"]').fill('77');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await expect.poll(() => page.evaluate(() => location.hash)).not.toBe(before);
+  await expect(page.locator('.update-banner')).toHaveCount(0);
+  const n = () => page.evaluate(() => (window as unknown as { phongLab: { store: { state: { material: { n: number } } } } }).phongLab.store.state.material.n);
+  // twice: first on the first visit's page (not yet controlled by the worker), then on a page the worker controls
+  mode = 'newBuild';
+  for (const next of [2, 3]) {
+    build = next;
+    const controlled = await page.evaluate(() => navigator.serviceWorker.controller !== null);
+    expect(controlled, `build ${next}`).toBe(next === 3);
+    await page.evaluate(async () => { await (await navigator.serviceWorker.getRegistration())!.update(); });
+    const banner = page.locator('.update-banner');
+    await expect(banner).toBeVisible({ timeout: 20_000 });
+    await expect(banner).toContainText('neuere Version');
+    // nothing reloads by itself: the page stays the same document while the banner waits
+    await page.evaluate(() => { (window as unknown as { marker: number }).marker = 1; });
+    await page.waitForTimeout(500);
+    expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(1);
+    // by keyboard: focus the reload button and press Enter
+    await banner.locator('[data-action="update-reload"]').focus();
+    await Promise.all([page.waitForEvent('load'), page.keyboard.press('Enter')]);
+    await page.waitForFunction(() => (window as unknown as { phongLab?: unknown }).phongLab);
+    expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBeUndefined();
+    await expect(page.locator('.update-banner')).toHaveCount(0);
+    expect(await n()).toBe(77);
+  }
+  expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
 });
