@@ -1,13 +1,16 @@
 /**
  * `phong-lab solve FILE [--table] [--lang de|en]`: evaluates a scene file in
  * float64 and prints JSON (or a table for an answer key). FILE `-` reads
- * standard input. Exit status 0 on success, 2 on bad input or usage.
+ * standard input. `phong-lab sheet --seeds 1-30 [--lang en] [--part tasks|key]`
+ * writes printable exercise sheets (HTML, A4). Exit status 0 on success, 2
+ * on bad input or usage.
  */
 import { readFileSync, statSync } from 'node:fs';
 import { solveScene } from '../scene/solve';
 import { limits } from '../scene/types';
 import { formatProblem, parseSceneText } from '../scene/validate';
 import { formatTable, type TableLanguage } from './table';
+import { exerciseSheet, parseSeeds } from './sheet';
 
 export interface CliIO {
   stdout: (text: string) => void;
@@ -18,7 +21,11 @@ export interface CliIO {
 const usage = `usage: phong-lab solve FILE [--table] [--lang de|en]
   FILE     a scene JSON file, or - for standard input
   --table  print a readable table instead of JSON
-  --lang   language of the table: de (default) or en`;
+  --lang   language of the table: de (default) or en
+usage: phong-lab sheet [--seeds LIST] [--lang de|en] [--part both|tasks|key] > sheet.html
+  --seeds  task numbers as in the app: 1-30, 3,7,12 or lecture (default: lecture)
+  --part   the task pages, the answer key, or both (default)
+  print the HTML with a browser (A4, one task per page)`;
 
 class InputError extends Error {}
 
@@ -51,6 +58,7 @@ export function run(argv: readonly string[], io: CliIO): number {
     io.stdout(`${usage}\n`);
     return 0;
   }
+  if (command === 'sheet') return runSheet(rest, io);
   if (command !== 'solve') {
     io.stderr(`${command === undefined ? 'missing command' : `unknown command "${command}"`}\n${usage}\n`);
     return 2;
@@ -106,6 +114,47 @@ export function run(argv: readonly string[], io: CliIO): number {
   }
   const solution = solveScene(parsed.scene);
   io.stdout(table ? formatTable(parsed.scene, solution, lang) : `${formatJson(solution)}\n`);
+  return 0;
+}
+
+/** The value of an option given as `--name value` or `--name=value`; undefined when absent. */
+function option(args: readonly string[], i: number, name: string): { value: string | undefined; next: number } | null {
+  const a = args[i];
+  if (a === name) return { value: args[i + 1], next: i + 1 };
+  if (a.startsWith(`${name}=`)) return { value: a.slice(name.length + 1), next: i };
+  return null;
+}
+
+function runSheet(args: readonly string[], io: CliIO): number {
+  let seeds = 'lecture';
+  let lang: TableLanguage = 'de';
+  let part: 'both' | 'tasks' | 'key' = 'both';
+  for (let i = 0; i < args.length; i++) {
+    const seedOpt = option(args, i, '--seeds'), langOpt = option(args, i, '--lang'), partOpt = option(args, i, '--part');
+    const o = seedOpt ?? langOpt ?? partOpt;
+    if (!o) {
+      io.stderr(`unknown argument ${JSON.stringify(args[i])}\n${usage}\n`);
+      return 2;
+    }
+    i = o.next;
+    const v = o.value;
+    if (seedOpt) {
+      if (v === undefined) { io.stderr('--seeds: missing the task numbers (for example 1-30)\n'); return 2; }
+      seeds = v;
+    } else if (langOpt) {
+      if (v !== 'de' && v !== 'en') { io.stderr(`--lang: must be de or en, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`); return 2; }
+      lang = v;
+    } else {
+      if (v !== 'both' && v !== 'tasks' && v !== 'key') { io.stderr(`--part: must be both, tasks or key, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`); return 2; }
+      part = v;
+    }
+  }
+  const parsed = parseSeeds(seeds);
+  if (!parsed.ok) {
+    io.stderr(`--seeds: ${parsed.error}\n`);
+    return 2;
+  }
+  io.stdout(exerciseSheet(parsed.ids, lang, part));
   return 0;
 }
 
