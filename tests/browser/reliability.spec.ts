@@ -59,7 +59,7 @@ test('losing the WebGL context 20 times in a row leaks nothing and the image com
   await page.goto('/');
   await settle(page);
   const result = await page.evaluate(async () => {
-    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; readCanvas(): Uint8Array; pending: boolean } } } }).phongLab.view.renderer;
+    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; readCanvas(): Uint8Array; pending: boolean; stats: { frames: number } } } } }).phongLab.view.renderer;
     const live = (window as unknown as { live: { buffers: number; programs: number } }).live;
     const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
     const before = r.readCanvas();
@@ -68,8 +68,12 @@ test('losing the WebGL context 20 times in a row leaks nothing and the image com
     for (let i = 0; i < 20; i++) {
       ext.loseContext();
       await wait(30);
+      const frames = r.stats.frames;
       ext.restoreContext();
-      await wait(120);
+      // counted once the restored context drew its frame (a busy machine takes longer than a fixed wait)
+      const t0 = performance.now();
+      while ((r.stats.frames === frames || r.pending) && performance.now() - t0 < 3000) await wait(20);
+      await wait(50);
       counts.push({ ...live });
     }
     await wait(500);
