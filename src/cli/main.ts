@@ -5,16 +5,17 @@
  * writes printable exercise sheets (HTML, A4). Exit status 0 on success, 2
  * on bad input or usage.
  */
-import { readFileSync, statSync } from 'node:fs';
 import { solveScene } from '../scene/solve';
 import { limits } from '../scene/types';
-import { formatProblem, parseSceneText } from '../scene/validate';
+import { formatProblem, parseSceneText, quoteName } from '../scene/validate';
 import { formatTable, type TableLanguage } from './table';
 import { exerciseSheet, parseSeeds } from './sheet';
+import { decodeText, readFileBounded, ReadError } from './io';
 
 export interface CliIO {
   stdout: (text: string) => void;
   stderr: (text: string) => void;
+  /** standard input as text; throws a ReadError (one line) when it cannot be read or is too large */
   readStdin: () => string;
 }
 
@@ -27,29 +28,9 @@ usage: phong-lab sheet [--seeds LIST] [--lang de|en] [--part both|tasks|key] > s
   --part   the task pages, the answer key, or both (default)
   print the HTML with a browser (A4, one task per page)`;
 
-class InputError extends Error {}
-
 function readInput(file: string, io: CliIO): string {
-  if (file === '-') {
-    const text = io.readStdin();
-    if (text.length > limits.maxFileBytes) throw new InputError(`is too large (over ${limits.maxFileBytes / 1024 / 1024} MB)`);
-    return text;
-  }
-  let size: number;
-  try {
-    const st = statSync(file);
-    if (st.isDirectory()) throw new InputError('is a directory, not a scene file');
-    size = st.size;
-  } catch (e) {
-    if (e instanceof InputError) throw e;
-    const code = (e as NodeJS.ErrnoException).code;
-    throw new InputError(code === 'ENOENT' ? 'no such file' : `cannot be read (${code ?? 'unknown error'})`);
-  }
-  if (size > limits.maxFileBytes) {
-    throw new InputError(`is too large (${(size / 1024 / 1024).toFixed(1)} MB; at most ${limits.maxFileBytes / 1024 / 1024} MB)`);
-  }
-  const bytes = readFileSync(file);
-  return new TextDecoder('utf-8', { fatal: false }).decode(bytes);
+  if (file === '-') return io.readStdin();
+  return decodeText(readFileBounded(file, limits.maxFileBytes));
 }
 
 export function run(argv: readonly string[], io: CliIO): number {
@@ -101,15 +82,15 @@ export function run(argv: readonly string[], io: CliIO): number {
   try {
     text = readInput(file, io);
   } catch (e) {
-    if (e instanceof InputError) {
-      io.stderr(`${label}: ${e.message}\n`);
+    if (e instanceof ReadError) {
+      io.stderr(`${quoteName(label)}: ${e.message}\n`);
       return 2;
     }
     throw e;
   }
   const parsed = parseSceneText(text);
   if (!parsed.ok) {
-    io.stderr(parsed.problems.map((p) => `${label}: ${formatProblem(p)}\n`).join(''));
+    io.stderr(parsed.problems.map((p) => `${quoteName(label)}: ${formatProblem(p)}\n`).join(''));
     return 2;
   }
   const solution = solveScene(parsed.scene);

@@ -24,6 +24,32 @@ export function formatProblem(p: SceneProblem): string {
   return `${p.path || 'scene'}: ${p.message}`;
 }
 
+/**
+ * Characters that must never reach a terminal or a message as they are:
+ * control characters (a newline would break one-problem-per-line, ESC starts
+ * terminal sequences), DEL, the C1 controls, line separators and the bidi
+ * overrides that reorder what is shown.
+ */
+const unsafe = /[\u0000-\u001f\u007f-\u009f\u2028\u2029\u202a-\u202e\u2066-\u2069\ufeff]/g;
+
+const escapeChar = (c: string) => {
+  const code = c.charCodeAt(0);
+  const named: Record<string, string> = { '\n': '\\n', '\r': '\\r', '\t': '\\t' };
+  return named[c] ?? (code < 0x100 ? `\\x${code.toString(16).padStart(2, '0')}` : `\\u${code.toString(16).padStart(4, '0')}`);
+};
+
+/** Input text for a message: quoted, control characters escaped (\n, \x1b), at most `max` characters of it. */
+export function quoteText(text: string, max = 40): string {
+  const cut = text.length > max ? `${text.slice(0, max)}…` : text;
+  return `"${cut.replace(/["\\]/g, (c) => `\\${c}`).replace(unsafe, escapeChar)}"`;
+}
+
+/** A file name for a message: as it is when it is plain, quoted and escaped when it holds anything unsafe. */
+export function quoteName(name: string): string {
+  unsafe.lastIndex = 0;
+  return unsafe.test(name) || name.length > 200 ? quoteText(name, 200) : name;
+}
+
 /** A short, safe rendering of a value for messages (never the whole of a huge input). */
 export function describe(value: unknown): string {
   if (value === undefined) return 'nothing';
@@ -31,8 +57,7 @@ export function describe(value: unknown): string {
   if (value === null) return 'null';
   if (typeof value === 'object') return 'an object';
   if (typeof value === 'number') return String(value);
-  const text = JSON.stringify(value);
-  return text.length > 40 ? `${text.slice(0, 37)}..."` : text;
+  return quoteText(String(value), 37);
 }
 
 function editDistance(a: string, b: string): number {
@@ -51,6 +76,8 @@ function editDistance(a: string, b: string): number {
 
 /** The known key closest to `key`, if it is close enough to be a likely typo. */
 export function didYouMean(key: string, known: readonly string[]): string | undefined {
+  // a typo is short: a long key is compared with nothing (the comparison costs key × known lengths)
+  if (key.length > 64) return undefined;
   let best: string | undefined;
   let bestDistance = Infinity;
   for (const k of known) {
@@ -81,12 +108,13 @@ class Checker {
     const known = [...required, ...optional];
     for (const key of Object.keys(record)) {
       if (!known.includes(key)) {
-        const hint = didYouMean(key, known);
+        // suggestions only for the problems that are listed (so 10⁵ unknown keys cost 10⁵ look-ups, not 10⁵ comparisons)
+        const hint = this.problems.length < maxProblems ? didYouMean(key, known) : undefined;
         this.fail(join(path, key), `unknown key${hint ? ` (did you mean "${hint}"?)` : ''}; allowed: ${known.join(', ')}`);
       }
     }
     for (const key of required) {
-      if (!Object.prototype.hasOwnProperty.call(record, key)) this.fail(join(path, key), 'is required');
+      if (!Object.hasOwn(record, key)) this.fail(join(path, key), 'is required');
     }
     return record;
   }
@@ -136,7 +164,9 @@ class Checker {
   }
 }
 
+/** A key in a path: `a.b` for plain names, `a["x y"]` (quoted, escaped) for anything else. */
 function join(path: string, key: string): string {
+  if (!/^[A-Za-z_$][\w$]{0,63}$/.test(key)) return `${path}[${quoteText(key)}]`;
   return path ? `${path}.${key}` : key;
 }
 
@@ -242,6 +272,8 @@ export function parseSceneText(text: string): ParseResult {
   if (text.length > limits.maxFileBytes) {
     return { ok: false, problems: [{ path: '', message: `is too large (${text.length} characters; at most ${limits.maxFileBytes} bytes)` }] };
   }
+  // a byte-order mark is not part of the text, from a file or from standard input alike
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') return { ok: false, problems: [{ path: '', message: 'is empty: expected a JSON object' }] };
   let value: unknown;
   try {
@@ -249,6 +281,9 @@ export function parseSceneText(text: string): ParseResult {
   } catch (e) {
     return { ok: false, problems: [{ path: '', message: `is not valid JSON: ${jsonErrorText(text, e)}` }] };
   }
+  // JSON.parse keeps the last of two equal keys without a word; a reader that checks must say so
+  const twice = duplicateKey(text);
+  if (twice) return { ok: false, problems: [{ path: twice, message: 'is given twice (only one value is allowed)' }] };
   return validateScene(value);
 }
 
@@ -256,4 +291,44 @@ function jsonErrorText(text: string, e: unknown): string {
   const where = locateJsonError(text);
   if (where) return `${where.reason} at line ${where.line}, column ${where.column}`;
   return e instanceof Error ? e.message : String(e);
+}
+
+/**
+ * The path of the first key that an object of valid JSON text gives twice,
+ * or null. One pass over the text: strings are skipped whole, each open
+ * object keeps the keys it has seen.
+ */
+export function duplicateKey(text: string): string | null {
+  type Frame = { object: boolean; keys: Set<string>; path: string; index: number; key: string | null };
+  const stack: Frame[] = [];
+  let expectKey = false;
+  const pathOf = (f: Frame | undefined) => !f ? '' : f.object ? (f.key === null ? f.path : join(f.path, f.key)) : `${f.path}[${f.index}]`;
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i];
+    if (c === '"') {
+      let j = i + 1;
+      while (text[j] !== '"') j += text[j] === '\\' ? 2 : 1;
+      const top = stack[stack.length - 1];
+      if (expectKey && top?.object) {
+        const key = JSON.parse(text.slice(i, j + 1)) as string;
+        if (top.keys.has(key)) return join(top.path, key);
+        top.keys.add(key);
+        top.key = key;
+        expectKey = false;
+      }
+      i = j;
+    } else if (c === '{' || c === '[') {
+      const parent = stack[stack.length - 1];
+      stack.push({ object: c === '{', keys: new Set(), path: pathOf(parent), index: 0, key: null });
+      expectKey = c === '{';
+    } else if (c === '}' || c === ']') {
+      stack.pop();
+      expectKey = false;
+    } else if (c === ',') {
+      const top = stack[stack.length - 1];
+      if (top?.object) expectKey = true;
+      else if (top) top.index++;
+    }
+  }
+  return null;
 }

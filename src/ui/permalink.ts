@@ -8,7 +8,7 @@ import { composeTRS, type TRS } from '../math/transform';
 import type { Scene, XYZ } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
 import { lookAtProblem } from '../math/mat4';
-import { validateScene, formatProblem } from '../scene/validate';
+import { validateScene, formatProblem, quoteText } from '../scene/validate';
 import type { TaskId } from '../lesson/exercise';
 import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
 
@@ -87,7 +87,7 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   if (d.v !== permalinkVersion) return { ok: false, error: 'the link\'s version field does not match' };
   const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform', 'observer'];
   const unknown = Object.keys(d).filter((k) => !known.includes(k));
-  if (unknown.length) return { ok: false, error: `the link has unknown fields: ${unknown.slice(0, 5).map((k) => JSON.stringify(k.slice(0, 30))).join(', ')}` };
+  if (unknown.length) return { ok: false, error: `the link has unknown fields: ${unknown.slice(0, 5).map((k) => quoteText(k, 30)).join(', ')}` };
   const v = validateScene(d.scene);
   if (!v.ok) return { ok: false, error: `the link's scene is invalid: ${v.problems.slice(0, 3).map(formatProblem).join('; ')}` };
   if (v.scene.points.length !== 1) return { ok: false, error: 'the link must hold exactly one point' };
@@ -102,7 +102,8 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   for (const [key, allowed] of Object.entries(renderChoices)) {
     if (!allowed.includes(render[key] as string | boolean)) return { ok: false, error: `the link's render.${key} is not one of ${allowed.join(', ')}` };
   }
-  if (Object.keys(render).some((k) => !(k in renderChoices))) return { ok: false, error: 'the link\'s render settings have unknown fields' };
+  // own keys only: `in` would let constructor, toString or __proto__ through
+  if (Object.keys(render).some((k) => !Object.hasOwn(renderChoices, k))) return { ok: false, error: 'the link\'s render settings have unknown fields' };
   if (!meshes.includes(d.mesh as MeshKind)) return { ok: false, error: `the link's mesh must be one of ${meshes.join(', ')}` };
   if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return { ok: false, error: 'the link\'s detail must be 1 to 4' };
   if (!Number.isInteger(d.selectedLight) || (d.selectedLight as number) < 0 || (d.selectedLight as number) >= Math.max(1, scene.lights.length)) {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { didYouMean, formatProblem, parseSceneText, validateScene } from '../../../src/scene/validate';
+import { didYouMean, duplicateKey, formatProblem, parseSceneText, quoteName, quoteText, validateScene } from '../../../src/scene/validate';
+import { readFileSync } from 'node:fs';
 
 function base(): Record<string, unknown> {
   return {
@@ -151,5 +152,49 @@ describe('didYouMean', () => {
     expect(didYouMean('Kd', ['ka', 'kd', 'ks'])).toBe('kd');
     expect(didYouMean('positon', ['position', 'Id'])).toBe('position');
     expect(didYouMean('banana', ['position', 'Id'])).toBeUndefined();
+  });
+});
+
+describe('hostile scene text', () => {
+  const base = JSON.parse(readFileSync('examples/reflection.json', 'utf8'));
+  it('rejects a key given twice, with its path, at any depth', () => {
+    const text = JSON.stringify(base).replace('"n":', '"n": -5, "n":');
+    const r = parseSceneText(text);
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.problems.map(formatProblem)).toEqual(['material.n: is given twice (only one value is allowed)']);
+    expect(duplicateKey('{"a": [{"b": 1}, {"c": {"d": "x\\"}, \\"d\\": 1", "e": 2}}]}')).toBe(null);
+    expect(duplicateKey('{"a": [{"b": 1}, {"c": {"d": 1, "d": 2}}]}')).toBe('a[1].c.d');
+    expect(duplicateKey('{"x y": {"k": 1, "k": 2}}')).toBe('["x y"].k');
+    // the same key in sibling objects is no duplicate
+    expect(duplicateKey('[{"a": 1}, {"a": 2}]')).toBe(null);
+  });
+  it('drops a byte-order mark', () => {
+    expect(parseSceneText(`\ufeff${JSON.stringify(base)}`).ok).toBe(true);
+  });
+  it('quotes keys and values with control characters escaped', () => {
+    const r = parseSceneText(JSON.stringify({ ...base, 'a\nb\u001b[31m\u202e': 1, ambient: 'x\ny' }));
+    expect(r.ok).toBe(false);
+    if (!r.ok) {
+      const text = r.problems.map(formatProblem).join('\n');
+      expect(text.split('\n')).toHaveLength(r.problems.length);
+      expect(text).not.toMatch(/[\u0000-\u0008\u000b-\u001f\u202e]/);
+      expect(text).toContain('["a\\nb\\x1b[31m\\u202e"]: unknown key');
+      expect(text).toContain('got "x\\ny"');
+    }
+    expect(quoteText('x'.repeat(100), 10)).toBe(`"${'x'.repeat(10)}…"`);
+    expect(quoteName('plain/file.json')).toBe('plain/file.json');
+    expect(quoteName('bad\rname')).toBe('"bad\\rname"');
+  });
+  it('lists 50 of 10⁵ unknown keys with suggestions, counts the rest, and suggests nothing for a huge key', () => {
+    const many: Record<string, unknown> = { ...base };
+    for (let i = 0; i < 100_000; i++) many[`ambiant${i}`] = 1;
+    const r = parseSceneText(JSON.stringify(many));
+    expect(r.ok).toBe(false);
+    if (!r.ok) {
+      expect(r.problems).toHaveLength(51);
+      expect(r.problems[50].message).toBe('... and 99950 more problems');
+    }
+    expect(didYouMean('a'.repeat(1000), ['ambient'])).toBeUndefined();
+    expect(didYouMean('ambiant', ['ambient', 'material'])).toBe('ambient');
   });
 });

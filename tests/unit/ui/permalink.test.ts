@@ -56,10 +56,19 @@ describe('permalinks', () => {
       [(o) => { o.enabled = [true, true]; }, /enabled/],
       [(o) => { o.transform = { translate: [0, 0, 0], rotate: [0, 0, 0], scale: [3, 1, 1] }; }, /does not match/],
       [(o) => { (o.scene as { camera: { eye: number[] } }).camera.eye = [0, 0, 0]; }, /camera/],
+      // names of Object.prototype's members are no render settings (an `in` test would let them through)
+      ...(['constructor', 'toString', 'hasOwnProperty', 'valueOf'] as const).map((k): [(o: Record<string, unknown>) => void, RegExp] => [(o) => { (o.render as Record<string, unknown>)[k] = 'x'; }, /render settings have unknown fields/]),
+      [(o) => { o['a\u001b[31mb\nc'] = 1; }, /unknown fields: "a\\x1b\[31mb\\nc"/],
     ];
     for (const [f, re] of cases) {
       const d = decodeState(tamper(f), null);
       expect(d && !d.ok && d.error).toMatch(re);
     }
+    // a __proto__ key in the render settings (JSON.parse makes it an own key) is refused, and pollutes nothing
+    const hash = encodeState(s, 'lecture');
+    const text = Buffer.from(hash.slice(4), 'base64url').toString('utf8').replace('"render":{', '"render":{"__proto__":{"polluted":1},');
+    const d = decodeState(`#v1.${Buffer.from(text).toString('base64url')}`, null);
+    expect(d && !d.ok && d.error).toMatch(/render settings have unknown fields/);
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
   });
 });
