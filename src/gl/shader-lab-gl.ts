@@ -47,6 +47,9 @@ export class ShaderLabGL {
       this.lost = false;
       this.vao = null;
       this.targets = null;
+      // extensions belong to the context: a restored one has none enabled, and its float targets
+      // would be incomplete (a correct shader graded as wrong with a maximum error of 0)
+      this.floatTargets = gl.getExtension('EXT_color_buffer_float') !== null;
     });
   }
 

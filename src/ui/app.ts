@@ -67,12 +67,17 @@ export function startApp(doc: Document): App {
   const navigation = /^#[A-Za-z][\w-]*$/.test(location.hash) && doc.getElementById(location.hash.slice(1)) !== null;
   const fromLink = (navigation ? null : decodeState(location.hash, null)) ?? (saved ? decodeState(saved, null) : null);
   if (fromLink?.ok) store.replace(fromLink.state);
+  // a damaged link shows the default scene, but the scene kept from the last visit stays kept (and can be
+  // opened from the message) until the user chooses a whole scene: a preset, a file, the exercise's scene
+  const keptScene = fromLink && !fromLink.ok && saved ? decodeState(saved, null) : null;
+  const protectKept = keptScene?.ok ? store.replacements : -1;
   const $ = (id: string) => doc.getElementById(id)!;
   const messagesEl = $('messages');
 
-  const showMessage = (text: string, kind: 'error' | 'info') => {
+  // 'notice': a message about the machine (a slow frame rate) that is added below what is shown, never in place of it
+  const showMessage = (text: string, kind: 'error' | 'info' | 'notice', action?: { label: string; name: string; run: () => void }) => {
     const box = doc.createElement('div');
-    box.className = `message message-${kind}`;
+    box.className = `message message-${kind === 'notice' ? 'info' : kind}`;
     box.setAttribute('role', kind === 'error' ? 'alert' : 'status');
     const pre = doc.createElement('pre');
     pre.textContent = text; // never HTML: messages may quote user input
@@ -82,11 +87,28 @@ export function startApp(doc: Document): App {
     close.textContent = '×';
     close.setAttribute('aria-label', t(store.state.lang, 'message.close'));
     close.addEventListener('click', () => box.remove());
-    box.append(pre, close);
-    messagesEl.replaceChildren(box);
+    box.append(pre);
+    if (action) {
+      const b = doc.createElement('button');
+      b.type = 'button';
+      b.className = 'message-action';
+      b.dataset.action = action.name;
+      b.textContent = action.label;
+      b.addEventListener('click', () => { box.remove(); action.run(); });
+      box.append(b);
+    }
+    box.append(close);
+    if (kind === 'notice') messagesEl.append(box);
+    else messagesEl.replaceChildren(box);
   };
 
-  if (fromLink && !fromLink.ok) showMessage(t(store.state.lang, 'permalink.bad', { reason: fromLink.error }), 'error');
+  if (fromLink && !fromLink.ok) {
+    const l = store.state.lang;
+    if (keptScene?.ok) {
+      const state = keptScene.state;
+      showMessage(`${t(l, 'permalink.bad', { reason: fromLink.error })}\n${t(l, 'permalink.keptStays')}`, 'error', { label: t(l, 'permalink.openKept'), name: 'open-kept', run: () => store.replace(state) });
+    } else showMessage(t(l, 'permalink.bad', { reason: fromLink.error }), 'error');
+  }
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
   const view = new View3D($('view3d'), store, showMessage);
@@ -330,6 +352,8 @@ export function startApp(doc: Document): App {
   const keep = () => {
     const hash = encodeState(store.state);
     history.replaceState(null, '', hash);
+    // after a damaged link, the kept scene is not overwritten by edits of the default it showed
+    if (store.replacements === protectKept) return;
     try {
       localStorage.setItem(sceneKey, hash);
     } catch {

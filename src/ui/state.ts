@@ -192,9 +192,13 @@ export class Store {
     return this.queued.size > 0;
   }
 
+  /** how many times a whole new state was chosen (a preset, an imported file, the exercise's scene) */
+  replacements = 0;
+
   replace(next: AppState): void {
     // a whole new state makes earlier queued edits moot
     this.takeQueued();
+    this.replacements++;
     const previous = this.state;
     this.state = next;
     for (const fn of this.listeners) fn(next, previous);

@@ -67,7 +67,7 @@ export class View3D {
   /** the comparison's largest difference in 1/255, once measured */
   compareDiff: number | null = null;
 
-  constructor(container: HTMLElement, readonly store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+  constructor(container: HTMLElement, readonly store: Store, private onMessage: (text: string, kind: 'error' | 'info' | 'notice') => void) {
     this.element = container;
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'view3d-canvas';
@@ -118,7 +118,8 @@ export class View3D {
         slow = ms > 400 ? slow + 1 : 0;
         if (slow >= 3 && !told) {
           told = true;
-          this.onMessage(t(this.store.state.lang, 'view3d.slow', { ms: String(Math.round(ms)) }), 'info');
+          // added below what is shown: a slow machine must not hide a message about the link or the storage
+          this.onMessage(t(this.store.state.lang, 'view3d.slow', { ms: String(Math.round(ms)) }), 'notice');
         }
       };
     } catch {

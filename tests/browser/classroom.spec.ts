@@ -261,6 +261,45 @@ test('malformed links give a message and the default scene; nothing is inserted 
   }
 });
 
+test('a damaged link leaves the scene kept from the last visit alone until another scene is chosen, and offers to open it', async ({ page }) => {
+  // the last visit: n = 77, kept in localStorage
+  await page.locator('[data-param="n-value"]').fill('77');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  const keptN = async () => {
+    const d = decodeState((await page.evaluate(() => localStorage.getItem('phong-lab.scene.v1'))) ?? '', null);
+    return d?.ok ? d.state.material.n : null;
+  };
+  await expect.poll(keptN).toBe(77);
+  const kept = await page.evaluate(() => localStorage.getItem('phong-lab.scene.v1'));
+  // a damaged link: the default scene, a message; then the student works with the default for a while
+  await page.goto('about:blank');
+  await page.goto('/#v1.eyJ2IjoxLCJzY2VuZSI6');
+  await settle(page);
+  await expect(page.locator('.message-error')).toContainText('bleibt gespeichert');
+  expect((await appState(page)).material.n).not.toBe(77);
+  await page.locator('[data-param="n-value"]').fill('5');
+  await page.locator('[data-param="n-value"]').press('Enter');
+  await page.waitForTimeout(800);
+  expect(await page.evaluate(() => localStorage.getItem('phong-lab.scene.v1'))).toBe(kept);
+  // reopening the app (no link) gives the kept scene
+  await page.goto('about:blank');
+  await page.goto('/');
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(77);
+  // the message's button opens the kept scene, by keyboard
+  await page.goto('about:blank');
+  await page.goto('/#v1.eyJ2IjoxLCJzY2VuZSI6');
+  await settle(page);
+  await page.locator('.message-error [data-action="open-kept"]').focus();
+  await page.keyboard.press('Enter');
+  await settle(page);
+  expect((await appState(page)).material.n).toBe(77);
+  // a scene chosen on purpose (a preset) is kept again
+  await page.locator('#preset').selectOption('reflection');
+  await settle(page);
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('phong-lab.scene.v1'))).not.toBe(kept);
+});
+
 test('presenter mode shows the QR code of the projected state: uqr\'s modules for the permalink, and the link opens the same state', async ({ page, browser }) => {
   await choosePreset(page, 'fiveLights');
   await page.locator('[data-param="n-value"]').fill('11');

@@ -235,13 +235,15 @@ test('a very slow machine gets a notice with what helps', async ({ page }) => {
       return original.apply(this, a);
     };
   });
-  await page.goto('/');
+  // a damaged link: its message must stay readable when the notice comes
+  await page.goto('/#v9.abc');
   await page.waitForFunction(() => (window as unknown as { phongLab?: unknown }).phongLab !== undefined);
   for (let i = 0; i < 4; i++) {
     await page.evaluate(() => (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void } } }).phongLab.store.update((d) => { d.material.n += 1; }));
     await page.waitForTimeout(700);
   }
   await expect(page.locator('.message-info')).toContainText('ms pro Bild', { timeout: 15_000 });
+  await expect(page.locator('.message-error')).toContainText('Link');
 });
 
 /** The same sphere scene with every length multiplied by k (attenuation per length and per length², when on). */

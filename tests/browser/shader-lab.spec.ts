@@ -212,3 +212,24 @@ test('a stage link opens that stage without an error and keeps the saved scene',
   await expect(page.locator('.message-error')).toHaveCount(0);
   expect(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { material: { n: number } } } } }).phongLab.store.state.material.n)).toBe(7);
 });
+
+test('after its context is lost and restored, the lab grades a correct shader as correct again (extensions enabled anew)', async ({ page }) => {
+  await openStage(page, 2);
+  await type(page, stages[1].solution);
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+  const restored = await page.evaluate(async () => {
+    const lab = await (window as unknown as { phongLab: { loadShaderLab(): Promise<{ lab: { gl: WebGL2RenderingContext; canvas: HTMLCanvasElement } | null }> } }).phongLab.loadShaderLab();
+    const gl = lab.lab!.gl;
+    const ext = gl.getExtension('WEBGL_lose_context')!;
+    const back = new Promise<boolean>((res) => gl.canvas.addEventListener('webglcontextrestored', () => res(true), { once: true }));
+    ext.loseContext();
+    await new Promise((res) => setTimeout(res, 50));
+    ext.restoreContext();
+    return Promise.race([back, new Promise<boolean>((res) => setTimeout(() => res(false), 5000))]);
+  });
+  expect(restored).toBe(true);
+  // the same lab object, its context restored: compile the correct code again
+  await page.locator('.lab-tools [data-action="compile"]').click();
+  await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+  expect(Number(await page.locator('.lab-metrics').getAttribute('data-max'))).toBeLessThanOrEqual(0.5);
+});

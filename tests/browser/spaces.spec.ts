@@ -65,6 +65,8 @@ const canvasPixels = (page: import('@playwright/test').Page) => page.evaluate(()
 });
 
 test('normals × M changes a non-uniformly scaled sphere and leaves a uniformly scaled one unchanged', async ({ page }) => {
+  // several full-canvas pixel read-backs: about 45 s on SwiftShader, more on a busy machine
+  test.setTimeout(150_000);
   await choosePreset(page, 'scaled');
   const select = page.locator('#normal-controls select');
   const right = await canvasPixels(page);
