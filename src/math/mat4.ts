@@ -144,12 +144,6 @@ export function mat3Cofactor(out: Mat3, a: ReadonlyMat3): Mat3 {
   return out;
 }
 
-function maxAbs9(a: ReadonlyMat3): number {
-  let m = 0;
-  for (let i = 0; i < 9; i++) m = Math.max(m, Math.abs(a[i]));
-  return m;
-}
-
 const tmp9 = new Float64Array(9);
 
 /**
@@ -170,29 +164,61 @@ export function normalMatrix(out: Mat3, T: ReadonlyMat4): number {
   return det;
 }
 
+/** The power of two nearest above |x| (exact to divide by), or 0 for 0. */
+function pow2Above(x: number): number {
+  if (x === 0) return 0;
+  return 2 ** Math.ceil(Math.log2(x));
+}
+
+const rowScale = new Float64Array(3);
+const colScale = new Float64Array(3);
+
 /**
- * A positive multiple of the normal matrix (T^T)^-1, safe for lighting: the
- * cofactor matrix of the scaled 3×3, times sign(det). Normals transformed
- * by it point the same way as with (T^T)^-1 (also for mirroring T, where
- * det < 0), but no division by a tiny determinant can overflow, and scales
- * from 1e-100 to 1e100 stay representable. Returns the determinant of the
- * scaled matrix: 0 means T is singular (flag `degenerate-normal`).
+ * A positive multiple of the normal matrix (T^T)^-1, safe for lighting.
+ * The 3×3 A of T is equilibrated first, A = D_r · B · D_c, with D_r and D_c
+ * diagonal powers of two that bring every row and column of B to about 1;
+ * then (A^T)^-1 = D_r^-1 · (B^T)^-1 · D_c^-1, and (B^T)^-1 is cof(B)/det(B).
+ * So a model like diag(1e150, 1e-150, 1) (determinant 1) or a rotation of it
+ * keeps its normals, where one common scale would underflow det to 0. The
+ * result is divided by its largest entry (no entry above 1, so float32 can
+ * take it) and signed by det (mirroring T keeps outward normals outward).
+ * Returns det(B): 0 means T is singular (flag `degenerate-normal`).
  */
 export function normalMatrixDirection(out: Mat3, T: ReadonlyMat4): number {
   const a = mat3FromMat4(tmp9, T);
-  const m = maxAbs9(a);
-  if (m === 0 || !Number.isFinite(m)) {
+  const zero = (det: number) => {
     for (let i = 0; i < 9; i++) out[i] = 0;
-    return m === 0 ? 0 : NaN;
+    return det;
+  };
+  if (!a.every(Number.isFinite)) return zero(NaN);
+  // rows (r) then columns (c) of the column-major a[c * 3 + r]
+  for (let r = 0; r < 3; r++) {
+    rowScale[r] = pow2Above(Math.max(Math.abs(a[r]), Math.abs(a[3 + r]), Math.abs(a[6 + r])));
+    if (rowScale[r] === 0) return zero(0);
+    for (let c = 0; c < 3; c++) a[c * 3 + r] /= rowScale[r];
   }
-  for (let i = 0; i < 9; i++) a[i] /= m;
+  for (let c = 0; c < 3; c++) {
+    colScale[c] = pow2Above(Math.max(Math.abs(a[c * 3]), Math.abs(a[c * 3 + 1]), Math.abs(a[c * 3 + 2])));
+    if (colScale[c] === 0) return zero(0);
+    for (let r = 0; r < 3; r++) a[c * 3 + r] /= colScale[c];
+  }
   const det = mat3Determinant(a);
-  if (det === 0) {
-    for (let i = 0; i < 9; i++) out[i] = 0;
-    return 0;
-  }
+  if (det === 0 || !Number.isFinite(det)) return zero(det === 0 ? 0 : NaN);
   mat3Cofactor(out, a);
-  if (det < 0) for (let i = 0; i < 9; i++) out[i] = -out[i];
+  // D_r^-1 · cof(B) · D_c^-1: entry (r, c) divided by rowScale[r] and colScale[c]
+  for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) out[c * 3 + r] /= rowScale[r] * colScale[c];
+  let m = 0;
+  for (let i = 0; i < 9; i++) m = Math.max(m, Math.abs(out[i]));
+  if (!(m > 0) || !Number.isFinite(m)) {
+    // the scales' product over- or underflowed: divide in two steps
+    mat3Cofactor(out, a);
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) out[c * 3 + r] = out[c * 3 + r] / rowScale[r] / colScale[c];
+    m = 0;
+    for (let i = 0; i < 9; i++) m = Math.max(m, Math.abs(out[i]));
+    if (!(m > 0) || !Number.isFinite(m)) return zero(0);
+  }
+  const k = (det < 0 ? -1 : 1) / m;
+  for (let i = 0; i < 9; i++) out[i] *= k;
   return det;
 }
 

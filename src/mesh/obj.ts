@@ -136,7 +136,8 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
       if (!ok) continue;
       faceStarts.push(corners.length);
       faceLines.push(lineNo);
-      corners.push(...faceCorners);
+      // a loop, not push(...faceCorners): one polygon may have 10⁶ corners, beyond the engine's argument limit
+      for (let k = 0; k < faceCorners.length; k++) corners.push(faceCorners[k]);
     } else if (/^(vt|vp|o|g|s|usemtl|mtllib|l|p|cstype|deg|curv|surf|parm|end|bevel|c_interp|d_interp|lod|shadow_obj|trace_obj)$/.test(keyword)) {
       statements++;
     } else {

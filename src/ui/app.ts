@@ -77,7 +77,8 @@ export function startApp(doc: Document): App {
   // 'notice': a message about the machine (a slow frame rate) that is added below what is shown, never in place of it
   const showMessage = (text: string, kind: 'error' | 'info' | 'notice', action?: { label: string; name: string; run: () => void }) => {
     const box = doc.createElement('div');
-    box.className = `message message-${kind === 'notice' ? 'info' : kind}`;
+    // a notice floats at the bottom of the window: it must not push the page (the 3D view) below the fold
+    box.className = kind === 'notice' ? 'message message-info message-notice' : `message message-${kind}`;
     box.setAttribute('role', kind === 'error' ? 'alert' : 'status');
     const pre = doc.createElement('pre');
     pre.textContent = text; // never HTML: messages may quote user input

@@ -238,12 +238,16 @@ test('a very slow machine gets a notice with what helps', async ({ page }) => {
   // a damaged link: its message must stay readable when the notice comes
   await page.goto('/#v9.abc');
   await page.waitForFunction(() => (window as unknown as { phongLab?: unknown }).phongLab !== undefined);
+  const viewTop = () => page.evaluate(() => document.querySelector('.panel-view')!.getBoundingClientRect().top);
+  const before = await viewTop();
   for (let i = 0; i < 4; i++) {
     await page.evaluate(() => (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void } } }).phongLab.store.update((d) => { d.material.n += 1; }));
     await page.waitForTimeout(700);
   }
   await expect(page.locator('.message-info')).toContainText('ms pro Bild', { timeout: 15_000 });
   await expect(page.locator('.message-error')).toContainText('Link');
+  // the notice floats: the 3D view stays where it was (a notice on a slow projector must not push it below the fold)
+  expect(await viewTop()).toBe(before);
 });
 
 /** The same sphere scene with every length multiplied by k (attenuation per length and per length², when on). */

@@ -76,6 +76,32 @@ describe('normal matrices', () => {
     }
   });
 
+  it('keep the normals of extreme but invertible models: diag(1e150, 1e-150, 1), rotated before or after', () => {
+    // rotation about z by 30°: R, and R^-T = R
+    const c = Math.cos(Math.PI / 6), s = Math.sin(Math.PI / 6);
+    const R = [c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+    const D = diag(1e150, 1e-150, 1);
+    const Dinv = [1e-150, 1e150, 1];
+    const n = [0.3, 0.5, 0.8];
+    const rot = (v: number[]) => [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]];
+    const unit = (v: number[]) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
+    // (T^T)^-1 n for T = D, R·D and D·R, worked out by hand
+    const cases: Array<[string, Mat4, number[]]> = [
+      ['D', D, unit(n.map((x, i) => x * Dinv[i]))],
+      ['R·D', mat4Multiply(mat4Identity(), R, D), unit(rot(n.map((x, i) => x * Dinv[i])))],
+      ['D·R', mat4Multiply(mat4Identity(), D, R), unit(rot(n).map((x, i) => x * Dinv[i]))],
+    ];
+    for (const [name, T, expected] of cases) {
+      const M = new Array<number>(9);
+      const det = normalMatrixDirection(M, T);
+      expect(det, name).not.toBe(0);
+      expect(det, name).toBeGreaterThan(0);
+      expect(M.every((x) => Number.isFinite(x) && Math.abs(x) <= 1), name).toBe(true);
+      const N = unit(Array.from(mat3TransformVec3(vec3(), M, n as unknown as Parameters<typeof mat3TransformVec3>[2])));
+      for (let i = 0; i < 3; i++) expect(N[i], `${name}[${i}]`).toBeCloseTo(expected[i], 12);
+    }
+  });
+
   it('normalMatrixDirection is a positive multiple of (T^T)^-1 (property)', () => {
     const entry = fc.integer({ min: -1000, max: 1000 }).map((i) => i / 100);
     fc.assert(

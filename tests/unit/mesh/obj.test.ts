@@ -96,3 +96,21 @@ describe('fitToUnitSphere', () => {
     expect(Array.from(m.positions.slice(0, 3)).map((x) => +x.toFixed(6))).toEqual([-0.707107, -0.707107, 0]);
   });
 });
+
+describe('one polygon with very many corners', () => {
+  it('a convex face of 200 000 vertices is fan-triangulated without recursion or argument spreading', () => {
+    const n = 200_000;
+    const lines: string[] = [];
+    for (let i = 0; i < n; i++) lines.push(`v ${Math.cos((2 * Math.PI * i) / n)} ${Math.sin((2 * Math.PI * i) / n)} 0`);
+    const face = ['f'];
+    for (let i = 1; i <= n; i++) face.push(String(i));
+    lines.push(face.join(' '));
+    const r = parseObj(lines.join('\n'));
+    expect(r.ok).toBe(true);
+    if (r.ok) {
+      expect(r.triangles).toBe(n - 2);
+      const fitted = fitToUnitSphere(r.mesh);
+      expect(fitted.positions.every(Number.isFinite)).toBe(true);
+    }
+  });
+});
