@@ -4,5 +4,8 @@ export default defineConfig({
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    // property tests over 1000 seeds and 200k-vertex meshes take 1–3 s alone and over 5 s (vitest's default)
+    // on a loaded machine; a slow machine is no failure (timings are for bench/, not for tests)
+    testTimeout: 30_000,
   },
 });
