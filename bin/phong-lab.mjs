@@ -7,8 +7,7 @@ import { register } from 'tsx/esm/api';
 
 register();
 const { run } = await import('../src/cli/main.ts');
-const ioModule = await import('../src/cli/io.ts');
-const { OutputClosed, WriteError, decodeText, readBounded } = ioModule;
+const { OutputClosed, WriteError, decodeText, readBounded, writeAll } = await import('../src/cli/io.ts');
 const { limits } = await import('../src/scene/types.ts');
 
 const fail = (line, code) => {
@@ -18,7 +17,8 @@ const fail = (line, code) => {
 let code;
 try {
   code = run(process.argv.slice(2), {
-    stdout: (text) => writeAllOut(text),
+    // synchronous writes: an error is thrown here (not an unhandled 'error' event later)
+    stdout: (text) => writeAll(1, text),
     stderr: (text) => { try { process.stderr.write(text); } catch { /* nothing left to tell */ } },
     readStdin: () => decodeText(readBounded(0, limits.maxFileBytes)),
   });
@@ -28,9 +28,3 @@ try {
   fail(`internal error: ${e instanceof Error ? e.message : String(e)}${process.env.PHONG_LAB_DEBUG ? `\n${e?.stack ?? ''}` : ''}`, 1);
 }
 process.exitCode = code;
-
-function writeAllOut(text) {
-  // synchronous writes: an error is thrown here (not an unhandled 'error' event later)
-  const { writeAll } = ioModule;
-  writeAll(1, text);
-}

@@ -49,20 +49,12 @@ export function run(argv: readonly string[], io: CliIO): number {
   let lang: TableLanguage = 'de';
   for (let i = 0; i < rest.length; i++) {
     const a = rest[i];
+    const langOpt = option(rest, i, '--lang');
     if (a === '--table') table = true;
-    else if (a === '--lang') {
-      const v = rest[++i];
-      if (v !== 'de' && v !== 'en') {
-        io.stderr(`--lang: must be de or en, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`);
-        return 2;
-      }
-      lang = v;
-    } else if (a.startsWith('--lang=')) {
-      const v = a.slice('--lang='.length);
-      if (v !== 'de' && v !== 'en') {
-        io.stderr(`--lang: must be de or en, got ${JSON.stringify(v)}\n`);
-        return 2;
-      }
+    else if (langOpt) {
+      i = langOpt.next;
+      const v = languageOf(langOpt.value, io);
+      if (!v) return 2;
       lang = v;
     } else if (a.startsWith('-') && a !== '-') {
       io.stderr(`unknown option "${a}"\n${usage}\n`);
@@ -106,6 +98,13 @@ function option(args: readonly string[], i: number, name: string): { value: stri
   return null;
 }
 
+/** The value of --lang, or null with the message written (for solve and sheet alike). */
+function languageOf(v: string | undefined, io: CliIO): TableLanguage | null {
+  if (v === 'de' || v === 'en') return v;
+  io.stderr(`--lang: must be de or en, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`);
+  return null;
+}
+
 function runSheet(args: readonly string[], io: CliIO): number {
   let seeds = 'lecture';
   let lang: TableLanguage = 'de';
@@ -123,8 +122,9 @@ function runSheet(args: readonly string[], io: CliIO): number {
       if (v === undefined) { io.stderr('--seeds: missing the task numbers (for example 1-30)\n'); return 2; }
       seeds = v;
     } else if (langOpt) {
-      if (v !== 'de' && v !== 'en') { io.stderr(`--lang: must be de or en, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`); return 2; }
-      lang = v;
+      const l = languageOf(v, io);
+      if (!l) return 2;
+      lang = l;
     } else {
       if (v !== 'both' && v !== 'tasks' && v !== 'key') { io.stderr(`--part: must be both, tasks or key, got ${v === undefined ? 'nothing' : JSON.stringify(v)}\n`); return 2; }
       part = v;

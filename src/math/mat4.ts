@@ -205,18 +205,16 @@ export function normalMatrixDirection(out: Mat3, T: ReadonlyMat4): number {
   const det = mat3Determinant(a);
   if (det === 0 || !Number.isFinite(det)) return zero(det === 0 ? 0 : NaN);
   mat3Cofactor(out, a);
-  // D_r^-1 · cof(B) · D_c^-1: entry (r, c) divided by rowScale[r] and colScale[c]
-  for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) out[c * 3 + r] /= rowScale[r] * colScale[c];
+  // D_r^-1 · cof(B) · D_c^-1: entry (r, c) divided by rowScale[r], then by colScale[c] (two exact
+  // divisions by powers of two; their product could over- or underflow)
   let m = 0;
-  for (let i = 0; i < 9; i++) m = Math.max(m, Math.abs(out[i]));
-  if (!(m > 0) || !Number.isFinite(m)) {
-    // the scales' product over- or underflowed: divide in two steps
-    mat3Cofactor(out, a);
-    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) out[c * 3 + r] = out[c * 3 + r] / rowScale[r] / colScale[c];
-    m = 0;
-    for (let i = 0; i < 9; i++) m = Math.max(m, Math.abs(out[i]));
-    if (!(m > 0) || !Number.isFinite(m)) return zero(0);
+  for (let c = 0; c < 3; c++) {
+    for (let r = 0; r < 3; r++) {
+      out[c * 3 + r] = out[c * 3 + r] / rowScale[r] / colScale[c];
+      m = Math.max(m, Math.abs(out[c * 3 + r]));
+    }
   }
+  if (!(m > 0) || !Number.isFinite(m)) return zero(0);
   const k = (det < 0 ? -1 : 1) / m;
   for (let i = 0; i < 9; i++) out[i] *= k;
   return det;

@@ -299,34 +299,43 @@ function jsonErrorText(text: string, e: unknown): string {
  * object keeps the keys it has seen.
  */
 export function duplicateKey(text: string): string | null {
-  type Frame = { object: boolean; keys: Set<string>; path: string; index: number; key: string | null };
-  const stack: Frame[] = [];
+  // each open array or object, with where it sits in its parent; a path is only spelled out for a duplicate
+  type Frame = { keys: Set<string> | null; parent: Frame | null; at: string | number | null; index: number; key: string | null };
+  // iterative: a duplicate may sit 10⁵ levels deep
+  const pathTo = (f: Frame | null): string => {
+    const chain: Array<string | number> = [];
+    for (let g = f; g && g.at !== null; g = g.parent) chain.push(g.at);
+    let path = '';
+    for (let k = chain.length - 1; k >= 0; k--) {
+      const at = chain[k];
+      path = typeof at === 'number' ? `${path}[${at}]` : join(path, at);
+    }
+    return path;
+  };
+  let top = null as Frame | null;
   let expectKey = false;
-  const pathOf = (f: Frame | undefined) => !f ? '' : f.object ? (f.key === null ? f.path : join(f.path, f.key)) : `${f.path}[${f.index}]`;
   for (let i = 0; i < text.length; i++) {
     const c = text[i];
     if (c === '"') {
       let j = i + 1;
       while (text[j] !== '"') j += text[j] === '\\' ? 2 : 1;
-      const top = stack[stack.length - 1];
-      if (expectKey && top?.object) {
+      if (expectKey && top?.keys) {
         const key = JSON.parse(text.slice(i, j + 1)) as string;
-        if (top.keys.has(key)) return join(top.path, key);
+        if (top.keys.has(key)) return join(pathTo(top), key);
         top.keys.add(key);
         top.key = key;
         expectKey = false;
       }
       i = j;
     } else if (c === '{' || c === '[') {
-      const parent = stack[stack.length - 1];
-      stack.push({ object: c === '{', keys: new Set(), path: pathOf(parent), index: 0, key: null });
+      const at: string | number | null = !top ? null : top.keys ? top.key : top.index;
+      top = { keys: c === '{' ? new Set() : null, parent: top, at, index: 0, key: null };
       expectKey = c === '{';
     } else if (c === '}' || c === ']') {
-      stack.pop();
+      top = top?.parent ?? null;
       expectKey = false;
     } else if (c === ',') {
-      const top = stack[stack.length - 1];
-      if (top?.object) expectKey = true;
+      if (top?.keys) expectKey = true;
       else if (top) top.index++;
     }
   }

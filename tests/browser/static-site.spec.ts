@@ -64,6 +64,24 @@ test.afterEach(() => {
   build = 1;
 });
 
+/** The page is up: the equation typeset in its bundled font, the 3D view drawn and the sphere's centre lit. */
+async function expectPageUp(page: import('@playwright/test').Page): Promise<void> {
+  await expect(page.locator('#equation .katex-display')).toBeVisible();
+  await page.waitForFunction(() => {
+    const r = (window as unknown as { phongLab?: { view: { renderer: { stats: { frames: number }; pending: boolean } | null } } }).phongLab?.view.renderer;
+    return !!r && r.stats.frames > 0 && !r.pending;
+  });
+  await page.evaluate(() => document.fonts.ready);
+  expect(await page.evaluate(() => document.fonts.check('20px KaTeX_Main'))).toBe(true);
+  const lit = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
+    const px = r.readCanvas();
+    const i = (Math.floor(r.canvas.height / 2) * r.canvas.width + Math.floor(r.canvas.width / 2)) * 4;
+    return px[i] + px[i + 1] + px[i + 2];
+  });
+  expect(lit).toBeGreaterThan(100);
+}
+
 test('the built site works from a sub-path with no request to any other origin', async ({ page }) => {
   const blocked: string[] = [];
   const failed: string[] = [];
@@ -87,21 +105,7 @@ test('the built site works from a sub-path with no request to any other origin',
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto(base);
-  await expect(page.locator('#equation .katex-display')).toBeVisible();
-  await page.waitForFunction(() => {
-    const r = (window as unknown as { phongLab?: { view: { renderer: { stats: { frames: number }; pending: boolean } | null } } }).phongLab?.view.renderer;
-    return !!r && r.stats.frames > 0 && !r.pending;
-  });
-  await page.evaluate(() => document.fonts.ready);
-  expect(await page.evaluate(() => document.fonts.check('20px KaTeX_Main'))).toBe(true);
-  // the sphere is drawn: the canvas centre is lit
-  const lit = await page.evaluate(() => {
-    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
-    const px = r.readCanvas();
-    const i = (Math.floor(r.canvas.height / 2) * r.canvas.width + Math.floor(r.canvas.width / 2)) * 4;
-    return px[i] + px[i + 1] + px[i + 2];
-  });
-  expect(lit).toBeGreaterThan(100);
+  await expectPageUp(page);
   // a tour under the Content Security Policy: the shader lab compiles, the exercise grades, presenter mode
   await page.locator('.lab-tools [data-action="compile"]').click();
   // graded (the untouched starting code is graded into the neutral state)
@@ -157,21 +161,8 @@ test('after the first visit the site works offline: the page, its fonts, the 3D 
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.reload();
-  await expect(page.locator('#equation .katex-display')).toBeVisible();
-  await page.waitForFunction(() => {
-    const r = (window as unknown as { phongLab?: { view: { renderer: { stats: { frames: number }; pending: boolean } | null } } }).phongLab?.view.renderer;
-    return !!r && r.stats.frames > 0 && !r.pending;
-  });
+  await expectPageUp(page);
   expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
-  await page.evaluate(() => document.fonts.ready);
-  expect(await page.evaluate(() => document.fonts.check('20px KaTeX_Main'))).toBe(true);
-  const lit = await page.evaluate(() => {
-    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
-    const px = r.readCanvas();
-    const i = (Math.floor(r.canvas.height / 2) * r.canvas.width + Math.floor(r.canvas.width / 2)) * 4;
-    return px[i] + px[i + 1] + px[i + 2];
-  });
-  expect(lit).toBeGreaterThan(100);
   // the exercise chunk came from the cache, and a stage link (a navigation with a query) opens the lazily loaded shader lab
   await page.waitForFunction(() => (window as unknown as { phongLab: { exercise: unknown } }).phongLab.exercise !== null);
   await page.goto(`${base}?stage=2#shader-lab`);

@@ -198,3 +198,11 @@ describe('hostile scene text', () => {
     expect(didYouMean('ambiant', ['ambient', 'material'])).toBe('ambient');
   });
 });
+
+describe('duplicateKey deep down', () => {
+  it('names a duplicate 10⁵ levels deep without recursion', () => {
+    const depth = 100_000;
+    const text = `${'['.repeat(depth)}{"a": 1, "a": 2}${']'.repeat(depth)}`;
+    expect(duplicateKey(text)).toBe(`${'[0]'.repeat(depth)}.a`);
+  });
+});
