@@ -30,7 +30,7 @@ void main() {
   if (u_renormalize) N = len > 0.0 ? N / len : vec3(0.0);
   if (u_flipBackFaces && !gl_FrontFacing) N = -N;
 #if SHADING == 2
-  vec3 I = lighting(v_position, N);
+  vec3 I = lighting(v_position, N, u_renormalize);
 #else
   vec3 I = v_color;
 #endif

@@ -43,7 +43,7 @@ void main() {
   vec3 Plit = P.xyz;
 #endif
   vec3 Nlit = u_renormalize ? (len > 0.0 ? v_normal / len : vec3(0.0)) : v_normal;
-  v_color = lighting(Plit, Nlit);
+  v_color = lighting(Plit, Nlit, u_renormalize);
 #endif
   gl_Position = u_projection * P;
 }

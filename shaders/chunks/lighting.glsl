@@ -61,29 +61,35 @@ float attenuation(vec3 c, float d) {
 // for unit a and b, 1 − a·b = |a − b|²/2 keeps full precision where a·b
 // rounds to 1, and for small s, log(1 − s) = −2·atanh(u) with
 // u = s/(2 − s) comes from a short series (u < 1/15, remainder < 1e-11).
-// n = 0 gives 1 (0^0 = 1); s ≥ 1 (cos α ≤ 0) gives 0. Written with selects
+// n = 0 gives 1 (0^0 = 1); s ≥ 1 (cos α ≤ 0) gives 0; s < 0 (cos α > 1, only
+// for an un-normalised normal) gives the power above 1. Written with selects
 // instead of branches: GPUs and SwiftShader run both sides anyway.
 float powOneMinus(float s, float n) {
   float u = s / (2.0 - s);
   float u2 = u * u;
   float series = -2.0 * u * (1.0 + u2 * (1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (1.0 / 7.0))));
-  float logc = s < 0.125 ? series : log(max(1.0 - s, 1e-30));
+  float logc = abs(s) < 0.125 ? series : log(max(1.0 - s, 1e-30));
   float r = s >= 1.0 ? 0.0 : exp(n * logc);
   return n == 0.0 ? 1.0 : r;
 }
 
-// max(0, a·b)^n for unit a, b; the naive form is kept to show the difference
-float specularPower(vec3 a, vec3 b, float n) {
+// max(0, a·b)^n for unit b, and unit a where unitA (else a as it is); the
+// naive form is kept to show the difference
+float specularPower(vec3 a, vec3 b, float n, bool unitA) {
   if (USE_NAIVE_POW) {
     if (n == 0.0) return 1.0;   // GLSL leaves pow(0, 0) undefined
     return pow(max(0.0, dot(a, b)), n);
   }
   vec3 diff = a - b;
-  return powOneMinus(0.5 * dot(diff, diff), n);
+  float s = 0.5 * dot(diff, diff);
+  // 1 − a·b = |a − b|²/2 only for unit a: an un-normalised a adds (1 − |a|²)/2
+  if (!unitA) s += 0.5 * (1.0 - dot(a, a));
+  return powOneMinus(s, n);
 }
 
-// I at camera-space point P with unit normal N
-vec3 lighting(vec3 P, vec3 N) {
+// I at camera-space point P with normal N: unit where unitN, else used as it
+// is (the pitfall of not normalising after the transformation)
+vec3 lighting(vec3 P, vec3 N, bool unitN) {
   vec3 I = vec3(0.0);
 #if HAS_AMBIENT
   I += TERM_AMBIENT * u_Ia * u_ka;
@@ -113,10 +119,10 @@ vec3 lighting(vec3 P, vec3 N) {
     float factor;
     if (USE_BLINN) {
       vec3 H = normalize(L + V);
-      factor = specularPower(N, H, u_n);
+      factor = specularPower(N, H, u_n, unitN);
     } else {
       vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) : 2.0 * N * NdotL - L;
-      factor = specularPower(R, V, u_n);
+      factor = specularPower(R, V, u_n, unitN);
     }
     // gated mode: no highlight where the light is behind the surface
     float gate = (USE_GATED && NdotL <= 0.0) ? 0.0 : 1.0;

@@ -30,7 +30,7 @@ export function referenceSetup(scene: RenderScene, options: RenderOptions) {
     Is: l.Is,
     attenuation: l.attenuation,
   }));
-  const lighting: LightingOptions = { ...scene.options, highlight: options.reflectionModel === 'blinn' ? 'blinn' : 'phong' };
+  const lighting: LightingOptions = { ...scene.options, highlight: options.reflectionModel === 'blinn' ? 'blinn' : 'phong', renormalize: options.renormalize };
   const terms = options.terms;
   const useAmbient = terms === 'full' || terms === 'ambient';
   const useDiffuse = terms !== 'ambient' && terms !== 'specular';

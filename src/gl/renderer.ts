@@ -9,7 +9,7 @@
  * identical pixels. Nothing is drawn unless something changed.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { lookAt, mat4Identity, mat4Invert, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lookAt, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
 import type { Mesh } from '../mesh/types';
 import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
@@ -642,7 +642,7 @@ export class Renderer {
       nm[0] = mv[0]; nm[1] = mv[1]; nm[2] = mv[2]; nm[3] = mv[4]; nm[4] = mv[5]; nm[5] = mv[6]; nm[6] = mv[8]; nm[7] = mv[9]; nm[8] = mv[10];
     } else if (!this.options.renormalize) {
       // without re-normalisation the length matters: the exact (T^T)^-1
-      if (normalMatrix(nm, mv) === 0) normalMatrixDirection(nm, mv);
+      normalMatrixWithLength(nm, mv);
     } else {
       normalMatrixDirection(nm, mv);
     }

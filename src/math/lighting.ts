@@ -28,6 +28,14 @@ export interface LightingOptions {
    * max(0, N·H)^n with H = normalize(L + V), for comparison in the renderer.
    */
   highlight?: 'phong' | 'blinn';
+  /**
+   * `true` (default): N is normalised before use. `false`: the pitfall of
+   * forgetting to normalise after the transformation, N is used as given, so
+   * N·L, R·V (R from that N) and N·H may leave [−1, 1] and the factors may
+   * exceed 1, as in a shader that skips normalize(). Zero or non-finite N is
+   * still degenerate; factors and terms saturate at Number.MAX_VALUE.
+   */
+  renormalize?: boolean;
 }
 
 export const defaultOptions: Readonly<LightingOptions> = { specular: 'lecture', reflect: 'lecture' };
@@ -105,7 +113,7 @@ export interface LightTerm {
 }
 
 export interface PointShading {
-  /** unit normal in camera coordinates, (0,0,0) if degenerate */
+  /** unit normal in camera coordinates (as given with renormalize: false), (0,0,0) if degenerate */
   N: Vec3;
   /** unit vector to the eye, (0,0,0) if the eye is at the point */
   V: Vec3;
@@ -137,6 +145,11 @@ export function createPointShading(lightCount: number): PointShading {
 // plain float and does not box a mix of small integers and doubles per call
 function clampCosine(c: number): number {
   return Number.isNaN(c) ? 0 : Math.min(1, Math.max(-1, c));
+}
+
+/** A product of a non-unit N with a unit vector: NaN is 0, the rest saturates at ±Number.MAX_VALUE. */
+function boundedProduct(c: number): number {
+  return Number.isNaN(c) ? 0 : Math.min(Number.MAX_VALUE, Math.max(-Number.MAX_VALUE, c));
 }
 
 /**
@@ -200,9 +213,12 @@ export function evaluateLight(
   }
 
   const L = out.L;
-  const NdotL = clampCosine(dot(N, L));
+  // a unit N gives cosines in [−1, 1]; an un-normalised one (renormalize: false) does not
+  const unit = options.renormalize !== false;
+  const upTo = unit ? 1 : Number.MAX_VALUE;
+  const NdotL = unit ? clampCosine(dot(N, L)) : boundedProduct(dot(N, L));
   out.NdotL = NdotL;
-  out.diffuseFactor = diffuseFactor(NdotL);
+  out.diffuseFactor = diffuseFactor(NdotL, upTo);
 
   if (options.reflect === 'glsl') reflectGLSLFromL(out.R, N, L);
   else reflectLecture(out.R, N, L);
@@ -211,22 +227,28 @@ export function evaluateLight(
     out.RdotV = 0;
     out.specularFactor = 0;
   } else {
-    out.RdotV = clampCosine(dot(out.R, V));
+    out.RdotV = unit ? clampCosine(dot(out.R, V)) : boundedProduct(dot(out.R, V));
     let cosine = out.RdotV;
     if (options.highlight === 'blinn') {
       const H = out.H;
       set(H, L[0] + V[0], L[1] + V[1], L[2] + V[2]);
       normalize(H, H); // L = −V leaves no half vector: H = 0, N·H = 0
-      out.NdotH = cosine = clampCosine(dot(N, H));
+      out.NdotH = cosine = unit ? clampCosine(dot(N, H)) : boundedProduct(dot(N, H));
     }
-    out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(cosine, material.n);
+    out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(cosine, material.n, upTo);
   }
 
   const fd = out.fatt * out.diffuseFactor;
   const fs = out.fatt * out.specularFactor;
   const Id = light.Id, Is = light.Is, kd = material.kd, ks = material.ks;
-  set(out.diffuse, fd * Id[0] * kd[0], fd * Id[1] * kd[1], fd * Id[2] * kd[2]);
-  set(out.specular, fs * Is[0] * ks[0], fs * Is[1] * ks[1], fs * Is[2] * ks[2]);
+  if (unit) {
+    set(out.diffuse, fd * Id[0] * kd[0], fd * Id[1] * kd[1], fd * Id[2] * kd[2]);
+    set(out.specular, fs * Is[0] * ks[0], fs * Is[1] * ks[1], fs * Is[2] * ks[2]);
+  } else {
+    // factors up to Number.MAX_VALUE: I·k first (finite), so 0 stays 0 and nothing is ∞·0
+    set(out.diffuse, saturate(fd * (Id[0] * kd[0])), saturate(fd * (Id[1] * kd[1])), saturate(fd * (Id[2] * kd[2])));
+    set(out.specular, saturate(fs * (Is[0] * ks[0])), saturate(fs * (Is[1] * ks[1])), saturate(fs * (Is[2] * ks[2])));
+  }
   if (NdotL <= 0 && (out.specular[0] > 0 || out.specular[1] > 0 || out.specular[2] > 0)) {
     flags |= Flags.specularBehindSurface;
   }
@@ -237,7 +259,8 @@ export function evaluateLight(
 /**
  * The whole equation at one point, in camera coordinates.
  * `Nraw` is the (not necessarily unit) normal in camera coordinates; it is
- * normalised here. `out.lights` must have one entry per light.
+ * normalised here unless `options.renormalize` is false. `out.lights` must
+ * have one entry per light.
  */
 export function shade(
   out: PointShading,
@@ -250,7 +273,8 @@ export function shade(
   extraFlags = 0,
 ): PointShading {
   let flags = extraFlags & Flags.degenerateNormal;
-  if (flags & Flags.degenerateNormal || !(normalize(out.N, Nraw) > 0)) {
+  const usable = options.renormalize === false ? asGiven(out.N, Nraw) : normalize(out.N, Nraw) > 0;
+  if (flags & Flags.degenerateNormal || !usable) {
     flags |= Flags.degenerateNormal;
     set(out.N, 0, 0, 0);
   }
@@ -266,11 +290,24 @@ export function shade(
     g += t.diffuse[1] + t.specular[1];
     b += t.diffuse[2] + t.specular[2];
   }
+  if (options.renormalize === false) { r = saturate(r); g = saturate(g); b = saturate(b); }
   set(out.I, r, g, b);
   if (r > 1 || g > 1 || b > 1) flags |= Flags.overexposed;
   set(out.display, clamp01(r), clamp01(g), clamp01(b));
   out.flags = flags;
   return out;
+}
+
+function saturate(x: number): number {
+  return Math.min(Number.MAX_VALUE, x);
+}
+
+/** out = N unchanged; false for a zero or non-finite N (no direction). */
+function asGiven(out: Vec3, N: ReadonlyVec3): boolean {
+  const x = N[0], y = N[1], z = N[2];
+  if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) || (x === 0 && y === 0 && z === 0)) return false;
+  set(out, x, y, z);
+  return true;
 }
 
 function clamp01(x: number): number {

@@ -164,6 +164,19 @@ export function normalMatrix(out: Mat3, T: ReadonlyMat4): number {
   return det;
 }
 
+/**
+ * (T^T)^-1 with its length, for normals that are not normalised afterwards
+ * (the pitfall). Where det(T) under- or overflows float64 only the direction
+ * can be had: then a positive multiple, as normalMatrixDirection. Returns
+ * false when T has no inverse at all (out is then 0).
+ */
+export function normalMatrixWithLength(out: Mat3, T: ReadonlyMat4): boolean {
+  const det = normalMatrix(out, T);
+  if (det !== 0 && Number.isFinite(det)) return true;
+  const d = normalMatrixDirection(out, T);
+  return d !== 0 && Number.isFinite(d);
+}
+
 /** The power of two nearest above |x| (exact to divide by), or 0 for 0. */
 function pow2Above(x: number): number {
   if (x === 0) return 0;

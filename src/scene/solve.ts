@@ -6,7 +6,7 @@
  * then the equation in camera coordinates.
  */
 import { createPointShading, flagNames, Flags, shade, type CameraLight, type PointShading } from '../math/lighting';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
 import type { Vec3 } from '../math/vec3';
 import type { Scene } from './types';
 
@@ -77,6 +77,12 @@ const v3 = (a: ArrayLike<number>): number[] => [a[0], a[1], a[2]];
 export interface SolveView {
   highlight?: 'phong' | 'blinn';
   normals?: 'inverseTranspose' | 'model';
+  /**
+   * false: the pitfall of not normalising the transformed normal. N is then
+   * (T^T)^-1·N itself (or T·N with normals × M), with its length, and the
+   * numbers are those of the un-normalised equation (LightingOptions.renormalize).
+   */
+  renormalize?: boolean;
 }
 
 function snapshot(position: Vec3, s: PointShading, blinn: boolean): SolvedPoint {
@@ -99,7 +105,12 @@ function snapshot(position: Vec3, s: PointShading, blinn: boolean): SolvedPoint 
 export function solveScene(scene: Scene, view: SolveView = {}): Solution {
   const cs = toCameraSpace(scene);
   const blinn = view.highlight === 'blinn';
-  const options = blinn ? { ...scene.options, highlight: 'blinn' as const } : scene.options;
+  const raw = view.renormalize === false;
+  const options = blinn || raw ? { ...scene.options, ...(blinn ? { highlight: 'blinn' as const } : {}), ...(raw ? { renormalize: false } : {}) } : scene.options;
+  if (raw && view.normals !== 'model' && !cs.singular) {
+    // without re-normalisation the length counts: the exact (T^T)^-1, as the renderer uploads it
+    normalMatrixWithLength(cs.normalMatrix, cs.modelView);
+  }
   if (view.normals === 'model') {
     // the pitfall: normals × the 3×3 of Model·View, like positions (the direction is what shows)
     const m = cs.modelView;

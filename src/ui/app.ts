@@ -341,7 +341,7 @@ export function startApp(doc: Document): App {
     const s = store.state;
     applyLanguage(s);
     // the numbers of the picture: Blinn-Phong's N·H and the normals × M pitfall follow the mode
-    solved = solveScene(sceneOf(s), { highlight: s.render.reflectionModel, normals: s.render.normalMatrix }).points[0];
+    solved = solveScene(sceneOf(s), { highlight: s.render.reflectionModel, normals: s.render.normalMatrix, renormalize: s.render.renormalize }).points[0];
     solvedFor = s;
     panels.refresh();
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;

@@ -377,9 +377,12 @@ export class Lab2D {
         ...(term.NdotH !== undefined
           ? [['sym-H', 'N·H', 'NdotH', term.NdotH], ['sym-H', `max(0${sep} N·H)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>
           : [['sym-R', 'R·V', 'RdotV', term.RdotV], ['sym-R', `max(0${sep} R·V)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>),
-        ['sym-L', 'θ', 'theta', (Math.acos(Math.max(-1, Math.min(1, term.NdotL))) * 180) / Math.PI],
-        ['sym-V', 'α', 'alpha', (Math.acos(Math.max(-1, Math.min(1, term.RdotV))) * 180) / Math.PI],
+        ['sym-L', 'θ', 'theta', angleDegrees(term.NdotL, Math.hypot(...p.N))],
+        ['sym-V', 'α', 'alpha', angleDegrees(term.RdotV, Math.hypot(...term.R))],
         ['sym-fatt', 'd', 'd', term.d], ['sym-fatt', 'f_att', 'fatt', term.fatt]);
+      // not re-normalised: N·L and R·V are no cosines, and the length that makes them so is shown
+      const length = Math.hypot(...p.N);
+      if (Math.abs(length - 1) > 1e-9) items.splice(0, 0, ['sym-N', '|N|', 'Nlength', length]);
     }
     const Vw = toWorld(view, p.V);
     const out = dot(Vw, b.e3);
@@ -428,7 +431,7 @@ export class Lab2D {
     const n = s.material.n;
     const alphas = Array.from({ length: 181 }, (_, i) => -90 + i);
     plot(t(lang, 'lab.specPlot'), alphas, alphas.map((a) => (n === 0 ? 1 : Math.pow(Math.max(0, Math.cos((a * Math.PI) / 180)), n))),
-      (Math.acos(Math.max(-1, Math.min(1, term.RdotV))) * 180) / Math.PI, term.specularFactor, 'α [°]', 'sym-R');
+      angleDegrees(term.RdotV, Math.hypot(...term.R)), Math.min(1, term.specularFactor), 'α [°]', 'sym-R');
     const light = s.lights[s.selectedLight];
     const dmax = Math.max(1, term.d * 2);
     const ds = Array.from({ length: 101 }, (_, i) => (i / 100) * dmax);
@@ -463,8 +466,11 @@ export class Lab2D {
       div.append(h, ol);
       blocks.push(div);
     };
+    const length = Math.hypot(N[0], N[1], N[2]);
     block(t(lang, 'lab.rLecture'), [
-      `cos θ = L·N = ${formatNumber(cos, lang, 4)}`,
+      ...(Math.abs(length - 1) > 1e-9
+        ? [`L·N = ${formatNumber(cos, lang, 4)}`, t(lang, 'lab.notCosine', { length: formatNumber(length, lang, 4) })]
+        : [`cos θ = L·N = ${formatNumber(cos, lang, 4)}`]),
       `N·cos θ = ${f(nc)}`,
       `S = N·cos θ − L = ${f(S)}`,
       `R = N·cos θ + S = 2·N·(L·N) − L = ${f(R1)}`,
@@ -476,4 +482,10 @@ export class Lab2D {
     ], 'glsl');
     patchChildren(this.steps, blocks);
   }
+}
+
+/** The angle in degrees between a and a unit vector, from a·(unit) and |a|: 90° for a zero a. */
+function angleDegrees(product: number, length: number): number {
+  const c = length > 0 ? product / length : 0;
+  return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
 }

@@ -109,3 +109,30 @@ test('on a phone the 2D lab is at least 300 px wide and its light is dragged by 
   expect(after).not.toEqual(before);
   await context.close();
 });
+
+test('not re-normalised: the lab shows |N|, true angles and no cos θ, and its steps never run under the plots', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto('/');
+  await settle(page);
+  await choosePreset(page, 'scaled');
+  await page.locator('#normal-controls [data-control="renormalize"] input').uncheck();
+  await page.locator('#lab2d').scrollIntoViewIfNeeded();
+  await settle(page);
+  const readout = async (key: string) => Number(await page.locator(`.readouts dd[data-readout="${key}"]`).getAttribute('data-value'));
+  const length = await readout('Nlength');
+  expect(Math.abs(length - 1)).toBeGreaterThan(0.05);
+  // θ is the angle between N and L: acos(N·L / |N|), not acos(N·L)
+  expect(await readout('theta')).toBeCloseTo((Math.acos((await readout('NdotL')) / length) * 180) / Math.PI, 9);
+  const steps = page.locator('.r-formula[data-formula="lecture"] li');
+  await expect(steps.first()).not.toContainText('cos θ');
+  await expect(steps.nth(1)).toContainText('≠ 1');
+  const box = async (selector: string) => (await page.locator(selector).boundingBox())!;
+  const a = await box('.lab .r-steps'), b = await box('.lab .plots');
+  const apart = a.x >= b.x + b.width || b.x >= a.x + a.width || a.y >= b.y + b.height || b.y >= a.y + a.height;
+  expect(apart, `steps ${JSON.stringify(a)} and plots ${JSON.stringify(b)} overlap`).toBe(true);
+  // normalised again: the lecture's cos θ, no |N|
+  await page.locator('#normal-controls [data-control="renormalize"] input').check();
+  await settle(page);
+  await expect(page.locator('.readouts dd[data-readout="Nlength"]')).toHaveCount(0);
+  await expect(steps.first()).toContainText('cos θ = L·N');
+});

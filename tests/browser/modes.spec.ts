@@ -1,11 +1,12 @@
 /**
  * The numbers follow the mode: with Blinn-Phong the table and the equation
- * read the highlight from N·H (and H is drawn); with normals × M they show the
- * normal actually used. In every mode the table equals the float64
+ * read the highlight from N·H (and H is drawn); with normals × M and without
+ * re-normalisation they show the normal actually used. In every mode the table equals the float64
  * evaluation of that mode, and the pixel at the selected point equals its I.
  */
 import { expect, test, type Page } from '@playwright/test';
 import { solveScene, type SolveView } from '../../src/scene/solve';
+import type { Scene } from '../../src/scene/types';
 import { sceneOf } from '../../src/ui/state';
 import { appState, choosePreset, settle } from './helpers';
 
@@ -24,10 +25,34 @@ async function pixelAtPoint(page: Page): Promise<number[]> {
   });
 }
 
-const modes: Array<{ name: string; select: Record<string, string>; view: SolveView; dot: 'RdotV' | 'NdotH' }> = [
+/**
+ * The unit-sphere point facing the camera with the largest specular factor
+ * that leaves red below 0.95 (the preset's blue saturates first), among those
+ * whose transformed normal is at least 10 % away from unit length (where not
+ * normalising changes the picture).
+ */
+function highlightPoint(scene: Scene, view: SolveView): number[] {
+  let best = [0, 0, 1], factor = -1;
+  for (let i = 0; i <= 60; i++) {
+    for (let j = 0; j < 120; j++) {
+      const theta = (Math.PI * i) / 60, phi = (2 * Math.PI * j) / 120;
+      const p = [Math.sin(theta) * Math.cos(phi), Math.cos(theta), Math.sin(theta) * Math.sin(phi)];
+      const solved = solveScene({ ...scene, points: [{ position: p, normal: p }] } as Scene, view).points[0];
+      const f = solved.lights[0].specularFactor;
+      const len = Math.hypot(...solved.N);
+      const facing = (solved.N[0] * solved.V[0] + solved.N[1] * solved.V[1] + solved.N[2] * solved.V[2]) / len;
+      if (f > factor && facing > 0.3 && solved.I[0] < 0.95 && Math.abs(len - 1) > 0.1) { best = p; factor = f; }
+    }
+  }
+  return best;
+}
+
+const modes: Array<{ name: string; select: Record<string, string>; uncheck?: string[]; view: SolveView; dot: 'RdotV' | 'NdotH' }> = [
   { name: 'Phong', select: {}, view: {}, dot: 'RdotV' },
   { name: 'Blinn-Phong', select: { model: 'blinn' }, view: { highlight: 'blinn' }, dot: 'NdotH' },
   { name: 'normals × M', select: { normalMatrix: 'model' }, view: { normals: 'model' }, dot: 'RdotV' },
+  { name: 'not re-normalised', select: {}, uncheck: ['renormalize'], view: { renormalize: false }, dot: 'RdotV' },
+  { name: 'not re-normalised, Blinn-Phong', select: { model: 'blinn' }, uncheck: ['renormalize'], view: { renormalize: false, highlight: 'blinn' }, dot: 'NdotH' },
 ];
 
 for (const mode of modes) {
@@ -37,13 +62,18 @@ for (const mode of modes) {
     await choosePreset(page, 'scaled');
     await page.locator('select[data-param="viewpoint"]').selectOption('camera');
     // a point off the axes, where × M and (M^T)^-1 disagree
-    await page.evaluate(() => {
-      const app = (window as unknown as { phongLab: { store: { update(f: (d: { point: { position: number[]; normal: number[] }; render: { shading: string } }) => void): void } } }).phongLab;
-      const n = [0.5, 0.45, 0.74];
+    // without re-normalisation: n = 3, as the shortened N of n = 48 leaves no highlight to compare, and a
+    // point inside the highlight, where the length of N changes max(0, R·V)^n most
+    const raw = mode.view.renormalize === false;
+    const exponent = raw ? 3 : (await appState(page)).material.n;
+    const n = raw ? highlightPoint({ ...sceneOf(await appState(page)), material: { ...sceneOf(await appState(page)).material, n: exponent } }, mode.view) : [0.5, 0.45, 0.74];
+    await page.evaluate(([n, exponent]) => {
+      const app = (window as unknown as { phongLab: { store: { update(f: (d: { point: { position: number[]; normal: number[] }; material: { n: number }; render: { shading: string } }) => void): void } } }).phongLab;
       const len = Math.hypot(...n);
-      app.store.update((d) => { d.point = { position: n.map((x) => x / len), normal: n.map((x) => x / len) }; d.render.shading = 'phong'; });
-    });
+      app.store.update((d) => { d.point = { position: n.map((x) => x / len), normal: n.map((x) => x / len) }; d.material.n = exponent; d.render.shading = 'phong'; });
+    }, [n, exponent] as const);
     for (const [param, value] of Object.entries(mode.select)) await page.locator(`select[data-param="${param}"]`).first().selectOption(value);
+    for (const id of mode.uncheck ?? []) await page.locator(`#normal-controls [data-control="${id}"] input`).uncheck();
     await settle(page);
     const state = await appState(page);
     const expected = solveScene(sceneOf(state), mode.view).points[0];
@@ -54,6 +84,8 @@ for (const mode of modes) {
     expect(Number(await row.locator('.col-specularFactor').getAttribute('data-value'))).toBeCloseTo(expected.lights[0].specularFactor, 12);
     const N = JSON.parse((await page.locator('#table .vectors').getAttribute('data-n'))!);
     for (let i = 0; i < 3; i++) expect(N[i]).toBeCloseTo(expected.N[i], 12);
+    // the scaled preset's normal is not unit unless it is normalised: the table shows the one used
+    expect(Math.abs(Math.hypot(...N) - 1) > 0.05).toBe(mode.view.renormalize === false);
     const I = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
     for (let i = 0; i < 3; i++) expect(I[i]).toBeCloseTo(expected.I[i], 12);
     // the equation names what it uses
@@ -63,6 +95,7 @@ for (const mode of modes) {
       await expect(page.locator('.view3d-overlay line.arrow.sym-H')).toHaveCount(1);
     }
     // the pixel at the selected point shows this I
+    if (mode.view.renormalize === false) expect(expected.lights[0].specularFactor).toBeGreaterThan(0.1);
     const px = await pixelAtPoint(page);
     for (let c = 0; c < 3; c++) expect(Math.abs(px[c] - Math.round(255 * Math.min(1, Math.max(0, expected.I[c])))), `channel ${c}`).toBeLessThanOrEqual(1);
   });

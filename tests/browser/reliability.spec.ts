@@ -289,7 +289,8 @@ test('scenes beyond float32 (1e100 and 1e-100) draw the same image as at scale 1
     for (let i = 0; i < px.length; i++) worst = Math.max(worst, Math.abs(px[i] - reference[i]));
     expect(worst, `scale ${k}: largest channel difference`).toBeLessThanOrEqual(1);
     const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
-    expect(NdotL).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
+    // not normalised, N = (T^T)^-1·n is 10^100 long: the table shows that N·L, computed in float64
+  expect(NdotL / 1e100).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
   }
 });
 
@@ -315,7 +316,8 @@ test('what cannot fit float32 (un-normalised normals of a 1e-100 model) gets a m
   await expect(page.locator('.view3d-message')).toBeVisible();
   await expect(page.locator('.view3d-message')).toContainText('float32');
   const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
-  expect(NdotL).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
+  // not normalised, N = (T^T)^-1·n is 10^100 long: the table shows that N·L, computed in float64
+  expect(NdotL / 1e100).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
   // back to a normal scene: the view draws again
   await page.locator('#preset').selectOption('sphere');
   await settle(page);

@@ -182,3 +182,64 @@ describe('bounds (property)', () => {
     );
   });
 });
+
+describe('renormalize: false, the pitfall of an un-normalised N', () => {
+  // P = (0,0,−2), N = (0,0,3) as given, light at (1,0,−1): L = (s, 0, s), V = (0, 0, 1)
+  const material: Material = { ka: [0, 0, 0], kd: [1, 1, 1], ks: [1, 1, 1], n: 2 };
+  const raw = { specular: 'lecture', reflect: 'lecture', renormalize: false } as const;
+
+  it('uses N as given: N·L = 3/√2, R = 2N(N·L) − L = (−s, 0, 17s), factors above 1', () => {
+    const out = shade(createPointShading(1), [0, 0, -2], [0, 0, 3], [0, 0, 0], material, [light([1, 0, -1])], raw);
+    const t = out.lights[0];
+    expect(out.N).toEqual([0, 0, 3]);
+    expect(t.NdotL).toBeCloseTo(3 * s, 14);
+    expect(t.R[0]).toBeCloseTo(-s, 14);
+    expect(t.R[2]).toBeCloseTo(17 * s, 14);
+    expect(t.RdotV).toBeCloseTo(17 * s, 14);
+    expect(t.diffuseFactor).toBeCloseTo(3 * s, 14);
+    expect(t.specularFactor).toBeCloseTo(144.5, 11);
+    expect(out.I[0]).toBeCloseTo(3 * s + 144.5, 11);
+    expect(flagNames(out.flags)).toEqual(['overexposed']);
+  });
+
+  it('Blinn-Phong: N·H with that N', () => {
+    const out = shade(createPointShading(1), [0, 0, -2], [0, 0, 3], [0, 0, 0], material, [light([1, 0, -1])], { ...raw, highlight: 'blinn' });
+    const NdotH = (3 * (s + 1)) / Math.hypot(s, s + 1);
+    expect(out.lights[0].NdotH).toBeCloseTo(NdotH, 14);
+    expect(out.lights[0].specularFactor).toBeCloseTo(NdotH ** 2, 13);
+  });
+
+  it('a short N darkens: N = (0, 0, 0.5) halves N·L', () => {
+    const out = shade(createPointShading(1), [0, 0, -2], [0, 0, 0.5], [0, 0, 0], material, [light([1, 0, -1])], raw);
+    expect(out.lights[0].diffuseFactor).toBeCloseTo(0.5 * s, 14);
+  });
+
+  it('a unit N gives the same numbers as the default', () => {
+    fc.assert(fc.property(fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })), ([x, y, z]) => {
+      const len = Math.hypot(x, y, z);
+      if (!(len > 1e-3)) return;
+      const N: [number, number, number] = [x / len, y / len, z / len];
+      const lights = [light([1, 2, 0]), light([-1, 0.5, -3])];
+      const a = shade(createPointShading(2), [0.1, 0, -2], N, [0.1, 0.1, 0.1], { ...material, n: 40 }, lights, raw);
+      const b = shade(createPointShading(2), [0.1, 0, -2], N, [0.1, 0.1, 0.1], { ...material, n: 40 }, lights);
+      for (let c = 0; c < 3; c++) expect(Math.abs(a.I[c] - b.I[c])).toBeLessThan(1e-12);
+    }), { seed: 5, numRuns: 500 });
+  });
+
+  it('zero, non-finite and huge N: degenerate or saturated, never NaN', () => {
+    const zero = shade(createPointShading(1), [0, 0, -2], [0, 0, 0], [0, 0, 0], material, [light([1, 0, -1])], raw);
+    expect(flagNames(zero.flags)).toEqual(['degenerate-normal']);
+    const inf = shade(createPointShading(1), [0, 0, -2], [0, Infinity, 1], [0, 0, 0], material, [light([1, 0, -1])], raw);
+    expect(flagNames(inf.flags)).toEqual(['degenerate-normal']);
+    for (const N of [[0, 0, 1e200], [1e300, -1e300, 1e300], [0, 0, -1e200]] as const) {
+      for (const ks of [[0, 0, 0], [1, 1, 1]] as const) {
+        const out = shade(createPointShading(1), [0, 0, -2], N, [0, 0, 0], { ...material, ks, n: 3 }, [light([1, 0, -1])], raw);
+        const t = out.lights[0];
+        for (const x of [t.NdotL, t.RdotV, t.diffuseFactor, t.specularFactor, ...t.diffuse, ...t.specular, ...out.I]) {
+          expect(Number.isFinite(x), String(x)).toBe(true);
+        }
+        if (ks[0] === 0) expect(t.specular).toEqual([0, 0, 0]);
+      }
+    }
+  });
+});

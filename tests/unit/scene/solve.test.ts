@@ -146,4 +146,31 @@ describe('solveScene in the view\'s modes', () => {
     // the lecture's default is unchanged by an empty view
     expect(solveScene(scene, {})).toEqual(solveScene(scene));
   });
+  it('not re-normalised: N is (T^T)^-1 · n with its length, and every number follows from that N', () => {
+    const raw = solveScene(scene, { renormalize: false }).points[0];
+    const unit = solveScene(scene).points[0];
+    // T = View·diag(2, 1, 1) with a rigid View: (T^T)^-1 = View·diag(1/2, 1, 1), so N = View₃ₓ₃ · (0.5, 1, 1)
+    const { view: v } = toCameraSpace(scene);
+    const N = [0, 1, 2].map((r) => v[r] * 0.5 + v[4 + r] * 1 + v[8 + r] * 1);
+    for (let i = 0; i < 3; i++) expect(raw.N[i]).toBeCloseTo(N[i], 14);
+    expect(Math.hypot(...raw.N)).toBeCloseTo(1.5, 14);
+    const t = raw.lights[0];
+    const dot = (a: number[], b: number[]) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    expect(t.NdotL).toBeCloseTo(dot(N, t.L), 14);
+    expect(t.NdotL).toBeCloseTo(1.5 * unit.lights[0].NdotL, 14);
+    const R = N.map((x, i) => 2 * x * t.NdotL - t.L[i]);
+    for (let i = 0; i < 3; i++) expect(t.R[i]).toBeCloseTo(R[i], 14);
+    expect(t.RdotV).toBeCloseTo(dot(R, raw.V), 14);
+    expect(t.diffuseFactor).toBeCloseTo(Math.max(0, t.NdotL), 14);
+    expect(t.specularFactor).toBeCloseTo(Math.max(0, t.RdotV) ** 16, 10);
+    for (let c = 0; c < 3; c++) expect(raw.I[c]).toBeCloseTo(0.1 + t.diffuse[c] + t.specular[c], 14);
+  });
+
+  it('not re-normalised with normals × M: T·n with its length', () => {
+    const raw = solveScene(scene, { renormalize: false, normals: 'model' }).points[0];
+    const { modelView: m } = toCameraSpace(scene);
+    const N = [0, 1, 2].map((r) => m[r] + m[4 + r] + m[8 + r]);
+    for (let i = 0; i < 3; i++) expect(raw.N[i]).toBeCloseTo(N[i], 14);
+    expect(Math.hypot(...raw.N)).toBeCloseTo(Math.sqrt(6), 14);
+  });
 });
