@@ -78,7 +78,10 @@ float powOneMinus(float s, float n) {
 float specularPower(vec3 a, vec3 b, float n, bool unitA) {
   if (USE_NAIVE_POW) {
     if (n == 0.0) return 1.0;   // GLSL leaves pow(0, 0) undefined
-    return pow(max(0.0, dot(a, b)), n);
+    // pow(0, n) is exp2(n·log2(0)), and SwiftShader's log2(0) is −127, not −∞:
+    // a highlight of 2^(−127n) where a·b ≤ 0 (84/255 at n = 0.01), so 0 explicitly
+    float c = dot(a, b);
+    return c > 0.0 ? pow(c, n) : 0.0;
   }
   vec3 diff = a - b;
   float s = 0.5 * dot(diff, diff);

@@ -56,6 +56,20 @@ test.describe('GPU image against the float64 reference', () => {
     expect(naive.max255).toBeGreaterThan(stable.max255);
   });
 
+  // pow(0, n) = exp2(n·log2(0)) and SwiftShader's log2(0) = −127: without an explicit 0 where R·V ≤ 0 the
+  // naive form lit half the sphere at n = 0.01 (84.6/255 off). 0 < n < 1 is ill-conditioned as R·V → 0⁺,
+  // hence 1/255 here rather than the stable form's bound
+  for (const program of ['specialised', 'generic'] as const) {
+    for (const n of [0.01, 0.5]) {
+      test(`naive pow, n = ${n}, ${program} program: no highlight where R·V ≤ 0`, async ({ page }) => {
+        const r = await measure(page, { n, ks: 1, Is: 1, specularPower: 'naive', program, terms: 'specular' });
+        expect(r.pixels).toBeGreaterThan(5000);
+        expect(r.nonFinite).toBe(0);
+        expect(r.max255, JSON.stringify(r.worst)).toBeLessThanOrEqual(1);
+      });
+    }
+  }
+
   test('flat and Gouraud shading (reported, not asserted beyond finiteness)', async ({ page }) => {
     for (const shading of ['flat', 'gouraud'] as const) {
       const r = await measure(page, { n: 32, shading });
