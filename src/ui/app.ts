@@ -16,7 +16,7 @@ import { Stepper } from './stepper';
 import { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
 import type { ExercisePanel, QuizPanel } from './exercise-panel';
-import { Presenter } from './presenter';
+import { partSteps, Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import type { ShaderLab } from './shader-lab';
 import type { OfflineStatus } from './offline';
@@ -166,6 +166,15 @@ export function startApp(doc: Document): App {
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
   // PageDown walks the stepper's eight steps before presenter mode moves on
   presenter.subSteps.implementation = stepper;
+  // and the parts of the equation (the formula, then its terms with the numbers) and of the normal transformation (figure, T·N, (T^T)^-1·N)
+  presenter.subSteps.equation = partSteps($('equation-panel'), 4);
+  presenter.subSteps.normals = partSteps($('normals'), 3);
+  // the shader lab: the code, then the images against the reference
+  presenter.subSteps.shaderLab = partSteps($('shader-lab'), 2);
+  // two questions at a time; the 2D lab, then both ways to R; the exercise's data, its table, then f_att and I
+  presenter.subSteps.coefficients = partSteps($('quiz-panel'), 4);
+  presenter.subSteps.reflection = partSteps($('lab-panel'), 2);
+  presenter.subSteps.examples = partSteps($('exercise-panel'), 3);
   presenter.permalink = () => `${location.href.split('#')[0]}${encodeState(store.state)}`;
   $('permalink').addEventListener('click', async () => {
     const url = `${location.origin}${location.pathname}${location.search}${encodeState(store.state)}`;

@@ -119,9 +119,12 @@ export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: 
   const lines = liveEquationTeX(state, p, k, lightNumber);
   const old = [...el.children].filter((c): c is HTMLElement => c instanceof HTMLElement && c.classList.contains('live-line'));
   const keep = old.length === lines.length && !el.querySelector(':scope > :not(.live-line)');
+  // which term a line shows (presenter mode shows them in parts): with a light ambient, f_att, diffuse, specular, sum
+  const terms = lines.length === 5 ? ['ambient', 'fatt', 'diffuse', 'specular', 'sum'] : ['ambient', 'sum'];
   const divs = lines.map((tex, i) => {
     const div = keep ? old[i] : document.createElement('div');
     div.className = 'live-line';
+    div.dataset.term = terms[i];
     typesetLive(div, alignedTeX(tex, breakLong));
     return div;
   });

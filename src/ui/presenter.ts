@@ -6,14 +6,20 @@
  */
 import { t, type Language, type MessageKey } from './i18n';
 
-export const presenterSteps: ReadonlyArray<{ id: string; panel: string; title: MessageKey; note: MessageKey }> = [
-  { id: 'equation', panel: 'panel-equation', title: 'presenter.equation', note: 'presenter.equationNote' },
-  { id: 'coefficients', panel: 'panel-quiz', title: 'presenter.coefficients', note: 'presenter.coefficientsNote' },
+/**
+ * The steps in the lecture's order. `parts`: notes of the step's own parts,
+ * shown one after another by PageDown (see partSteps); a step without parts
+ * may still have sub-steps of its own (the stepper's eight).
+ */
+export const presenterSteps: ReadonlyArray<{ id: string; panel: string; title: MessageKey; note: MessageKey; parts?: readonly MessageKey[] }> = [
+  { id: 'equation', panel: 'panel-equation', title: 'presenter.equation', note: 'presenter.equationNote', parts: ['presenter.equationNote', 'presenter.equationAmbientNote', 'presenter.equationDiffuseNote', 'presenter.equationSpecularNote'] },
+  { id: 'coefficients', panel: 'panel-quiz', title: 'presenter.coefficients', note: 'presenter.coefficientsNote', parts: ['presenter.coefficientsNote', 'presenter.coefficientsProductsNote', 'presenter.coefficientsVectorsNote', 'presenter.coefficientsSpacesNote'] },
   { id: 'discussion', panel: 'panel-view', title: 'presenter.discussion', note: 'presenter.discussionNote' },
-  { id: 'reflection', panel: 'panel-lab', title: 'presenter.reflection', note: 'presenter.reflectionNote' },
-  { id: 'examples', panel: 'panel-exercise', title: 'presenter.examples', note: 'presenter.examplesNote' },
+  { id: 'reflection', panel: 'panel-lab', title: 'presenter.reflection', note: 'presenter.reflectionNote', parts: ['presenter.reflectionNote', 'presenter.reflectionStepsNote'] },
+  { id: 'examples', panel: 'panel-exercise', title: 'presenter.examples', note: 'presenter.examplesNote', parts: ['presenter.examplesTaskNote', 'presenter.examplesNote', 'presenter.examplesExtraNote'] },
   { id: 'implementation', panel: 'panel-spaces', title: 'presenter.implementation', note: 'presenter.implementationNote' },
-  { id: 'normals', panel: 'panel-normals', title: 'presenter.normals', note: 'presenter.normalsNote' },
+  { id: 'normals', panel: 'panel-normals', title: 'presenter.normals', note: 'presenter.normalsNote', parts: ['presenter.normalsNote', 'presenter.normalsWrongNote', 'presenter.normalsRightNote'] },
+  { id: 'shaderLab', panel: 'panel-shaderlab', title: 'presenter.shaderLab', note: 'presenter.shaderLabNote', parts: ['presenter.shaderLabNote', 'presenter.shaderLabResultNote'] },
 ];
 
 const key = 'phong-lab.presenter.v1';
@@ -24,6 +30,27 @@ export interface SubSteps {
   advance(): boolean;
   /** shows one fewer; false when only the first is shown */
   retreat(): boolean;
+  /** the part shown, from 0, for a step whose parts the caption names */
+  part?(): number;
+  /** entering the step: from the step before at its first part, from the step after at its last, as slides do */
+  enter?(from: 'start' | 'end'): void;
+}
+
+/**
+ * Parts of one panel shown one after another in presenter mode: the panel's
+ * `data-presenter-part` says which, and the style sheet shows what belongs to
+ * it (the equation, then its numbers at the top of the screen).
+ */
+export function partSteps(panel: HTMLElement, count: number): SubSteps {
+  let part = 0;
+  const show = () => { panel.dataset.presenterPart = String(part); };
+  show();
+  return {
+    advance: () => { if (part >= count - 1) return false; part++; show(); return true; },
+    retreat: () => { if (part <= 0) return false; part--; show(); return true; },
+    part: () => part,
+    enter: (from) => { part = from === 'start' ? 0 : count - 1; show(); },
+  };
 }
 
 export class Presenter {
@@ -88,12 +115,12 @@ export class Presenter {
     if (e.key === 'PageDown' || e.key === '.') {
       e.preventDefault();
       // a presentation remote reaches every sub-step: the step's own first, then the next step
-      if (sub?.advance()) return;
-      this.go(this.step + 1);
+      if (sub?.advance()) return this.apply();
+      this.move(1);
     } else if (e.key === 'PageUp' || e.key === ',') {
       e.preventDefault();
-      if (sub?.retreat()) return;
-      this.go(this.step - 1);
+      if (sub?.retreat()) return this.apply();
+      this.move(-1);
     } else if (e.key === 'Escape') {
       this.toggle();
     }
@@ -139,6 +166,13 @@ export class Presenter {
     this.qrBox = null;
   }
 
+  /** to the next (+1) or previous (−1) step, entering it at its first or last part */
+  private move(by: 1 | -1): void {
+    const next = Math.max(0, Math.min(presenterSteps.length - 1, this.step + by));
+    if (next !== this.step) this.subSteps[presenterSteps[next].id]?.enter?.(by > 0 ? 'start' : 'end');
+    this.go(next);
+  }
+
   go(step: number): void {
     this.step = Math.max(0, Math.min(presenterSteps.length - 1, step));
     this.apply();
@@ -157,7 +191,11 @@ export class Presenter {
     // an open code shows the state it was opened with; a change closes it, so it never shows an old link
     if (this.qrBox && this.qrBox.dataset.url !== this.permalink()) this.closeQr();
     if (this.on) {
-      this.caption.textContent = `${this.step + 1}/${presenterSteps.length} · ${t(lang, current.title)} — ${t(lang, current.note)} (${t(lang, 'presenter.keys')})`;
+      // a step in parts names the part: "1/8 · Die Beleuchtungsgleichung (2/2) — mit den aktuellen Zahlen"
+      const part = current.parts ? Math.min(current.parts.length - 1, this.subSteps[current.id]?.part?.() ?? 0) : 0;
+      const partLabel = current.parts ? ` (${part + 1}/${current.parts.length})` : '';
+      const note = current.parts ? current.parts[part] : current.note;
+      this.caption.textContent = `${this.step + 1}/${presenterSteps.length} · ${t(lang, current.title)}${partLabel} — ${t(lang, note)} (${t(lang, 'presenter.keys')})`;
       window.scrollTo(0, 0);
     }
     try {

@@ -127,7 +127,8 @@ export class ShaderLab {
     }
     this.editor = new EditorView({
       doc: this.codeFor(this.stage),
-      extensions: [minimalSetup, lineNumbers(), StreamLanguage.define(glsl), errorLines, EditorView.updateListener.of((u) => {
+      // long lines wrap: nothing is cut off at a phone's width or in presenter mode's large type
+      extensions: [minimalSetup, lineNumbers(), EditorView.lineWrapping, StreamLanguage.define(glsl), errorLines, EditorView.updateListener.of((u) => {
         if (u.docChanged) this.scheduleCompile();
       })],
       parent: editorBox,

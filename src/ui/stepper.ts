@@ -204,7 +204,9 @@ export class Stepper {
     const shown = steps.slice(0, this.revealed);
     if (shown.includes('given')) add('given', (div) => {
       text(div, 'stepper.givenText');
-      line(div, `M = ${mat(s.model, 4, lang)},\\quad \\text{View} = ${mat(view, 4, lang)}`);
+      // two lines, side by side where they fit (presenter mode's large type)
+      line(div, `M = ${mat(s.model, 4, lang)}`);
+      line(div, `\\text{View} = ${mat(view, 4, lang)}`);
       line(div, `v_{\\text{obj}} = ${col([...s.point.position, 1], lang)},\\quad n_{\\text{obj}} = ${col([...s.point.normal, 0], lang)}` +
         lights.map((l, i) => `,\\quad p_{L_${i + 1}}^{\\text{${t(lang, 'stepper.worldSup')}}} = ${col([...l.position, 1], lang)}`).join(''));
     });

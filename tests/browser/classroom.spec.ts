@@ -142,74 +142,80 @@ test('corrupt stored progress is ignored with a notice', async ({ page }) => {
   expect(Array.isArray(stored.exercises.lecture)).toBe(true);
 });
 
-test('presenter mode at 1280×720: large type, nothing cut off, every step by keyboard, survives a reload', async ({ page }) => {
+test('presenter mode at 1280×720: every step and part by the keys alone, large type, nothing cut off or below the fold, survives a reload', async ({ page }) => {
+  test.setTimeout(240_000);
   await page.keyboard.press('p');
   await expect(page.locator('body')).toHaveClass(/presenter/);
-  const seen: string[] = [];
-  for (let i = 0; i < 7; i++) {
-    await settle(page);
-    const step = await page.locator('body').getAttribute('data-presenter-step');
-    seen.push(step!);
-    const inspect = () => page.evaluate(() => {
-      const panel = document.querySelector<HTMLElement>('.presenter-current')!;
-      let smallest = Infinity;
-      let small = '';
-      const walker = document.createTreeWalker(panel, NodeFilter.SHOW_TEXT);
-      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-        const el = n.parentElement!;
-        if (!n.textContent!.trim() || el.closest('.katex') || el.closest('svg') || el.offsetParent === null) continue;
-        const size = parseFloat(getComputedStyle(el).fontSize);
-        if (size < smallest) { smallest = size; small = n.textContent!.slice(0, 30); }
-      }
-      // KaTeX: the base size, so that first-level sub- and superscripts (70 %) stay above 24 px
-      const katexSizes = [...panel.querySelectorAll<HTMLElement>('.katex')].map((k) => parseFloat(getComputedStyle(k).fontSize));
-      const svgText = [...panel.querySelectorAll<SVGTextElement>('svg.lab2d text')].map((t) => t.getBoundingClientRect().height);
-      // anything visible reaching past the window's right edge (MathML is KaTeX's hidden copy for screen
-      // readers; the paths inside KaTeX's brace SVGs are clipped by their boxes)
-      const overflow = [...panel.querySelectorAll<HTMLElement>('*')]
-        .filter((e) => !e.closest('.katex-mathml') && !e.closest('.katex svg') && e.getBoundingClientRect().width > 0 && e.getBoundingClientRect().right > innerWidth + 1)
-        .map((e) => `${e.tagName}.${e.getAttribute('class') ?? ''} in ${e.parentElement?.closest('[class]')?.getAttribute('class')}`).slice(0, 3);
-      return { smallest, small, katexMin: Math.min(...katexSizes, Infinity), svgMin: Math.min(...svgText, Infinity), overflow, docWidth: document.documentElement.scrollWidth, win: innerWidth, caption: parseFloat(getComputedStyle(document.querySelector('.presenter-caption')!).fontSize) };
-    });
-    const expectLegible = async (what: string) => {
-      const check = await inspect();
-      expect(check.smallest, `${what}: "${check.small}"`).toBeGreaterThanOrEqual(24);
-      expect(check.katexMin, what).toBeGreaterThanOrEqual(34);
-      expect(check.caption).toBeGreaterThanOrEqual(24);
-      expect(check.overflow, what).toEqual([]);
-      expect(check.docWidth).toBeLessThanOrEqual(check.win);
-    };
-    await expectLegible(step!);
-    await page.screenshot({ path: `docs/screenshots/presenter-${i + 1}-${step}.png` });
-    if (step === 'implementation') {
-      // a presentation remote reaches the stepper's eight steps: PageDown reveals them one by one first
-      const progress = page.locator('.stepper-progress');
-      await expect(progress).toHaveText('1 / 8');
-      for (let k = 2; k <= 8; k++) {
-        await page.keyboard.press('PageDown');
-        await expect(progress).toHaveText(`${k} / 8`);
-        await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'implementation');
-      }
-      await settle(page);
-      await expectLegible('implementation, all eight steps');
-      // and PageUp walks back through them before leaving the step
-      await page.keyboard.press('PageUp');
-      await expect(progress).toHaveText('7 / 8');
-      await page.keyboard.press('PageDown');
-      await expect(progress).toHaveText('8 / 8');
+  // the lecture's order; a step's parts (and the stepper's eight steps) come one PageDown each
+  const sequence: string[] = [
+    ...[0, 1, 2, 3].map((k) => `equation:${k}`), ...[0, 1, 2, 3].map((k) => `coefficients:${k}`), 'discussion:-',
+    'reflection:0', 'reflection:1', 'examples:0', 'examples:1', 'examples:2',
+    ...[1, 2, 3, 4, 5, 6, 7, 8].map((k) => `implementation:${k}/8`), 'normals:0', 'normals:1', 'normals:2', 'shaderLab:0', 'shaderLab:1',
+  ];
+  const where = () => page.evaluate(() => {
+    const step = document.body.dataset.presenterStep!;
+    const part = document.querySelector<HTMLElement>('.presenter-current')?.dataset.presenterPart;
+    const progress = document.querySelector('.stepper-progress')?.textContent?.replace(/\s/g, '');
+    return `${step}:${step === 'implementation' ? progress : part ?? '-'}`;
+  });
+  const inspect = () => page.evaluate(() => {
+    const panel = document.querySelector<HTMLElement>('.presenter-current')!;
+    let smallest = Infinity;
+    let small = '';
+    const walker = document.createTreeWalker(panel, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const el = n.parentElement!;
+      if (!n.textContent!.trim() || el.closest('.katex') || el.closest('svg') || el.offsetParent === null) continue;
+      const size = parseFloat(getComputedStyle(el).fontSize);
+      if (size < smallest) { smallest = size; small = n.textContent!.slice(0, 30); }
     }
+    // KaTeX: the base size, so that first-level sub- and superscripts (70 %) stay above 24 px
+    const katexSizes = [...panel.querySelectorAll<HTMLElement>('.katex')].filter((k) => k.getBoundingClientRect().width > 0).map((k) => parseFloat(getComputedStyle(k).fontSize));
+    // anything visible reaching past the window's right or bottom edge (MathML is KaTeX's hidden copy for
+    // screen readers; the paths inside KaTeX's brace SVGs are clipped by their boxes)
+    const shown = [...panel.querySelectorAll<HTMLElement>('*')].filter((e) => !e.closest('.katex-mathml') && !e.closest('.katex svg') && e.getBoundingClientRect().width > 0 && e.getBoundingClientRect().height > 0);
+    const name = (e: Element) => `${e.tagName}.${e.getAttribute('class') ?? ''} in ${e.parentElement?.closest('[class]')?.getAttribute('class')}`;
+    const right = shown.filter((e) => e.getBoundingClientRect().right > innerWidth + 1).map(name).slice(0, 3);
+    const below = shown.filter((e) => e.getBoundingClientRect().bottom > innerHeight + 1).map((e) => `${name(e)} to ${Math.round(e.getBoundingClientRect().bottom)}`).slice(0, 3);
+    return { smallest, small, katexMin: Math.min(...katexSizes, Infinity), right, below, scrollY, docWidth: document.documentElement.scrollWidth, win: innerWidth, caption: parseFloat(getComputedStyle(document.querySelector('.presenter-caption')!).fontSize), captionText: document.querySelector('.presenter-caption')!.textContent! };
+  });
+  const seen: string[] = [];
+  for (let i = 0; i < sequence.length; i++) {
+    await settle(page);
+    const at = await where();
+    seen.push(at);
+    const check = await inspect();
+    expect(check.smallest, `${at}: "${check.small}"`).toBeGreaterThanOrEqual(24);
+    expect(check.katexMin, at).toBeGreaterThanOrEqual(34);
+    expect(check.caption).toBeGreaterThanOrEqual(24);
+    expect(check.right, at).toEqual([]);
+    expect(check.below, `${at}: below the fold at 1280×720`).toEqual([]);
+    expect(check.scrollY, at).toBe(0);
+    expect(check.docWidth).toBeLessThanOrEqual(check.win);
+    // a step in parts says which part it shows
+    if (/:\d$/.test(at)) expect(check.captionText, at).toMatch(/\(\d\/\d\)/);
+    if (at.endsWith(':0') || at.endsWith(':-') || at === 'implementation:1/8') await page.screenshot({ path: `docs/screenshots/presenter-${seen.filter((x) => x.endsWith(':0') || x.endsWith(':-') || x === 'implementation:1/8').length}-${at.split(':')[0]}.png` });
     await page.keyboard.press('PageDown');
   }
-  expect(seen).toEqual(['equation', 'coefficients', 'discussion', 'reflection', 'examples', 'implementation', 'normals']);
-  // back from the normals: into the stepper (all shown, so PageUp first hides its last step), then on to the examples
-  await page.keyboard.press('PageUp');
-  await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'implementation');
-  for (let k = 0; k < 8; k++) await page.keyboard.press('PageUp');
-  await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'examples');
+  expect(seen).toEqual(sequence);
+  // the last PageDown stays on the last part
+  await expect.poll(where).toBe('shaderLab:1');
+  // PageUp walks the same way back, part by part, to the start
+  const back: string[] = [];
+  for (let i = 0; i < sequence.length - 1; i++) {
+    await page.keyboard.press('PageUp');
+    back.push(await where());
+  }
+  expect(back).toEqual(sequence.slice(0, -1).reverse());
+  for (let i = 0; i < 11; i++) await page.keyboard.press('PageDown');
+  await expect.poll(where).toBe('examples:0');
   await page.reload();
   await settle(page);
   await expect(page.locator('body')).toHaveClass(/presenter/);
   await expect(page.locator('body')).toHaveAttribute('data-presenter-step', 'examples');
+  // after the reload every part starts at 0; a step entered backwards still opens at its last part, as slides do
+  await page.keyboard.press('PageUp');
+  await expect.poll(where).toBe('reflection:1');
   await page.keyboard.press('p');
   await expect(page.locator('body')).not.toHaveClass(/presenter/);
 });
