@@ -6,7 +6,7 @@ import { solveScene, type SolvedPoint } from '../scene/solve';
 import { presets, type PresetName } from '../scene/presets';
 import { formatProblem, parseSceneText } from '../scene/validate';
 import { renderEquation, renderLive } from './equation';
-import { messages, storedLanguage, storeLanguage, t, type Language, type MessageKey } from './i18n';
+import { messages, storedLanguage, storeLanguage, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { Controls } from './controls';
 import { Lab2D } from './lab2d';
 import { renderTable } from './table';
@@ -74,41 +74,50 @@ export function startApp(doc: Document): App {
   const $ = (id: string) => doc.getElementById(id)!;
   const messagesEl = $('messages');
 
+  // a message's words: fixed, or a function of the language, so that a message on screen follows the language switch
+  const relabels = new WeakMap<Element, (lang: Language) => void>();
+  const words = (text: MessageText, lang: Language) => (typeof text === 'function' ? text(lang) : text);
   // 'notice': a message about the machine (a slow frame rate) that is added below what is shown, never in place of it
-  const showMessage = (text: string, kind: 'error' | 'info' | 'notice', action?: { label: string; name: string; run: () => void }) => {
+  const showMessage = (text: MessageText, kind: 'error' | 'info' | 'notice', action?: { label: MessageText; name: string; run: () => void }) => {
     const box = doc.createElement('div');
     // a notice floats at the bottom of the window: it must not push the page (the 3D view) below the fold
     box.className = kind === 'notice' ? 'message message-info message-notice' : `message message-${kind}`;
     box.setAttribute('role', kind === 'error' ? 'alert' : 'status');
     const pre = doc.createElement('pre');
-    pre.textContent = text; // never HTML: messages may quote user input
     const close = doc.createElement('button');
     close.type = 'button';
     close.className = 'message-close';
     close.textContent = '×';
-    close.setAttribute('aria-label', t(store.state.lang, 'message.close'));
     close.addEventListener('click', () => box.remove());
     box.append(pre);
+    let actionButton: HTMLButtonElement | null = null;
     if (action) {
       const b = doc.createElement('button');
       b.type = 'button';
       b.className = 'message-action';
       b.dataset.action = action.name;
-      b.textContent = action.label;
       b.addEventListener('click', () => { box.remove(); action.run(); });
       box.append(b);
+      actionButton = b;
     }
     box.append(close);
+    const label = (lang: Language) => {
+      pre.textContent = words(text, lang); // never HTML: messages may quote user input
+      close.setAttribute('aria-label', t(lang, 'message.close'));
+      if (actionButton && action) actionButton.textContent = words(action.label, lang);
+    };
+    label(store.state.lang);
+    relabels.set(box, label);
     if (kind === 'notice') messagesEl.append(box);
     else messagesEl.replaceChildren(box);
   };
 
   if (fromLink && !fromLink.ok) {
-    const l = store.state.lang;
+    const problem = fromLink.problem;
     if (keptScene?.ok) {
       const state = keptScene.state;
-      showMessage(`${t(l, 'permalink.bad', { reason: fromLink.error })}\n${t(l, 'permalink.keptStays')}`, 'error', { label: t(l, 'permalink.openKept'), name: 'open-kept', run: () => store.replace(state) });
-    } else showMessage(t(l, 'permalink.bad', { reason: fromLink.error }), 'error');
+      showMessage((l) => `${t(l, 'permalink.bad', { reason: t(l, problem.key, problem.vars) })}\n${t(l, 'permalink.keptStays')}`, 'error', { label: (l) => t(l, 'permalink.openKept'), name: 'open-kept', run: () => store.replace(state) });
+    } else showMessage((l) => t(l, 'permalink.bad', { reason: t(l, problem.key, problem.vars) }), 'error');
   }
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
@@ -181,7 +190,7 @@ export function startApp(doc: Document): App {
     history.replaceState(null, '', url);
     try {
       await navigator.clipboard.writeText(url);
-      showMessage(t(store.state.lang, 'permalink.copied'), 'info');
+      showMessage((l) => t(l, 'permalink.copied'), 'info');
     } catch {
       showMessage(url, 'info');
     }
@@ -224,11 +233,12 @@ export function startApp(doc: Document): App {
       : parseSceneText(text);
     const l = store.state.lang;
     if (!result.ok) {
-      showMessage(`${t(l, 'scene.importFailed', { file: file.name })}\n${result.problems.map((p) => `${file.name}: ${formatProblem(p)}`).join('\n')}`, 'error');
+      const problems = result.problems;
+      showMessage((l) => `${t(l, 'scene.importFailed', { file: file.name })}\n${problems.map((p) => `${file.name}: ${formatProblem(p)}`).join('\n')}`, 'error');
       return;
     }
     store.replace(stateFromScene(result.scene, store.state, l));
-    showMessage(t(l, 'scene.imported', { file: file.name }), 'info');
+    showMessage((l) => t(l, 'scene.imported', { file: file.name }), 'info');
   });
   $('scene-export').addEventListener('click', () => {
     const scene = sceneOf(store.state);
@@ -245,7 +255,7 @@ export function startApp(doc: Document): App {
     objInput.value = '';
     if (!file) return;
     if (file.size > 200 * 1024 * 1024) {
-      showMessage(`${file.name}: too large (over 200 MB)`, 'error');
+      showMessage((l) => t(l, 'obj.tooLarge', { file: file.name }), 'error');
       return;
     }
     view.loadObj(await file.text(), file.name);
@@ -305,6 +315,7 @@ export function startApp(doc: Document): App {
       return o;
     }));
     axesSelect.value = s.render.axes;
+    for (const box of messagesEl.children) relabels.get(box)?.(s.lang);
     normalLab.render(s.lang);
     exercise?.render(s.lang);
     quiz?.render(s.lang);

@@ -4,7 +4,7 @@
  * marked and explained, and the state keeps its last good value.
  */
 import { lookAtProblem } from '../math/mat4';
-import { formatNumber, t, type Language, type MessageKey } from './i18n';
+import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { lightParams, logToValue, modeParams, pointParams, sceneParams, valueToLog, type Param } from './params';
 
 export interface ControlGroup { title: MessageKey; params: readonly Param[] }
@@ -28,7 +28,7 @@ export class Controls {
   private lastLang: Language | null = null;
 
   /** `groups`: build only these groups (e.g. the model transform in its own panel); default: the main panel */
-  constructor(container: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void, private groups?: ControlGroup[]) {
+  constructor(container: HTMLElement, private store: Store, private onMessage: (text: MessageText, kind: 'error' | 'info') => void, private groups?: ControlGroup[]) {
     this.root = container;
     this.lightList = document.createElement('div');
     this.lightBody = document.createElement('div');
@@ -152,9 +152,10 @@ export class Controls {
     });
   }
 
-  private invalid(input: HTMLInputElement, field: string, min: number, max: number, lang: Language): void {
+  private invalid(input: HTMLInputElement, field: string, min: number, max: number): void {
     input.setAttribute('aria-invalid', 'true');
-    this.onMessage(t(lang, 'controls.invalid', { field, min: formatNumber(min, lang, 3).replace(/[,.]?0+$/, ''), max: formatNumber(max, lang, 3).replace(/[,.]?0+$/, ''), value: input.value.slice(0, 40) }), 'error');
+    const value = input.value.slice(0, 40);
+    this.onMessage((l) => t(l, 'controls.invalid', { field, min: formatNumber(min, l, 3).replace(/[,.]?0+$/, ''), max: formatNumber(max, l, 3).replace(/[,.]?0+$/, ''), value }), 'error');
   }
 
   /** Parses a number field in either decimal notation (0,5 or 0.5). */
@@ -240,7 +241,7 @@ export class Controls {
       num.addEventListener('change', () => {
         const v = this.parse(num.value);
         if (!Number.isFinite(v) || v < p.min || v > p.max) {
-          this.invalid(num, `${p.symbol}${owner()}`, p.min, p.max, lang);
+          this.invalid(num, `${p.symbol}${owner()}`, p.min, p.max);
           return;
         }
         num.removeAttribute('aria-invalid');
@@ -291,7 +292,7 @@ export class Controls {
           const cam = this.store.state.camera;
           if (lookAtProblem(cur, cam.target, cam.up)) {
             num.setAttribute('aria-invalid', 'true');
-            this.onMessage(t(lang, 'controls.badCamera'), 'error');
+            this.onMessage((l) => t(l, 'controls.badCamera'), 'error');
             return;
           }
         }
@@ -312,7 +313,7 @@ export class Controls {
       num.addEventListener('change', () => {
         const v = this.parse(num.value);
         if (!Number.isFinite(v) || v < p.min || v > p.max) {
-          this.invalid(num, `${p.symbol}${owner()} ${long[c]}`, p.min, p.max, lang);
+          this.invalid(num, `${p.symbol}${owner()} ${long[c]}`, p.min, p.max);
           return;
         }
         num.removeAttribute('aria-invalid');

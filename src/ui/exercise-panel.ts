@@ -6,7 +6,7 @@
 import { farLight, grade, gradeExtra, solutionSteps, taskFor, tolerance, type ExtraAnswers, type Graded, type GradedExtra, type Task, type TaskId } from '../lesson/exercise';
 import { loadProgress, saveProgress, type Progress } from '../lesson/progress';
 import { questions, isCorrect, type Question } from '../lesson/quiz';
-import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
+import { formatNumber, formatSmart, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { stateFromScene, type Store } from './state';
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, text?: string): HTMLElementTagNameMap[K] {
@@ -30,7 +30,7 @@ export class ExercisePanel {
   private progress: Progress;
   private lang: Language = 'de';
 
-  constructor(private root: HTMLElement, private store: Store, private onMessage: (text: string, kind: 'error' | 'info') => void, private onTaskChange: () => void) {
+  constructor(private root: HTMLElement, private store: Store, private onMessage: (text: MessageText, kind: 'error' | 'info') => void, private onTaskChange: () => void) {
     const loaded = loadProgress();
     this.progress = loaded.progress;
     this.pendingNotice = loaded.notice;
@@ -54,7 +54,8 @@ export class ExercisePanel {
   render(lang: Language): void {
     this.lang = lang;
     if (this.pendingNotice !== 'none') {
-      this.onMessage(t(lang, this.pendingNotice === 'corrupt' ? 'progress.corrupt' : 'progress.unavailable'), 'info');
+      const notice = this.pendingNotice === 'corrupt' ? 'progress.corrupt' : 'progress.unavailable';
+      this.onMessage((l) => t(l, notice), 'info');
       this.pendingNotice = 'none';
     }
     if (this.answers.length !== this.task.scene.lights.length) this.answers = this.task.scene.lights.map(() => ({ diffuse: '', specular: '' }));
@@ -76,7 +77,8 @@ export class ExercisePanel {
       const text = seed.value.trim();
       if (!/^\d{1,9}$/.test(text)) {
         seed.setAttribute('aria-invalid', 'true');
-        this.onMessage(t(lang, 'exercise.badSeed', { value: text.slice(0, 30) }), 'error');
+        const value = text.slice(0, 30);
+        this.onMessage((l) => t(l, 'exercise.badSeed', { value }), 'error');
         return;
       }
       this.setTask(Number(text));

@@ -7,7 +7,7 @@
 import katex from 'katex';
 import { mat4Identity, mat4Invert, mat4Transpose, normalMatrix, mat3TransformVec3, transformDirection, transformPoint, type Mat4 } from '../math/mat4';
 import { dot, subtract } from '../math/vec3';
-import { formatNumber, t, type Language } from './i18n';
+import { formatNumber, t, type Language, type MessageText } from './i18n';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const V1: [number, number, number] = [1, 0, 0];
@@ -62,7 +62,7 @@ export class NormalLab {
   private note: HTMLElement;
   private lang: Language = 'de';
 
-  constructor(container: HTMLElement, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+  constructor(container: HTMLElement, private onMessage: (text: MessageText, kind: 'error' | 'info') => void) {
     const grid = document.createElement('div');
     grid.className = 'matrix-input';
     grid.setAttribute('role', 'group');
@@ -104,7 +104,8 @@ export class NormalLab {
     const v = Number(input.value.trim().replace(',', '.'));
     if (input.value.trim() === '' || !Number.isFinite(v) || Math.abs(v) > 1e6) {
       input.setAttribute('aria-invalid', 'true');
-      this.onMessage(t(this.lang, 'normals.invalid', { cell: `T[${r + 1}][${c + 1}]`, value: input.value.slice(0, 40) }), 'error');
+      const value = input.value.slice(0, 40);
+      this.onMessage((l) => t(l, 'normals.invalid', { cell: `T[${r + 1}][${c + 1}]`, value }), 'error');
       return;
     }
     input.removeAttribute('aria-invalid');

@@ -11,6 +11,7 @@ import { lookAtProblem } from '../math/mat4';
 import { validateScene, formatProblem, quoteText } from '../scene/validate';
 import type { TaskId } from '../lesson/exercise';
 import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
+import { t, type MessageKey } from './i18n';
 
 export const permalinkVersion = 1;
 export const maxPermalinkLength = 100_000;
@@ -57,7 +58,13 @@ export function encodeState(s: AppState, task: TaskId = s.task): string {
   return `#v${permalinkVersion}.${toBase64Url(JSON.stringify(data))}`;
 }
 
-export type Decoded = { ok: true; state: AppState; task: TaskId } | { ok: false; error: string };
+/** `error` in English (tests, logs); `problem` says it in either language */
+export type Decoded = { ok: true; state: AppState; task: TaskId } | { ok: false; error: string; problem: LinkProblem };
+export interface LinkProblem { key: MessageKey; vars: Record<string, string | number> }
+
+function fail(key: MessageKey, vars: Record<string, string | number> = {}): Decoded {
+  return { ok: false, error: t('en', key, vars), problem: { key, vars } };
+}
 
 const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', 'plane', 'teapot'];
 const renderChoices: Record<string, readonly (string | boolean)[]> = {
@@ -72,55 +79,63 @@ const renderDefaults: Record<string, string | boolean> = { viewpoint: 'observer'
 /** Decodes a URL fragment; `null` when the fragment holds no state at all. */
 export function decodeState(hash: string, base: AppState | null): Decoded | null {
   if (!hash || hash === '#') return null;
-  if (hash.length > maxPermalinkLength) return { ok: false, error: `the link is too long (${hash.length} characters; at most ${maxPermalinkLength})` };
+  if (hash.length > maxPermalinkLength) return fail('link.tooLong', { length: hash.length, max: maxPermalinkLength });
   const m = /^#v(\d+)\.(.*)$/s.exec(hash);
-  if (!m) return { ok: false, error: 'the link is not a Phong Lab link (expected #v1.…)' };
-  if (Number(m[1]) !== permalinkVersion) return { ok: false, error: `the link has version ${m[1].slice(0, 10)}; this app reads version ${permalinkVersion}` };
+  if (!m) return fail('link.notOurs');
+  if (Number(m[1]) !== permalinkVersion) return fail('link.version', { version: m[1].slice(0, 10), ours: permalinkVersion });
+  // each way a link can be damaged in the app's words (the browser's own messages are in its language, not the page's)
+  if (!/^[A-Za-z0-9_-]*$/.test(m[2]) || m[2].length % 4 === 1) return fail('link.damagedBase64');
+  let text: string;
+  try {
+    text = fromBase64Url(m[2]);
+  } catch {
+    return fail('link.damagedUtf8');
+  }
   let data: unknown;
   try {
-    data = JSON.parse(fromBase64Url(m[2]));
-  } catch (e) {
-    return { ok: false, error: `the link is damaged (${e instanceof Error ? e.message.slice(0, 120) : 'unreadable'}); was it cut off?` };
+    data = JSON.parse(text);
+  } catch {
+    return fail('link.damagedJson');
   }
-  if (typeof data !== 'object' || data === null || Array.isArray(data)) return { ok: false, error: 'the link holds no state object' };
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) return fail('link.noObject');
   const d = data as Record<string, unknown>;
-  if (d.v !== permalinkVersion) return { ok: false, error: 'the link\'s version field does not match' };
+  if (d.v !== permalinkVersion) return fail('link.versionField');
   const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform', 'observer'];
   const unknown = Object.keys(d).filter((k) => !known.includes(k));
-  if (unknown.length) return { ok: false, error: `the link has unknown fields: ${unknown.slice(0, 5).map((k) => quoteText(k, 30)).join(', ')}` };
+  if (unknown.length) return fail('link.unknownFields', { fields: unknown.slice(0, 5).map((k) => quoteText(k, 30)).join(', ') });
   const v = validateScene(d.scene);
-  if (!v.ok) return { ok: false, error: `the link's scene is invalid: ${v.problems.slice(0, 3).map(formatProblem).join('; ')}` };
-  if (v.scene.points.length !== 1) return { ok: false, error: 'the link must hold exactly one point' };
+  if (!v.ok) return fail('link.scene', { problems: v.problems.slice(0, 3).map(formatProblem).join('; ') });
+  if (v.scene.points.length !== 1) return fail('link.onePoint');
   const scene = v.scene;
   const enabled = d.enabled;
   if (!Array.isArray(enabled) || enabled.length !== scene.lights.length || !enabled.every((x) => typeof x === 'boolean')) {
-    return { ok: false, error: 'the link\'s "enabled" must list one true/false per light' };
+    return fail('link.enabled');
   }
   const given = d.render as Record<string, unknown> | null;
-  if (typeof given !== 'object' || given === null || Array.isArray(given)) return { ok: false, error: 'the link\'s "render" settings are missing' };
+  if (typeof given !== 'object' || given === null || Array.isArray(given)) return fail('link.renderMissing');
   const render: Record<string, unknown> = { ...renderDefaults, ...given };
   for (const [key, allowed] of Object.entries(renderChoices)) {
-    if (!allowed.includes(render[key] as string | boolean)) return { ok: false, error: `the link's render.${key} is not one of ${allowed.join(', ')}` };
+    if (!allowed.includes(render[key] as string | boolean)) return fail('link.renderChoice', { key, allowed: allowed.join(', ') });
   }
   // own keys only: `in` would let constructor, toString or __proto__ through
-  if (Object.keys(render).some((k) => !Object.hasOwn(renderChoices, k))) return { ok: false, error: 'the link\'s render settings have unknown fields' };
-  if (!meshes.includes(d.mesh as MeshKind)) return { ok: false, error: `the link's mesh must be one of ${meshes.join(', ')}` };
-  if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return { ok: false, error: 'the link\'s detail must be 1 to 4' };
+  if (Object.keys(render).some((k) => !Object.hasOwn(renderChoices, k))) return fail('link.renderUnknown');
+  if (!meshes.includes(d.mesh as MeshKind)) return fail('link.mesh', { meshes: meshes.join(', ') });
+  if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return fail('link.detail');
   if (!Number.isInteger(d.selectedLight) || (d.selectedLight as number) < 0 || (d.selectedLight as number) >= Math.max(1, scene.lights.length)) {
-    return { ok: false, error: 'the link\'s selected light does not exist' };
+    return fail('link.selectedLight');
   }
-  if (d.lang !== 'de' && d.lang !== 'en') return { ok: false, error: 'the link\'s language must be de or en' };
+  if (d.lang !== 'de' && d.lang !== 'en') return fail('link.lang');
   const task = d.task;
-  if (task !== 'lecture' && !(Number.isInteger(task) && (task as number) >= 0 && (task as number) <= 2 ** 31)) return { ok: false, error: 'the link\'s exercise must be "lecture" or a seed from 0 to 2^31' };
+  if (task !== 'lecture' && !(Number.isInteger(task) && (task as number) >= 0 && (task as number) <= 2 ** 31)) return fail('link.task');
   let transform: TRS | null = null;
   if (d.transform !== null) {
     const t = d.transform as Record<string, unknown>;
     const ok = typeof t === 'object' && t !== null && ['translate', 'rotate', 'scale'].every((k) => Array.isArray(t[k]) && (t[k] as unknown[]).length === 3 && (t[k] as unknown[]).every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e6))
       && Object.keys(t).length === 3;
-    if (!ok) return { ok: false, error: 'the link\'s model transform is invalid' };
+    if (!ok) return fail('link.transform');
     transform = { translate: t.translate as TRS['translate'], rotate: t.rotate as TRS['rotate'], scale: t.scale as TRS['scale'] };
     const m = composeTRS(new Array<number>(16), transform);
-    if (m.some((x, i) => Math.abs(x - scene.model[i]) > 1e-9 * Math.max(1, Math.abs(x)))) return { ok: false, error: 'the link\'s model transform does not match its model matrix' };
+    if (m.some((x, i) => Math.abs(x - scene.model[i]) > 1e-9 * Math.max(1, Math.abs(x)))) return fail('link.transformMismatch');
   }
   const state = stateFromScene(scene, base, d.lang as 'de' | 'en', d.mesh as MeshKind);
   state.lights.forEach((l, i) => { l.enabled = enabled[i] as boolean; });
@@ -133,7 +148,7 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
     const o = d.observer as Record<string, unknown> | null;
     const xyz = (x: unknown) => Array.isArray(x) && x.length === 3 && x.every((c) => typeof c === 'number' && Number.isFinite(c));
     if (typeof o !== 'object' || o === null || Object.keys(o).length !== 3 || !xyz(o.eye) || !xyz(o.target) || !xyz(o.up) || lookAtProblem(o.eye as XYZ, o.target as XYZ, o.up as XYZ) !== null) {
-      return { ok: false, error: 'the link\'s observer must have eye, target and up, three numbers each, with the eye apart from the target' };
+      return fail('link.observer');
     }
     state.observer = { eye: o.eye as XYZ, target: o.target as XYZ, up: o.up as XYZ };
   }

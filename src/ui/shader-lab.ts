@@ -12,7 +12,7 @@ import { glsl } from './glsl-mode';
 import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
 import { gradeImages, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { forbidden, stages, type Stage } from '../lesson/shader-stages';
-import { formatNumber, t, type Language, type MessageKey } from './i18n';
+import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
 
 const storageKey = 'phong-lab.shaderlab.v1';
 
@@ -74,7 +74,7 @@ export class ShaderLab {
   /** after how many failed attempts "Lösung zeigen" appears (always in presenter mode) */
   static readonly triesBeforeSolution = 3;
 
-  constructor(root: HTMLElement, private onMessage: (text: string, kind: 'error' | 'info') => void) {
+  constructor(root: HTMLElement, private onMessage: (text: MessageText, kind: 'error' | 'info') => void) {
     let raw: string | null = null;
     try {
       raw = localStorage.getItem(storageKey);
@@ -202,6 +202,14 @@ export class ShaderLab {
     }
   }
 
+  /** what the status, images and metrics show for the last compile, drawn again in the other language on a switch */
+  private shown: (() => void) | null = null;
+
+  private show(draw: () => void): void {
+    this.shown = draw;
+    draw();
+  }
+
   selectStage(i: number): void {
     this.save();
     this.stageIndex = i;
@@ -221,34 +229,35 @@ export class ShaderLab {
   compileNow(): Grade | null {
     clearTimeout(this.timer);
     this.save();
-    const lang = this.lang;
     const status = this.els.status;
     this.editor.dispatch({ effects: setErrorLines.of([]) });
     const lab = this.context();
     if (!lab) {
-      status.textContent = t(lang, 'view3d.noWebGL');
+      this.show(() => { status.textContent = t(this.lang, 'view3d.noWebGL'); });
       return null;
     }
     const bad = forbidden(this.code);
     if (bad) {
-      this.showProblems([{ line: this.lineOf(bad), message: t(lang, 'lab.forbidden', { word: bad }) }]);
+      const line = this.lineOf(bad);
+      this.show(() => this.showProblems([{ line, message: t(this.lang, 'lab.forbidden', { word: bad }) }]));
       return null;
     }
     const stage = this.stage;
-    if (stage.requires && !this.code.replace(/\/\/[^\n]*/g, '').includes(stage.requires.token)) {
-      this.showProblems([{ line: null, message: stage.requires.message[lang] }]);
+    const requires = stage.requires;
+    if (requires && !this.code.replace(/\/\/[^\n]*/g, '').includes(requires.token)) {
+      this.show(() => this.showProblems([{ line: null, message: requires.message[this.lang] }]));
       return null;
     }
     const result = lab.compile(this.code, stage);
     this.compiles++;
     if (!result.ok) {
-      this.showProblems(result.problems);
+      const problems = result.problems;
+      this.show(() => this.showProblems(problems));
       return null;
     }
     if (!lab.floatTargets) {
       lab.gl.deleteProgram(result.program);
-      status.className = 'lab-status lab-status-error';
-      status.textContent = t(lang, 'lab.noFloat');
+      this.show(() => { status.className = 'lab-status lab-status-error'; status.textContent = t(this.lang, 'lab.noFloat'); });
       return null;
     }
     const images = lab.render(result.program, stage);
@@ -258,7 +267,7 @@ export class ShaderLab {
     // the untouched starting code is not an attempt: the images show the goal, the status stays neutral
     const untouched = this.code.trim() === stage.start.trim();
     if (!grade.passed && !untouched) this.failures[stage.id] = (this.failures[stage.id] ?? 0) + 1;
-    this.showGrade(images, grade, untouched);
+    this.show(() => this.showGrade(images, grade, untouched));
     this.renderSolution();
     return grade;
   }
@@ -395,10 +404,13 @@ export class ShaderLab {
 
   render(lang: Language): void {
     this.editor.contentDOM.setAttribute('aria-label', t(lang, 'lab.editorLabel'));
+    const relabel = lang !== this.lang;
     this.lang = lang;
+    // the last result in the new language, without compiling (and counting an attempt) again
+    if (relabel) this.shown?.();
     if (this.pendingNotice) {
       this.pendingNotice = false;
-      this.onMessage(t(lang, 'lab.corrupt'), 'info');
+      this.onMessage((l) => t(l, 'lab.corrupt'), 'info');
     }
     const bar = this.els.stages;
     bar.replaceChildren(...stages.map((s, i) => {
@@ -446,7 +458,8 @@ export class ShaderLab {
       input.value = '';
       if (!f) return;
       if (f.size > 100_000) {
-        this.onMessage(t(lang, 'lab.tooLarge', { file: f.name }), 'error');
+        const file = f.name;
+        this.onMessage((l) => t(l, 'lab.tooLarge', { file }), 'error');
         return;
       }
       this.setCode(await f.text());

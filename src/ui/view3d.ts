@@ -13,7 +13,7 @@ import { icoSphere, uvSphere } from '../mesh/sphere';
 import { teapot } from '../mesh/teapot';
 import type { Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
-import { t } from './i18n';
+import { t, type MessageText } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
 import { worldVectors, type ViewCamera } from '../scene/observer';
@@ -67,7 +67,7 @@ export class View3D {
   /** the comparison's largest difference in 1/255, once measured */
   compareDiff: number | null = null;
 
-  constructor(container: HTMLElement, readonly store: Store, private onMessage: (text: string, kind: 'error' | 'info' | 'notice') => void) {
+  constructor(container: HTMLElement, readonly store: Store, private onMessage: (text: MessageText, kind: 'error' | 'info' | 'notice') => void) {
     this.element = container;
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'view3d-canvas';
@@ -119,7 +119,7 @@ export class View3D {
         if (slow >= 3 && !told) {
           told = true;
           // added below what is shown: a slow machine must not hide a message about the link or the storage
-          this.onMessage(t(this.store.state.lang, 'view3d.slow', { ms: String(Math.round(ms)) }), 'notice');
+          this.onMessage((lang) => t(lang, 'view3d.slow', { ms: String(Math.round(ms)) }), 'notice');
         }
       };
     } catch {
@@ -143,13 +143,14 @@ export class View3D {
   loadObj(text: string, fileName: string): boolean {
     const result = parseObj(text);
     if (!result.ok) {
-      const lines = result.problems.map((p) => `${fileName}, ${t(this.store.state.lang, 'obj.line')} ${p.line}: ${p.message}`);
-      this.onMessage(lines.join('\n'), 'error');
+      const problems = result.problems;
+      this.onMessage((l) => problems.map((p) => `${fileName}, ${t(l, 'obj.line')} ${p.line}: ${p.message}`).join('\n'), 'error');
       return false;
     }
     this.objMesh = fitToUnitSphere(result.mesh);
     this.meshKey = '';
-    this.onMessage(`${fileName}: ${result.triangles} ${t(this.store.state.lang, 'obj.loaded')}${result.computedNormals ? ` ${t(this.store.state.lang, 'obj.computedNormals')}` : ''}`, 'info');
+    const triangles = result.triangles, computed = result.computedNormals;
+    this.onMessage((l) => `${fileName}: ${triangles} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
     this.store.update((d) => {
       d.mesh = 'obj';
     });

@@ -98,9 +98,9 @@ test('a seed gives the same task every time, and the seed travels in the link', 
   await page.locator('.exercise-bar [data-field="seed"]').press('Enter');
   await expect(page.locator('.exercise-task')).toHaveAttribute('data-task', '4711');
   const positions = await page.locator('.exercise-table tbody tr[data-light] td:nth-child(2)').allTextContents();
-  await page.waitForTimeout(400);
+  // the address is written once the state settles: wait for the link that holds the seed, not a fixed time
+  await expect.poll(() => { const d = decodeState(new URL(page.url()).hash, null); return d && d.ok ? d.task : null; }, { timeout: 10_000 }).toBe(4711);
   const url = page.url();
-  expect(url).toContain('#v1.');
   await page.goto('about:blank');
   await page.goto(url);
   await settle(page);

@@ -289,8 +289,7 @@ test('scenes beyond float32 (1e100 and 1e-100) draw the same image as at scale 1
     for (let i = 0; i < px.length; i++) worst = Math.max(worst, Math.abs(px[i] - reference[i]));
     expect(worst, `scale ${k}: largest channel difference`).toBeLessThanOrEqual(1);
     const NdotL = Number(await page.locator('table.values tbody tr[data-light="0"] .col-NdotL').getAttribute('data-value'));
-    // not normalised, N = (T^T)^-1·n is 10^100 long: the table shows that N·L, computed in float64
-  expect(NdotL / 1e100).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
+    expect(NdotL).toBeCloseTo(2 / Math.hypot(2, 2, 2), 9);
   }
 });
 

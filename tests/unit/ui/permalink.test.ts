@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { decodeState, encodeState } from '../../../src/ui/permalink';
 import { presetState } from '../../../src/ui/state';
+import { t } from '../../../src/ui/i18n';
 
 describe('permalinks', () => {
   it('round-trip the full state', () => {
@@ -35,6 +36,25 @@ describe('permalinks', () => {
   ])('reject %s', (hash, message) => {
     const d = decodeState(hash, null);
     expect(d && !d.ok && d.error).toMatch(message);
+  });
+
+  it('names each way a link is damaged in the app\'s words, in both languages (no browser message)', () => {
+    const b64 = (text: string | Uint8Array) => Buffer.from(text).toString('base64url');
+    const cases: Array<[string, string]> = [
+      ['#v1.ab$c', 'link.damagedBase64'],
+      ['#v1.abcde', 'link.damagedBase64'], // a length of 4k + 1 is no base64
+      [`#v1.${b64(new Uint8Array([0xff, 0xfe, 0x41]))}`, 'link.damagedUtf8'],
+      [`#v1.${b64('{"v":1,"scene":')}`, 'link.damagedJson'],
+    ];
+    for (const [hash, key] of cases) {
+      const d = decodeState(hash, null);
+      if (!d || d.ok) throw new Error(`${hash} was accepted`);
+      expect(d.problem.key, hash).toBe(key);
+      expect(d.error).toBe(t('en', d.problem.key, d.problem.vars));
+      const de = t('de', d.problem.key, d.problem.vars);
+      expect(de).toMatch(/beschädigt/);
+      expect(de).not.toMatch(/JSON\.parse|Unexpected|atob|TextDecoder|InvalidCharacter/);
+    }
   });
 
   it('reject tampered content: huge numbers, script text, unknown fields, a bad scene', () => {
