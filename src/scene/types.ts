@@ -63,6 +63,14 @@ export const limits = {
   /** largest colour, coefficient or intensity value: keeps every sum finite */
   maxColour: 1e6,
   maxExponent: 1e6,
+  /**
+   * n is 0 or at least this. For 0 < n < 1, x^n has the derivative n·x^(n−1),
+   * unbounded as R·V = x → 0⁺: float32's rounding of R·V (about 6·10⁻⁸) is
+   * magnified without bound along the highlight's edge (0.1–43/255 measured).
+   * For n ≥ 1 the sensitivity is at most n·6·10⁻⁸, and the stable power
+   * handles the peak. docs/accuracy.md.
+   */
+  minPositiveExponent: 1,
   maxAttenuation: 1e12,
   /** largest coordinate magnitude for positions and matrix entries */
   maxCoordinate: 1e150,

@@ -186,7 +186,10 @@ export function validateScene(input: unknown): ParseResult {
     const ka = c.colour('material.ka', m.ka);
     const kd = c.colour('material.kd', m.kd);
     const ks = c.colour('material.ks', m.ks);
-    const n = c.number('material.n', m.n, 0, limits.maxExponent);
+    let n = c.number('material.n', m.n, 0, limits.maxExponent);
+    if (n !== undefined && n > 0 && n < limits.minPositiveExponent) {
+      n = c.fail('material.n', `must be 0 or at least ${limits.minPositiveExponent}, got ${n}: for 0 < n < 1 max(0, R·V)^n is ill-conditioned where R·V nears 0, and no GPU computes it to 1/255`);
+    }
     if (ka && kd && ks && n !== undefined) material = { ka, kd, ks, n };
   }
 

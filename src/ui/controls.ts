@@ -244,6 +244,12 @@ export class Controls {
           this.invalid(num, `${p.symbol}${owner()}`, p.min, p.max);
           return;
         }
+        if (p.gapBelow !== undefined && v > 0 && v < p.gapBelow) {
+          num.setAttribute('aria-invalid', 'true');
+          const field = `${p.symbol}${owner()}`, value = num.value.slice(0, 40), below = p.gapBelow;
+          this.onMessage((l) => t(l, 'controls.gap', { field, below: formatNumber(below, l, 0), value }), 'error');
+          return;
+        }
         num.removeAttribute('aria-invalid');
         apply(v);
       });

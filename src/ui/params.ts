@@ -6,6 +6,7 @@
  */
 import { composeTRS, identityTRS, type TRS } from '../math/transform';
 import type { AppState } from './state';
+import { limits } from '../scene/types';
 
 export type Text = { de: string; en: string };
 
@@ -27,6 +28,8 @@ export interface NumberParam extends Base {
   step: number;
   /** logarithmic slider (the exact value is typed in the number field) */
   log?: boolean;
+  /** values strictly between 0 and this are refused (n: 0 or at least 1, see limits.minPositiveExponent) */
+  gapBelow?: number;
   get: (s: AppState, light: number) => number;
   set: (s: AppState, v: number, light: number) => void;
 }
@@ -63,7 +66,7 @@ export const sceneParams: readonly Param[] = [
   { id: 'ka', kind: 'rgb', tex: 'k_a', symbol: 'k_a', colour: 'ambient', label: { de: 'Ambienter Reflexionskoeffizient', en: 'Ambient reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ka, set: (s, v) => { s.material.ka = v; } },
   { id: 'kd', kind: 'rgb', tex: 'k_d', symbol: 'k_d', colour: 'diffuse', label: { de: 'Diffuser Reflexionskoeffizient', en: 'Diffuse reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.kd, set: (s, v) => { s.material.kd = v; } },
   { id: 'ks', kind: 'rgb', tex: 'k_s', symbol: 'k_s', colour: 'specular', label: { de: 'Spekularer Reflexionskoeffizient', en: 'Specular reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ks, set: (s, v) => { s.material.ks = v; } },
-  { id: 'n', kind: 'number', tex: 'n', symbol: 'n', colour: 'specular', label: { de: 'Spekularer Exponent', en: 'Specular exponent' }, min: 0, max: 10000, step: 1, log: true, get: (s) => s.material.n, set: (s, v) => { s.material.n = v; } },
+  { id: 'n', kind: 'number', tex: 'n', symbol: 'n', colour: 'specular', label: { de: 'Spekularer Exponent', en: 'Specular exponent' }, min: 0, max: 10000, step: 1, log: true, gapBelow: limits.minPositiveExponent, get: (s) => s.material.n, set: (s, v) => { s.material.n = v; } },
 ];
 
 /** Per-light parameters (index = position in state.lights). */

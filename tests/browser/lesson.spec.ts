@@ -332,3 +332,22 @@ test('the table is updated in place while the lights stay the same, and rebuilt 
   await settle(page);
   await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(state.lights.length + 1);
 });
+
+test('n between 0 and 1 is refused in the number field with its reason; 0 and 1 are taken', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const field = page.locator('[data-param="n-value"]');
+  const before = (await appState(page)).material.n;
+  await field.fill('0,5');
+  await field.press('Enter');
+  await expect(page.locator('.message-error')).toContainText('mindestens 1');
+  await expect(page.locator('.message-error')).toContainText('„0,5“');
+  await expect(field).toHaveAttribute('aria-invalid', 'true');
+  expect((await appState(page)).material.n).toBe(before);
+  for (const [typed, n] of [['0', 0], ['1', 1]] as const) {
+    await field.fill(typed);
+    await field.press('Enter');
+    await expect.poll(async () => (await appState(page)).material.n).toBe(n);
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+  }
+});

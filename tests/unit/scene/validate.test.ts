@@ -54,6 +54,21 @@ describe('validateScene', () => {
     expect(problems(s)).toEqual(['lights[1].Id[2]: must be a finite number >= 0, got -0.5']);
   });
 
+  it('refuses 0 < n < 1 with its reason, and takes n = 0 and n ≥ 1', () => {
+    for (const n of [0.5, 0.01, 1e-300, 0.999999]) {
+      const scene = base();
+      (scene.material as Record<string, unknown>).n = n;
+      const found = problems(scene);
+      expect(found, String(n)).toHaveLength(1);
+      expect(found[0]).toMatch(/^material\.n: must be 0 or at least 1, got .*ill-conditioned/);
+    }
+    for (const n of [0, 1, 1.5, 1e6]) {
+      const scene = base();
+      (scene.material as Record<string, unknown>).n = n;
+      expect(problems(scene), String(n)).toEqual([]);
+    }
+  });
+
   it('lists every problem, not just the first', () => {
     const s = base();
     (s.material as Record<string, unknown>).n = -1;

@@ -57,6 +57,16 @@ describe('permalinks', () => {
     }
   });
 
+  it('refuses a link whose n lies between 0 and 1, in both languages', () => {
+    const s = presetState('sphere', null, 'de');
+    s.material.n = 0.5;
+    const d = decodeState(encodeState(s), null);
+    if (!d || d.ok) throw new Error('accepted');
+    expect(d.problem.key).toBe('link.scene');
+    expect(d.error).toMatch(/material\.n: must be 0 or at least 1/);
+    expect(t('de', d.problem.key, d.problem.vars)).toMatch(/^die Szene im Link ist ungültig: material\.n/);
+  });
+
   it('reject tampered content: huge numbers, script text, unknown fields, a bad scene', () => {
     const s = presetState('sphere', null, 'de');
     const tamper = (f: (o: Record<string, unknown>) => void) => {
