@@ -4,7 +4,8 @@
  * normal the shader used, and the difference is measured in units of 1/255.
  */
 import { createPointShading, shade, type CameraLight, type LightingOptions } from '../math/lighting';
-import { lookAt, mat4Identity, transformPoint } from '../math/mat4';
+import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3 } from '../math/mat4';
+import type { Vec3 } from '../math/vec3';
 import type { GBuffer, RenderOptions, RenderScene } from './renderer';
 import { viewedLights } from './renderer';
 
@@ -86,5 +87,150 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
   }
   const report: AccuracyReport = { pixels, max255: max, mean255: pixels ? sum / (pixels * 3) : 0, nonFinite, worst };
   if (canvas8) report.max8 = max8;
+  return report;
+}
+
+export interface EndToEndErrors {
+  /** largest |P_gpu − P|/|P| */
+  position: number;
+  /** largest angle in radians between the G-buffer's N and N */
+  normal: number;
+  /** largest colour difference in 1/255 against the equation at P and N, with the scene's lights by View */
+  color255: number;
+  /** where each is largest */
+  worst: Partial<Record<'P' | 'N' | 'color', { x: number; y: number; gpu: number[]; expected: number[] }>>;
+}
+
+export interface EndToEndReport {
+  /** sampled interior pixels (facing the eye) whose rays hit the mesh */
+  samples: number;
+  /**
+   * P, N and I where the ray through the pixel centre meets the mesh: this also
+   * checks the projection, to the rasteriser's sub-pixel precision (SwiftShader
+   * samples about 0.03 px off the centre, which moves P by about 10⁻³ of |P|)
+   */
+  pixelCentre: EndToEndErrors;
+  /**
+   * P, N and I where the ray through the GPU's own P meets the mesh: the
+   * sub-pixel offset drops out, and what is left is the transforms and the
+   * arithmetic, in float32
+   */
+  alongRay: EndToEndErrors;
+}
+
+/**
+ * End to end through the transforms: for pixels of a G-buffer (every
+ * `stride`-th, interior only) rays are cast in float64 against the mesh's
+ * triangles, taken to camera coordinates by the scene's Model·View; the hit
+ * point P, the normal interpolated there from the vertex normals by
+ * (T^T)^-1, and the equation lit at them with the lights by View, are
+ * compared with what the GPU wrote (pixels where the surface is turned from
+ * the eye by more than acos(minFacing) are left out). A wrong model-view,
+ * normal matrix, light transform or projection upload shows here;
+ * compareWithReference (which lights the GPU's own P and N again) cannot see it.
+ * `clipFromCamera` is the projection the renderer used (Frame.clipFromCamera,
+ * applied to camera coordinates divided by g.positionScale).
+ */
+export function compareEndToEnd(g: GBuffer, mesh: { positions: ArrayLike<number>; normals: ArrayLike<number>; indices: ArrayLike<number> }, scene: RenderScene, options: RenderOptions, clipFromCamera: ArrayLike<number>, stride = 3, minFacing = 0.35): EndToEndReport {
+  const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
+  const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
+  const mv = mat4Multiply(mat4Identity(), view, scene.model);
+  const nm: Mat3 = new Array<number>(9).fill(0);
+  normalMatrixDirection(nm, mv);
+  const vertexCount = mesh.positions.length / 3;
+  // the mesh in camera coordinates, float64
+  const cp = new Float64Array(vertexCount * 3), cn = new Float64Array(vertexCount * 3);
+  const tmp: Vec3 = [0, 0, 0], src: Vec3 = [0, 0, 0];
+  for (let v = 0; v < vertexCount; v++) {
+    for (let c = 0; c < 3; c++) src[c] = mesh.positions[v * 3 + c];
+    transformPoint(tmp, mv, src);
+    cp.set(tmp, v * 3);
+    for (let c = 0; c < 3; c++) src[c] = mesh.normals[v * 3 + c];
+    mat3TransformVec3(tmp, nm, src);
+    cn.set(tmp, v * 3);
+  }
+  const tri = mesh.indices;
+  const P: Vec3 = [0, 0, 0], N: Vec3 = [0, 0, 0];
+  /** the nearest hit of the ray from the eye (the origin) along d, into P and N; false for none */
+  const cast = (dx: number, dy: number, dz: number): boolean => {
+    let best = Infinity, bi = -1, bu = 0, bv = 0;
+    for (let t = 0; t < tri.length; t += 3) {
+      // Möller–Trumbore
+      const a = tri[t] * 3, b = tri[t + 1] * 3, c = tri[t + 2] * 3;
+      const e1x = cp[b] - cp[a], e1y = cp[b + 1] - cp[a + 1], e1z = cp[b + 2] - cp[a + 2];
+      const e2x = cp[c] - cp[a], e2y = cp[c + 1] - cp[a + 1], e2z = cp[c + 2] - cp[a + 2];
+      const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+      const det = e1x * px + e1y * py + e1z * pz;
+      if (det === 0) continue;
+      const inv = 1 / det;
+      const sx = -cp[a], sy = -cp[a + 1], sz = -cp[a + 2];
+      const u = (sx * px + sy * py + sz * pz) * inv;
+      if (u < 0 || u > 1) continue;
+      const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+      const v = (dx * qx + dy * qy + dz * qz) * inv;
+      if (v < 0 || u + v > 1) continue;
+      const dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
+      if (dist > 0 && dist < best) { best = dist; bi = t; bu = u; bv = v; }
+    }
+    if (bi < 0) return false;
+    const a = tri[bi] * 3, b = tri[bi + 1] * 3, c = tri[bi + 2] * 3, w = 1 - bu - bv;
+    for (let i = 0; i < 3; i++) {
+      P[i] = w * cp[a + i] + bu * cp[b + i] + bv * cp[c + i];
+      N[i] = w * cn[a + i] + bu * cn[b + i] + bv * cn[c + i];
+    }
+    const len = Math.hypot(N[0], N[1], N[2]);
+    if (len > 0) for (let i = 0; i < 3; i++) N[i] /= len;
+    return true;
+  };
+  const { width, height, color, position, normal } = g;
+  const k = g.positionScale;
+  const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width && y < height && position[(y * width + x) * 4 + 3] === 1;
+  const errors = (): EndToEndErrors => ({ position: 0, normal: 0, color255: 0, worst: {} });
+  const report: EndToEndReport = { samples: 0, pixelCentre: errors(), alongRay: errors() };
+  const fields = { P: 'position', N: 'normal', color: 'color255' } as const;
+  const note = (e: EndToEndErrors, what: 'P' | 'N' | 'color', err: number, x: number, y: number, gpu: number[], expected: number[]) => {
+    const field = fields[what];
+    // NaN counts as the worst there is
+    if (!(err <= e[field])) {
+      e[field] = Number.isFinite(err) ? err : Infinity;
+      e.worst[what] = { x, y, gpu, expected };
+    }
+  };
+  const compare = (e: EndToEndErrors, x: number, y: number, i4: number) => {
+    const gp = [position[i4] * k, position[i4 + 1] * k, position[i4 + 2] * k];
+    note(e, 'P', Math.hypot(gp[0] - P[0], gp[1] - P[1], gp[2] - P[2]) / Math.hypot(P[0], P[1], P[2]), x, y, gp, [...P]);
+    const gn = [normal[i4], normal[i4 + 1], normal[i4 + 2]];
+    const gl = Math.hypot(gn[0], gn[1], gn[2]);
+    const cos = gl > 0 ? (gn[0] * N[0] + gn[1] * N[1] + gn[2] * N[2]) / gl : -1;
+    note(e, 'N', Math.acos(Math.max(-1, Math.min(1, cos))), x, y, gn, [...N]);
+    shade(shading, P, N, scene.ambient, scene.material, lights, lighting);
+    const ref = [0, 0, 0];
+    for (let ch = 0; ch < 3; ch++) {
+      let val = useAmbient ? shading.ambient[ch] : 0;
+      for (const t of shading.lights) val += (useDiffuse ? t.diffuse[ch] : 0) + (useSpecular ? t.specular[ch] : 0);
+      ref[ch] = val;
+    }
+    const gc = [color[i4], color[i4 + 1], color[i4 + 2]];
+    note(e, 'color', Math.max(...gc.map((x0, ch) => Math.abs(x0 - ref[ch]))) * 255, x, y, gc, ref);
+  };
+  for (let y = 1; y < height - 1; y += stride) {
+    for (let x = 1; x < width - 1; x += stride) {
+      let interior = true;
+      for (let dy = -1; dy <= 1 && interior; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(x + dx, y + dy)) { interior = false; break; }
+      if (!interior) continue;
+      // the ray through the pixel centre: NDC → camera coordinates of a symmetric perspective
+      const nx = ((x + 0.5) / width) * 2 - 1, ny = ((y + 0.5) / height) * 2 - 1;
+      const dx = nx / clipFromCamera[0], dy = ny / clipFromCamera[5], dz = -1;
+      if (!cast(dx, dy, dz)) continue;
+      // towards the silhouette the surface turns away, and a sub-pixel offset moves P along it by that over |N·V|
+      if (Math.abs(N[0] * dx + N[1] * dy + N[2] * dz) / Math.hypot(dx, dy, dz) < minFacing) continue;
+      const i4 = (y * width + x) * 4;
+      report.samples++;
+      compare(report.pixelCentre, x, y, i4);
+      // and the ray through the GPU's own P
+      if (cast(position[i4], position[i4 + 1], position[i4 + 2])) compare(report.alongRay, x, y, i4);
+      else note(report.alongRay, 'P', Infinity, x, y, [position[i4] * k, position[i4 + 1] * k, position[i4 + 2] * k], []);
+    }
+  }
   return report;
 }

@@ -9,7 +9,7 @@
  * identical pixels. Nothing is drawn unless something changed.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { lookAt, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lookAt, mat3Determinant, mat3FromMat4, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
 import type { Mesh } from '../mesh/types';
 import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
@@ -787,6 +787,9 @@ export class Renderer {
     if (o.backFaces === 'cull' || (this.meshClosed && this.eyeOutsideMesh())) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
+    // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
+    // clockwise on screen, and without this its front would be culled or its normal flipped
+    gl.frontFace(mirrors(s.model) ? gl.CW : gl.CCW);
     const u = p.uniforms;
     const set3 = (name: string, v: readonly number[]) => {
       const loc = u.get(name);
@@ -1019,4 +1022,11 @@ export class Renderer {
     this.releaseGeometry();
     this.programs.clear();
   }
+}
+
+const modelPart: Mat3 = new Array<number>(9).fill(0);
+
+/** Whether the model's 3×3 has a negative determinant (a mirror; View is rigid and keeps the sign). */
+export function mirrors(model: readonly number[]): boolean {
+  return mat3Determinant(mat3FromMat4(modelPart, model)) < 0;
 }

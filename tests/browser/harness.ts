@@ -1,6 +1,6 @@
 // Test harness page: exposes the renderer and the float64 reference to Playwright.
 import { Renderer, defaultRenderOptions, specialisedVariant } from '../../src/gl/renderer';
-import { compareWithReference } from '../../src/gl/accuracy';
+import { compareEndToEnd, compareWithReference } from '../../src/gl/accuracy';
 import { uvSphere, icoSphere } from '../../src/mesh/sphere';
 import { cube, plane, torus } from '../../src/mesh/shapes';
 import { presets } from '../../src/scene/presets';
@@ -91,5 +91,37 @@ export function measure(cfg: MeasureConfig) {
   return { ...report, variant: renderer.lastVariant };
 }
 
+/** A model matrix, a camera eye and the pixel stride for the end-to-end comparison. */
+export interface EndToEndConfig extends MeasureConfig {
+  model?: number[];
+  eye?: [number, number, number];
+  normalMatrix?: 'inverseTranspose' | 'model';
+  stride?: number;
+}
+
+/** The G-buffer and colour against P, N and I computed in float64 from the mesh's vertices (compareEndToEnd). */
+export function measureEndToEnd(cfg: EndToEndConfig) {
+  const size = cfg.size ?? 160;
+  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  canvas.width = size;
+  canvas.height = size;
+  const scene = makeScene(cfg);
+  if (cfg.model) scene.model = cfg.model;
+  if (cfg.eye) scene.camera.eye = cfg.eye;
+  const options = {
+    shading: 'phong', reflectionModel: cfg.reflectionModel ?? 'phong', terms: cfg.terms ?? 'full', specularPower: 'stable',
+    program: cfg.program ?? 'specialised', gizmos: false, normalMatrix: cfg.normalMatrix ?? 'inverseTranspose',
+  } as const;
+  if (!renderer) renderer = new Renderer(canvas, scene, options);
+  renderer.setScene(scene);
+  renderer.setOptions(options);
+  const mesh = uvSphere(64, 32);
+  renderer.setMesh(mesh);
+  const g = renderer.renderGBuffer(size, size, options.program);
+  const frame = renderer.frame(size / size);
+  return compareEndToEnd(g, mesh, scene, renderer.options, frame.clipFromCamera, cfg.stride ?? 3);
+}
+
 (window as unknown as { measure: typeof measure; makeScene: typeof makeScene }).measure = measure;
+(window as unknown as { measureEndToEnd: typeof measureEndToEnd }).measureEndToEnd = measureEndToEnd;
 (window as unknown as { makeScene: typeof makeScene }).makeScene = makeScene;
