@@ -3,7 +3,8 @@
  * G-buffer is lit again with `src/math` from the camera-space position and
  * normal the shader used, and the difference is measured in units of 1/255.
  */
-import { createPointShading, shade, type CameraLight, type LightingOptions } from '../math/lighting';
+import { createPointShading, shade, type CameraLight, type LightingOptions, type PointShading } from '../math/lighting';
+import { pickMesh, type PickableMesh } from '../mesh/pick';
 import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3 } from '../math/mat4';
 import type { Vec3 } from '../math/vec3';
 import type { GBuffer, RenderOptions, RenderScene } from './renderer';
@@ -40,6 +41,17 @@ export function referenceSetup(scene: RenderScene, options: RenderOptions) {
   return { lights, lighting, useAmbient, useDiffuse, useSpecular, shading };
 }
 
+/** I of the terms the render options show (the terms switch), from a shaded point. */
+function chosenTerms(shading: PointShading, ambient: boolean, diffuse: boolean, specular: boolean): number[] {
+  const ref = [0, 0, 0];
+  for (let c = 0; c < 3; c++) {
+    let v = ambient ? shading.ambient[c] : 0;
+    for (const t of shading.lights) v += (diffuse ? t.diffuse[c] : 0) + (specular ? t.specular[c] : 0);
+    ref[c] = v;
+  }
+  return ref;
+}
+
 export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array): AccuracyReport {
   const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
   const { width, height, color, position, normal } = g;
@@ -61,12 +73,7 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
       P[0] = position[i] * k; P[1] = position[i + 1] * k; P[2] = position[i + 2] * k;
       N[0] = normal[i]; N[1] = normal[i + 1]; N[2] = normal[i + 2];
       shade(shading, P, N, scene.ambient, scene.material, lights, lighting);
-      const ref = [0, 0, 0];
-      for (let c = 0; c < 3; c++) {
-        let v = useAmbient ? shading.ambient[c] : 0;
-        for (const t of shading.lights) v += (useDiffuse ? t.diffuse[c] : 0) + (useSpecular ? t.specular[c] : 0);
-        ref[c] = v;
-      }
+      const ref = chosenTerms(shading, useAmbient, useDiffuse, useSpecular);
       pixels++;
       if (canvas8) {
         for (let c = 0; c < 3; c++) {
@@ -131,7 +138,7 @@ export interface EndToEndReport {
  * `clipFromCamera` is the projection the renderer used (Frame.clipFromCamera,
  * applied to camera coordinates divided by g.positionScale).
  */
-export function compareEndToEnd(g: GBuffer, mesh: { positions: ArrayLike<number>; normals: ArrayLike<number>; indices: ArrayLike<number> }, scene: RenderScene, options: RenderOptions, clipFromCamera: ArrayLike<number>, stride = 3, minFacing = 0.35): EndToEndReport {
+export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderScene, options: RenderOptions, clipFromCamera: ArrayLike<number>, stride = 3, minFacing = 0.35): EndToEndReport {
   const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
   const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
   const mv = mat4Multiply(mat4Identity(), view, scene.model);
@@ -149,37 +156,18 @@ export function compareEndToEnd(g: GBuffer, mesh: { positions: ArrayLike<number>
     mat3TransformVec3(tmp, nm, src);
     cn.set(tmp, v * 3);
   }
-  const tri = mesh.indices;
+  const cameraMesh = { positions: cp, normals: cn, indices: mesh.indices };
   const P: Vec3 = [0, 0, 0], N: Vec3 = [0, 0, 0];
-  /** the nearest hit of the ray from the eye (the origin) along d, into P and N; false for none */
+  const eye = [0, 0, 0];
+  /** the nearest hit of the ray from the eye (the origin) along d, into P and N (unit); false for none */
   const cast = (dx: number, dy: number, dz: number): boolean => {
-    let best = Infinity, bi = -1, bu = 0, bv = 0;
-    for (let t = 0; t < tri.length; t += 3) {
-      // Möller–Trumbore
-      const a = tri[t] * 3, b = tri[t + 1] * 3, c = tri[t + 2] * 3;
-      const e1x = cp[b] - cp[a], e1y = cp[b + 1] - cp[a + 1], e1z = cp[b + 2] - cp[a + 2];
-      const e2x = cp[c] - cp[a], e2y = cp[c + 1] - cp[a + 1], e2z = cp[c + 2] - cp[a + 2];
-      const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
-      const det = e1x * px + e1y * py + e1z * pz;
-      if (det === 0) continue;
-      const inv = 1 / det;
-      const sx = -cp[a], sy = -cp[a + 1], sz = -cp[a + 2];
-      const u = (sx * px + sy * py + sz * pz) * inv;
-      if (u < 0 || u > 1) continue;
-      const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
-      const v = (dx * qx + dy * qy + dz * qz) * inv;
-      if (v < 0 || u + v > 1) continue;
-      const dist = (e2x * qx + e2y * qy + e2z * qz) * inv;
-      if (dist > 0 && dist < best) { best = dist; bi = t; bu = u; bv = v; }
-    }
-    if (bi < 0) return false;
-    const a = tri[bi] * 3, b = tri[bi + 1] * 3, c = tri[bi + 2] * 3, w = 1 - bu - bv;
+    const hit = pickMesh(cameraMesh, eye, [dx, dy, dz]);
+    if (!hit) return false;
+    const len = Math.hypot(...hit.normal);
     for (let i = 0; i < 3; i++) {
-      P[i] = w * cp[a + i] + bu * cp[b + i] + bv * cp[c + i];
-      N[i] = w * cn[a + i] + bu * cn[b + i] + bv * cn[c + i];
+      P[i] = hit.position[i];
+      N[i] = len > 0 ? hit.normal[i] / len : 0;
     }
-    const len = Math.hypot(N[0], N[1], N[2]);
-    if (len > 0) for (let i = 0; i < 3; i++) N[i] /= len;
     return true;
   };
   const { width, height, color, position, normal } = g;
@@ -204,12 +192,7 @@ export function compareEndToEnd(g: GBuffer, mesh: { positions: ArrayLike<number>
     const cos = gl > 0 ? (gn[0] * N[0] + gn[1] * N[1] + gn[2] * N[2]) / gl : -1;
     note(e, 'N', Math.acos(Math.max(-1, Math.min(1, cos))), x, y, gn, [...N]);
     shade(shading, P, N, scene.ambient, scene.material, lights, lighting);
-    const ref = [0, 0, 0];
-    for (let ch = 0; ch < 3; ch++) {
-      let val = useAmbient ? shading.ambient[ch] : 0;
-      for (const t of shading.lights) val += (useDiffuse ? t.diffuse[ch] : 0) + (useSpecular ? t.specular[ch] : 0);
-      ref[ch] = val;
-    }
+    const ref = chosenTerms(shading, useAmbient, useDiffuse, useSpecular);
     const gc = [color[i4], color[i4 + 1], color[i4 + 2]];
     note(e, 'color', Math.max(...gc.map((x0, ch) => Math.abs(x0 - ref[ch]))) * 255, x, y, gc, ref);
   };

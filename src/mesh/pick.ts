@@ -13,7 +13,10 @@ export interface Hit {
   barycentric: [number, number, number];
 }
 
-export function pickMesh(mesh: Mesh, origin: readonly number[], dir: readonly number[], cullBackFaces = false): Hit | null {
+/** What picking reads of a mesh: positions and normals in any coordinates (camera coordinates in float64 for the accuracy test). */
+export type PickableMesh = { [K in keyof Mesh]: ArrayLike<number> };
+
+export function pickMesh(mesh: PickableMesh, origin: readonly number[], dir: readonly number[], cullBackFaces = false): Hit | null {
   const p = mesh.positions, n = mesh.normals, idx = mesh.indices;
   let best: Hit | null = null;
   const [ox, oy, oz] = origin, [dx, dy, dz] = dir;

@@ -69,29 +69,7 @@ export function makeScene(cfg: MeasureConfig) {
 
 let renderer: Renderer | null = null;
 
-export function measure(cfg: MeasureConfig) {
-  const size = cfg.size ?? 128;
-  const canvas = document.getElementById('view') as HTMLCanvasElement;
-  canvas.width = size;
-  canvas.height = size;
-  const scene = makeScene(cfg);
-  const options = {
-    shading: cfg.shading ?? 'phong', reflectionModel: cfg.reflectionModel ?? 'phong', terms: cfg.terms ?? 'full',
-    specularPower: cfg.specularPower ?? 'stable', program: cfg.program ?? 'specialised', gizmos: false,
-  } as const;
-  if (!renderer) renderer = new Renderer(canvas, scene, options);
-  renderer.setScene(scene);
-  renderer.setOptions(options);
-  const meshes = { sphere: () => uvSphere(64, 32), torus: () => torus(0.7, 0.3, 64, 32), cube: () => cube(0.7), plane: () => plane(1, 8) };
-  renderer.setMesh(meshes[cfg.mesh ?? 'sphere']());
-  const g = renderer.renderGBuffer(size, size, options.program);
-  renderer.draw();
-  const canvas8 = renderer.readCanvas();
-  const report = compareWithReference(g, scene, renderer.options, canvas8);
-  return { ...report, variant: renderer.lastVariant };
-}
-
-/** A model matrix, a camera eye and the pixel stride for the end-to-end comparison. */
+/** A model matrix, a camera eye, the normal matrix and the pixel stride for the end-to-end comparison. */
 export interface EndToEndConfig extends MeasureConfig {
   model?: number[];
   eye?: [number, number, number];
@@ -99,9 +77,9 @@ export interface EndToEndConfig extends MeasureConfig {
   stride?: number;
 }
 
-/** The G-buffer and colour against P, N and I computed in float64 from the mesh's vertices (compareEndToEnd). */
-export function measureEndToEnd(cfg: EndToEndConfig) {
-  const size = cfg.size ?? 160;
+/** The scene of `cfg` on a size² canvas, with its mesh and options set; the renderer is made once. */
+function prepare(cfg: EndToEndConfig, defaultSize: number) {
+  const size = cfg.size ?? defaultSize;
   const canvas = document.getElementById('view') as HTMLCanvasElement;
   canvas.width = size;
   canvas.height = size;
@@ -109,17 +87,33 @@ export function measureEndToEnd(cfg: EndToEndConfig) {
   if (cfg.model) scene.model = cfg.model;
   if (cfg.eye) scene.camera.eye = cfg.eye;
   const options = {
-    shading: 'phong', reflectionModel: cfg.reflectionModel ?? 'phong', terms: cfg.terms ?? 'full', specularPower: 'stable',
-    program: cfg.program ?? 'specialised', gizmos: false, normalMatrix: cfg.normalMatrix ?? 'inverseTranspose',
+    shading: cfg.shading ?? 'phong', reflectionModel: cfg.reflectionModel ?? 'phong', terms: cfg.terms ?? 'full',
+    specularPower: cfg.specularPower ?? 'stable', program: cfg.program ?? 'specialised', gizmos: false,
+    normalMatrix: cfg.normalMatrix ?? 'inverseTranspose',
   } as const;
-  if (!renderer) renderer = new Renderer(canvas, scene, options);
-  renderer.setScene(scene);
-  renderer.setOptions(options);
-  const mesh = uvSphere(64, 32);
-  renderer.setMesh(mesh);
-  const g = renderer.renderGBuffer(size, size, options.program);
-  const frame = renderer.frame(size / size);
-  return compareEndToEnd(g, mesh, scene, renderer.options, frame.clipFromCamera, cfg.stride ?? 3);
+  const r = (renderer ??= new Renderer(canvas, scene, options));
+  r.setScene(scene);
+  r.setOptions(options);
+  const meshes = { sphere: () => uvSphere(64, 32), torus: () => torus(0.7, 0.3, 64, 32), cube: () => cube(0.7), plane: () => plane(1, 8) };
+  const mesh = meshes[cfg.mesh ?? 'sphere']();
+  r.setMesh(mesh);
+  return { r, size, scene, mesh, program: options.program };
+}
+
+export function measure(cfg: MeasureConfig) {
+  const { r, size, scene, program } = prepare(cfg, 128);
+  const g = r.renderGBuffer(size, size, program);
+  r.draw();
+  const canvas8 = r.readCanvas();
+  const report = compareWithReference(g, scene, r.options, canvas8);
+  return { ...report, variant: r.lastVariant };
+}
+
+/** The G-buffer and colour against P, N and I computed in float64 from the mesh's vertices (compareEndToEnd). */
+export function measureEndToEnd(cfg: EndToEndConfig) {
+  const { r, size, scene, mesh, program } = prepare(cfg, 160);
+  const g = r.renderGBuffer(size, size, program);
+  return compareEndToEnd(g, mesh, scene, r.options, r.frame(1).clipFromCamera, cfg.stride ?? 3);
 }
 
 (window as unknown as { measure: typeof measure; makeScene: typeof makeScene }).measure = measure;
