@@ -90,6 +90,19 @@ float specularPower(vec3 a, vec3 b, float n, bool unitA) {
   return powOneMinus(s, n);
 }
 
+// 1 − R·V for unit L and V and R the reflection of L about N's direction, from parts that
+// are small at the highlight's peak: with S = L + V and D = L − V, R − V = (N̂·D)·N̂ − S⊥
+// (S⊥ is S without its part along N̂), so 1 − R·V = |R − V|²/2 = ((N̂·D)² + |S⊥|²)/2.
+// Neither R nor R − V is rounded on the way: near R = V their rounding was the largest
+// error at high n, and the error of S⊥ along N̂ only enters squared (docs/accuracy.md).
+// A sum of squares: never below 0.
+float oneMinusRdotV(vec3 N, vec3 L, vec3 V, float NN) {
+  vec3 S = L + V;
+  float ND = dot(N, L - V);
+  vec3 perp = S - (dot(N, S) / NN) * N;
+  return 0.5 * (ND * ND / NN + dot(perp, perp));
+}
+
 // I at camera-space point P with normal N: unit where unitN, else used as it
 // is (the pitfall of not normalising after the transformation)
 vec3 lighting(vec3 P, vec3 N, bool unitN) {
@@ -124,8 +137,12 @@ vec3 lighting(vec3 P, vec3 N, bool unitN) {
       vec3 H = normalize(L + V);
       factor = specularPower(N, H, u_n, unitN);
     } else {
-      vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) : 2.0 * N * NdotL - L;
-      factor = specularPower(R, V, u_n, unitN);
+      // float32's normalize leaves |N| = 1 ± 2·10⁻⁷, and 2N(N·L) − L then turns R by up to
+      // 4·10⁻⁷ rad off the reflection: for a unit N, the reflection about N's direction
+      // (divided by N·N); un-normalised, N as it is (the pitfall shows its own R)
+      float NN = unitN ? dot(N, N) : 1.0;
+      vec3 R = USE_REFLECT_GLSL ? reflect(-L, N) + (2.0 * NdotL * (1.0 - NN) / NN) * N : 2.0 * N * (NdotL / NN) - L;
+      factor = (USE_NAIVE_POW || !unitN) ? specularPower(R, V, u_n, unitN) : powOneMinus(oneMinusRdotV(N, L, V, NN), u_n);
     }
     // gated mode: no highlight where the light is behind the surface
     float gate = (USE_GATED && NdotL <= 0.0) ? 0.0 : 1.0;

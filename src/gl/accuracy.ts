@@ -1,7 +1,13 @@
 /**
- * The GPU image against the float64 reference: every covered pixel of a
- * G-buffer is lit again with `src/math` from the camera-space position and
- * normal the shader used, and the difference is measured in units of 1/255.
+ * The GPU image against the float64 reference: every covered interior pixel
+ * of a G-buffer is lit again with `src/math` from exactly the float32 values
+ * the shader's lighting received (the fragment's camera-space P and N, and
+ * the uniforms as uploaded: light positions and attenuation after
+ * conditioning, I_a, k_a, k_d, k_s, n, I_d, I_s), and the difference is
+ * measured in units of 1/255. This is the error of the shader's arithmetic
+ * alone; the error against the float64 scene itself (the transforms, the
+ * rounding of the scene to float32 and the conditioning included) is
+ * compareEndToEnd's.
  */
 import { createPointShading, shade, type CameraLight, type LightingOptions, type PointShading } from '../math/lighting';
 import { pickMesh, type PickableMesh } from '../mesh/pick';
@@ -9,6 +15,9 @@ import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDire
 import type { Vec3 } from '../math/vec3';
 import type { GBuffer, RenderOptions, RenderScene } from './renderer';
 import { viewedLights } from './renderer';
+
+/** specular factors from this on count as inside the highlight */
+export const highlightThreshold = 0.01;
 
 export interface AccuracyReport {
   /** interior pixels compared (covered, with all 8 neighbours covered) */
@@ -21,9 +30,17 @@ export interface AccuracyReport {
   worst: { x: number; y: number; gpu: number[]; reference: number[] } | null;
   /** with an 8-bit image of the same view: max |canvas − round(255·clamp(reference))| over interior pixels */
   max8?: number;
+  /** the interior pixels inside the highlight: some light's reference factor max(0, R·V)^n (or N·H) ≥ highlightThreshold */
+  highlight: {
+    pixels: number;
+    /** the largest reference factor sampled: near 1 when the peak is in the image */
+    peakFactor: number;
+    /** largest error over those pixels, in 1/255 */
+    max255: number;
+  };
 }
 
-/** The reference colour of one pixel, the chosen terms only. */
+/** The reference's lights and options for the chosen terms; the lights in the scene camera's coordinates, in float64. */
 export function referenceSetup(scene: RenderScene, options: RenderOptions) {
   const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
   const lights: CameraLight[] = viewedLights(scene, options).map((l) => ({
@@ -53,11 +70,16 @@ function chosenTerms(shading: PointShading, ambient: boolean, diffuse: boolean, 
 }
 
 export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array): AccuracyReport {
-  const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
+  const { lighting, useAmbient, useDiffuse, useSpecular } = referenceSetup(scene, options);
+  // the reference is lit from what the GPU was given, in its (scaled) camera coordinates
+  const inputs = g.inputs;
+  const lights: CameraLight[] = inputs.lights;
+  const material = { ka: inputs.ka, kd: inputs.kd, ks: inputs.ks, n: inputs.n };
+  const shading = createPointShading(lights.length);
   const { width, height, color, position, normal } = g;
-  const k = g.positionScale;
   const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width && y < height && position[(y * width + x) * 4 + 3] === 1;
   let pixels = 0, sum = 0, max = 0, nonFinite = 0, max8 = 0;
+  const highlight = { pixels: 0, peakFactor: 0, max255: 0 };
   let worst: AccuracyReport['worst'] = null;
   const P = [0, 0, 0] as [number, number, number];
   const N = [0, 0, 0] as [number, number, number];
@@ -70,10 +92,17 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
       for (let dy = -1; dy <= 1 && interior; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(x + dx, y + dy)) { interior = false; break; }
       if (!interior) continue;
       const i = (y * width + x) * 4;
-      P[0] = position[i] * k; P[1] = position[i + 1] * k; P[2] = position[i + 2] * k;
+      P[0] = position[i]; P[1] = position[i + 1]; P[2] = position[i + 2];
       N[0] = normal[i]; N[1] = normal[i + 1]; N[2] = normal[i + 2];
-      shade(shading, P, N, scene.ambient, scene.material, lights, lighting);
+      shade(shading, P, N, inputs.Ia, material, lights, lighting);
       const ref = chosenTerms(shading, useAmbient, useDiffuse, useSpecular);
+      let factor = 0;
+      if (useSpecular) for (const t of shading.lights) factor = Math.max(factor, t.specularFactor);
+      const inHighlight = factor >= highlightThreshold;
+      if (inHighlight) {
+        highlight.pixels++;
+        highlight.peakFactor = Math.max(highlight.peakFactor, factor);
+      }
       pixels++;
       if (canvas8) {
         for (let c = 0; c < 3; c++) {
@@ -85,6 +114,7 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
         const e = Math.abs(color[i + c] - ref[c]) * 255;
         const err = Number.isFinite(e) ? e : Infinity;
         sum += err;
+        if (inHighlight && !(err <= highlight.max255)) highlight.max255 = err;
         if (err > max || worst === null) {
           if (err > max) max = err;
           if (err >= max) worst = { x, y, gpu: [color[i], color[i + 1], color[i + 2]], reference: ref };
@@ -92,7 +122,7 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
       }
     }
   }
-  const report: AccuracyReport = { pixels, max255: max, mean255: pixels ? sum / (pixels * 3) : 0, nonFinite, worst };
+  const report: AccuracyReport = { pixels, max255: max, mean255: pixels ? sum / (pixels * 3) : 0, nonFinite, worst, highlight };
   if (canvas8) report.max8 = max8;
   return report;
 }

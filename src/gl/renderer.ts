@@ -67,7 +67,23 @@ export interface GBuffer {
   positionScale: number;
   /** unit normal used for lighting, camera coordinates */
   normal: Float32Array;
+  /** the uniforms the lighting received, as the float32 values uploaded (positions divided by `positionScale`) */
+  inputs: GpuInputs;
 }
+
+/** What the shader's lighting was given, rounded to float32 as uploaded: the reference of compareWithReference. */
+export interface GpuInputs {
+  Ia: XYZ;
+  ka: XYZ;
+  kd: XYZ;
+  ks: XYZ;
+  n: number;
+  /** camera coordinates divided by the frame's scale, with c1–c3 for those distances (conditioning.ts) */
+  lights: Array<{ position: XYZ; Id: XYZ; Is: XYZ; attenuation: XYZ }>;
+}
+
+type XYZ = [number, number, number];
+const float32 = (v: readonly number[]): XYZ => [Math.fround(v[0]), Math.fround(v[1]), Math.fround(v[2])];
 
 const identity4 = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
@@ -183,6 +199,8 @@ export class Renderer {
   private listeners: Array<() => void> = [];
   private observer: ViewCamera | null = null;
   private showInset = true;
+  /** the lighting uniforms of the last mesh drawn (GBuffer.inputs) */
+  private uploaded: GpuInputs | null = null;
   /** called after each frame (views that overlay the canvas follow it) */
   onFrame: (() => void) | null = null;
 
@@ -571,7 +589,7 @@ export class Renderer {
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
       return out;
     };
-    const result = { width, height, color: read(0), position: read(1), normal: read(2), positionScale: frame.scale };
+    const result = { width, height, color: read(0), position: read(1), normal: read(2), positionScale: frame.scale, inputs: this.uploaded! };
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     for (const t of textures) gl.deleteTexture(t);
     gl.deleteRenderbuffer(depth);
@@ -809,6 +827,10 @@ export class Renderer {
     const n = u.get('u_n');
     if (n) gl.uniform1f(n, s.material.n);
     const gpu = this.gpuLights(frame, lights);
+    this.uploaded = {
+      Ia: float32(s.ambient), ka: float32(s.material.ka), kd: float32(s.material.kd), ks: float32(s.material.ks), n: Math.fround(s.material.n),
+      lights: lights.map((l, i) => ({ position: float32(gpu[i].position), Id: float32(l.Id), Is: float32(l.Is), attenuation: float32(gpu[i].attenuation) })),
+    };
     setArray('u_lightPosition', gpu.map((l) => l.position));
     setArray('u_Id', lights.map((l) => l.Id));
     setArray('u_Is', lights.map((l) => l.Is));

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { MeasureConfig } from './harness';
 
-type Report = { pixels: number; max255: number; mean255: number; nonFinite: number; max8?: number; worst: unknown; variant: { generic: boolean; defines: Record<string, unknown> } | null };
+type Report = { pixels: number; max255: number; mean255: number; nonFinite: number; max8?: number; worst: unknown; highlight: { pixels: number; peakFactor: number; max255: number }; variant: { generic: boolean; defines: Record<string, unknown> } | null };
 
 async function measure(page: Page, cfg: MeasureConfig): Promise<Report> {
   return page.evaluate((c) => (window as unknown as { measure: (c: MeasureConfig) => Report }).measure(c), cfg);
@@ -48,12 +48,44 @@ test.describe('GPU image against the float64 reference', () => {
     });
   }
 
-  test('naive pow against the stable form at n = 10000 (reported)', async ({ page }) => {
-    const stable = await measure(page, { n: 10000, ks: 1, Is: 1 });
-    const naive = await measure(page, { n: 10000, ks: 1, Is: 1, specularPower: 'naive' });
-    console.log(`n = 10000: stable max ${stable.max255.toExponential(2)}/255, naive max ${naive.max255.toExponential(2)}/255`);
+  // Dense sampling of the highlight (#17): the camera looks at the first light's highlight peak with a
+  // field of view that just holds the region where the factor is ≥ 0.01, so that a third of the pixels
+  // lie inside it and the peak itself is sampled. (The whole-sphere views above put 2 pixels inside the
+  // highlight at n = 10⁴.) npm run stress runs the same cases at 1024² for ≥ 10⁵ samples each.
+  const denseSize = 384;
+  for (const n of [0, 1, 32, 1000, 10000, 100000]) {
+    test(`dense highlight, n = ${n}: Phong and Blinn-Phong, gated and not, I_s·k_s = 0.25 and 1`, async ({ page }) => {
+      const lines: string[] = [];
+      for (const reflectionModel of ['phong', 'blinn'] as const) {
+        for (const specular of ['lecture', 'gated'] as const) {
+          for (const ks of [0.25, 1]) {
+            const r = await measure(page, { n, ks, Is: 1, size: denseSize, aim: 'highlight', reflectionModel, specular });
+            const what = `${reflectionModel}, ${specular}, I_s·k_s = ${ks}`;
+            lines.push(`${what}: ${r.highlight.pixels} highlight samples, peak factor ${r.highlight.peakFactor.toFixed(6)}, max ${r.highlight.max255.toExponential(2)}/255 (all ${r.max255.toExponential(2)})`);
+            expect(r.nonFinite, what).toBe(0);
+            // dense: a large share of the image inside the highlight, and its peak among the samples
+            expect(r.highlight.pixels, what).toBeGreaterThan(denseSize * denseSize * 0.15);
+            expect(r.highlight.peakFactor, what).toBeGreaterThan(0.9995);
+            expect(r.highlight.max255, `${what}: ${JSON.stringify(r.worst)}`).toBeLessThanOrEqual(bound);
+            expect(r.max255, what).toBeLessThanOrEqual(bound);
+          }
+        }
+      }
+      console.log(`n = ${n}:\n  ${lines.join('\n  ')}`);
+    });
+  }
+
+  test('naive pow against the stable form at n = 10000, densely sampled', async ({ page }) => {
+    const cfg = { n: 10000, ks: 1, Is: 1, size: denseSize, aim: 'highlight' } as const;
+    const stable = await measure(page, cfg);
+    const naive = await measure(page, { ...cfg, specularPower: 'naive' });
+    console.log(`n = 10000, ${naive.highlight.pixels} highlight samples: stable max ${stable.highlight.max255.toExponential(2)}/255, naive max ${naive.highlight.max255.toExponential(2)}/255`);
     expect(naive.nonFinite).toBe(0);
-    expect(naive.max255).toBeGreaterThan(stable.max255);
+    expect(naive.highlight.pixels).toBeGreaterThan(denseSize * denseSize * 0.15);
+    // pow(R·V, n) multiplies R·V's rounding (6·10⁻⁸) by n near the peak: about 1.4/255 there,
+    // which a sparse image misses (it reported 0.015/255)
+    expect(naive.highlight.max255).toBeGreaterThan(0.5);
+    expect(stable.highlight.max255 * 100).toBeLessThan(naive.highlight.max255);
   });
 
   // pow(0, n) = exp2(n·log2(0)) and SwiftShader's log2(0) = −127: without an explicit 0 where R·V ≤ 0 the
