@@ -12,12 +12,13 @@ import { cpuThroughput } from './cpu';
 import { runStress } from './stress';
 
 const count = Number(process.argv.find((a) => a.startsWith('--cases='))?.slice(8) ?? 1_000_000);
+// throughput first: the stress's garbage would otherwise be collected during its loop and counted there
+const cpu = await cpuThroughput();
+console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s, ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
 const t0 = Date.now();
 const core = runStress(count, 7);
 console.log(`core: ${count} cases in ${((Date.now() - t0) / 1000).toFixed(1)} s, ${core.failures.length} failures`);
 for (const f of core.failures) console.log('  ', f);
-const cpu = await cpuThroughput();
-console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s, ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
 
 // no reloads while measuring: editing files must not restart the page
 const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: { ignored: ['**/*'] } }, logLevel: 'error' });
@@ -27,37 +28,80 @@ const browser = await chromium.launch({ executablePath: findChromium(), args: ch
 const page = await browser.newPage();
 await page.goto(`http://127.0.0.1:${port}/tests/browser/harness.html`);
 await page.waitForFunction(() => document.title === 'harness ready');
-type Report = { max255: number; mean255: number; nonFinite: number; pixels: number };
+type Report = { max255: number; mean255: number; nonFinite: number; pixels: number; highlight: { pixels: number; peakFactor: number; max255: number } };
+type Errors = { position: number; normal: number; color255: number };
+type EndToEnd = { samples: number; alongRay: Errors; pixelCentre: Errors };
 const measure = (cfg: object) => page.evaluate((c) => (window as unknown as { measure(c: object): Report }).measure(c), cfg);
-const table: Array<{ n: number; highlight: number; stable: Report; naive: Report }> = [];
-for (const n of [0, 1, 32, 1000, 10000]) {
-  for (const highlight of [0.25, 1]) {
-    const cfg = { n, ks: highlight, Is: 1, size: 192 };
-    table.push({ n, highlight, stable: await measure(cfg), naive: await measure({ ...cfg, specularPower: 'naive' }) });
+const endToEnd = (cfg: object) => page.evaluate((c) => (window as unknown as { measureEndToEnd(c: object): EndToEnd }).measureEndToEnd(c), cfg);
+
+// the highlight densely sampled: the camera at its peak, a field of view that holds the factor ≥ 0.01 region
+const denseSize = Number(process.argv.find((a) => a.startsWith('--size='))?.slice(7) ?? 1024);
+type Row = { n: number; model: 'phong' | 'blinn'; specular: 'lecture' | 'gated'; highlight: number; stable: Report; naive: Report };
+const table: Row[] = [];
+for (const n of [0, 1, 32, 1000, 10000, 100000, 1000000]) {
+  for (const model of ['phong', 'blinn'] as const) {
+    for (const specular of ['lecture', 'gated'] as const) {
+      for (const highlight of [0.25, 1]) {
+        const cfg = { n, ks: highlight, Is: 1, size: denseSize, aim: 'highlight', reflectionModel: model, specular };
+        table.push({ n, model, specular, highlight, stable: await measure(cfg), naive: await measure({ ...cfg, specularPower: 'naive' }) });
+      }
+    }
   }
+  console.log(`dense highlight, n = ${n}: done`);
+}
+// one case in both conventions: against the GPU's own float32 inputs, and against the float64 scene
+const conventionCases: Array<[string, object]> = [
+  ['n = 10⁴, highlight, eye 3.2 away', { n: 10000, ks: 1, aim: 'highlight' }],
+  ['n = 10⁵, highlight, eye 3.2 away', { n: 100000, ks: 1, aim: 'highlight' }],
+  ['n = 10⁴, highlight, eye 10³ away', { n: 10000, ks: 1, aim: 'highlight', eye: [0, 0, 1000] }],
+  ['n = 10⁴, highlight, eye 10⁴ away', { n: 10000, ks: 1, aim: 'highlight', eye: [0, 0, 10000] }],
+  ['n = 64, whole sphere, scale 10¹⁰⁰ (conditioned)', { n: 64, scale: 1e100, attenuated: true }],
+  ['n = 64, whole sphere, a light 10³⁹ away (moved closer)', { n: 64, farLight: 1e39 }],
+];
+const conventions: Array<{ name: string; inputs: Report; scene: EndToEnd }> = [];
+for (const [name, cfg] of conventionCases) {
+  conventions.push({ name, inputs: await measure({ size: 512, ...cfg }), scene: await endToEnd({ size: 512, stride: 4, ...cfg }) });
 }
 const stressCases: Array<[string, object]> = [
   ['scale 1e-6', { scale: 1e-6, n: 200, attenuated: true }],
   ['scale 1e-3', { scale: 1e-3, n: 200, attenuated: true }],
   ['scale 1e4', { scale: 1e4, n: 200, attenuated: true }],
   ['scale 1e6', { scale: 1e6, n: 200, attenuated: true }],
-  ['n = 10000, hot', { n: 10000, ks: 1, Is: 1 }],
   ['16 lights, n = 10000', { lights: 16, n: 10000, ks: 1 }],
   ['torus (grazing silhouettes)', { mesh: 'torus', n: 64 }],
 ];
 const gpuStress: Array<{ name: string; report: Report }> = [];
-for (const [name, cfg] of stressCases) gpuStress.push({ name, report: await measure({ size: 192, ...cfg }) });
+for (const [name, cfg] of stressCases) gpuStress.push({ name, report: await measure({ size: 384, ...cfg }) });
 await browser.close();
 await server.close();
 
 mkdirSync('bench/results', { recursive: true });
-writeFileSync('bench/results/stress.json', `${JSON.stringify({ date: new Date().toISOString(), core, cpu, table, gpuStress }, null, 1)}\n`);
+writeFileSync('bench/results/stress.json', `${JSON.stringify({ date: new Date().toISOString(), denseSize, core, cpu, table, conventions, gpuStress }, null, 1)}\n`);
 const e = (x: number) => (x === 0 ? '0' : x.toExponential(2));
+const worst = (rows: Row[], form: 'stable' | 'naive') => Math.max(...rows.map((r) => r[form].highlight.max255));
+const at = (n: number) => table.filter((r) => r.n === n);
+const fewest = Math.min(...table.map((r) => r.stable.highlight.pixels));
+const far = conventions.filter((c) => /10[³⁴] away/.test(c.name));
 const md = `# Accuracy and numerical stability
 
-Measured by \`npm run stress\` on ${new Date().toISOString().slice(0, 10)}; raw numbers in \`bench/results/stress.json\`.
-\`npm test\` runs the same core stress with 10^4 cases (\`tests/unit/math/stress.test.ts\`) and asserts the GPU bounds
-in \`tests/browser/renderer-accuracy.spec.ts\`.
+Measured by \`npm run stress\` on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader); raw numbers in
+\`bench/results/stress.json\`. \`npm test\` runs the same core stress with 10^4 cases (\`tests/unit/math/stress.test.ts\`),
+the dense highlight cases at 384² (\`tests/browser/renderer-accuracy.spec.ts\`) and the end-to-end comparison
+(\`tests/browser/end-to-end.spec.ts\`), and asserts the bounds named below.
+
+## Two references, each named
+
+- **Against the GPU's own inputs** (\`compareWithReference\`, src/gl/accuracy.ts): every covered interior pixel is lit
+  again in float64 from exactly the float32 values the shader's lighting received: the fragment's camera-space P and
+  N as written to the G-buffer, and the uniforms as uploaded (light positions and attenuation after the conditioning
+  of src/gl/conditioning.ts, I_a, k_a, k_d, k_s, n, I_d, I_s, each rounded to float32: \`GBuffer.inputs\`). This is
+  the error of the shader's arithmetic alone.
+- **Against the float64 scene** (\`compareEndToEnd\`): rays in float64 against the mesh's own vertices taken to camera
+  coordinates by Model·View, N interpolated there by (Tᵀ)⁻¹, the lights by View, everything from the scene in float64.
+  This adds the rounding of the scene to float32, the transforms and the conditioning.
+
+An earlier version mixed the two (P and N from the G-buffer, lights and materials from the float64 scene) and reported
+0.045–0.077/255 with the eye 10³–10⁴ units away, where the shader's own error is 0.002/255 (table below).
 
 ## The float64 core: ${count.toLocaleString('en')} adversarial cases
 
@@ -77,23 +121,99 @@ matrices; zero attenuation denominators; both specular modes, both R formulas, P
   ? 'evaluation allocates nothing (the sampling heap profiler, counting objects that minor GCs collect, finds none in `evaluateLight`; an earlier report of ~20 collections came from the benchmark loop\'s own boxed accumulator).'
   : `something in the loop allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average). Find it with the inspector's \`HeapProfiler.startSampling\` and \`includeObjectsCollectedByMinorGC\`. **Target not met.**`}
 
-## GPU error by n and highlight strength (per-fragment Phong, float G-buffer, interior pixels, in 1/255)
+## The highlight, densely sampled (against the GPU's inputs, in 1/255)
 
-| n | I_s·k_s | stable max | stable mean | naive pow max | naive pow mean |
-|---|---|---|---|---|---|
-${table.map((r) => `| ${r.n} | ${r.highlight} | ${e(r.stable.max255)} | ${e(r.stable.mean255)} | ${e(r.naive.max255)} | ${e(r.naive.mean255)} |`).join('\n')}
+The camera looks at the first light's highlight peak on the sphere (where N bisects L and V, so R = V and N = H), with
+a field of view that just holds the region where the factor is at least 0.01, on a ${denseSize}² G-buffer. "samples"
+counts the interior pixels inside that region (a light's float64 factor ≥ 0.01; fewest in any row:
+${fewest.toLocaleString('en')}), "peak" the largest factor among them (the peak is sampled when it is near 1), "max" the
+largest error over those samples and "mean" the mean over the whole image. A whole-sphere view at 128², as used before,
+holds 2 such pixels at n = 10⁴ and misses the peak; it reported the naive form 93× too small.
 
-The stable form computes 1 − cos α as |R − V|²/2 and log(1 − s) by a series, so its error stays flat as n grows;
-the plain \`pow(dot(R, V), n)\` multiplies the rounding of R·V near 1 by n.
+| n | model | specular | I_s·k_s | samples | peak | stable max | stable mean | naive pow max |
+|---|---|---|---|---|---|---|---|---|
+${table.map((r) => `| ${r.n} | ${r.model === 'blinn' ? 'Blinn-Phong' : 'Phong'} | ${r.specular} | ${r.highlight} | ${r.stable.highlight.pixels.toLocaleString('en')} | ${r.stable.highlight.peakFactor.toFixed(6)} | ${e(r.stable.highlight.max255)} | ${e(r.stable.mean255)} | ${e(r.naive.highlight.max255)} |`).join('\n')}
 
-## GPU stress renders
+Worst over each n: ${[0, 1, 32, 1000, 10000, 100000, 1000000].map((n) => `n = ${n}: stable ${e(worst(at(n), 'stable'))}, naive ${e(worst(at(n), 'naive'))}`).join('; ')}.
+The browser tests assert the stable form within **0.01/255** for n ≤ 10⁵ at 384²; n = 10⁶ is reported.
 
-| case | max error (1/255) | mean | NaN/Inf pixels |
-|---|---|---|---|
-${gpuStress.map((g) => `| ${g.name} | ${e(g.report.max255)} | ${e(g.report.mean255)} | ${g.report.nonFinite} |`).join('\n')}
+**Why the plain power fails.** \`pow(R·V, n)\` is exp2(n·log2(R·V)). float32 knows R·V near 1 only to about
+6·10⁻⁸, and the factor's derivative there is n·(R·V)^(n−1), so near the peak the error is n·6·10⁻⁸ times I_s·k_s:
+${e(worst(at(10000), 'naive'))}/255 at n = 10⁴ with I_s·k_s = 1 (I_s·k_s·255 ≈ 255 steps of the 8-bit image, so about one
+step). The app lets you switch between the two forms (Parameter → "Potenz auf der GPU") and measures both on the student's
+own GPU (Parameter → "Numerik: pow(R·V, n) gegen die stabile Form": the error images at n = 10⁴ on one logarithmic
+scale, with the figures measured there).
 
-Scales 1e-3 and 1e4 are asserted (0.01/255) in the browser tests; 1e-6 and 1e6 are reported: there float32
-positions themselves round by a relative 6e-8, which the error above includes.
+**What the stable form does.** 1 − R·V is computed from parts that are small at the peak, never from R·V itself:
+with S = L + V and D = L − V, R − V = (N̂·D)·N̂ − S⊥, where S⊥ is S without its part along N̂, so
+1 − R·V = ((N̂·D)² + |S⊥|²)/2. Then (1 − s)^n = exp(n·log(1 − s)) with log(1 − s) = −2·atanh(s/(2 − s)) from a short
+series for small s. Two things made it err by 0.013/255 at n = 10⁵ before: float32's normalize leaves |N| = 1 ± 2·10⁻⁷,
+and 2N(N·L) − L then turns R away from the reflection by up to about 4·10⁻⁷ rad (R is now the reflection about N's
+direction: N·L divided by N·N, for both formulas); and forming R − V where R ≈ V rounded its components. What is left
+comes from the rounding of L and V themselves (about 6·10⁻⁸ per component): at the factor's steepest point, α = 1/√n,
+the factor's slope in α is about 0.6·√n, so the error grows like √n.
+
+## Against the GPU's inputs and against the float64 scene
+
+The same G-buffer in both conventions (512², the end-to-end comparison on every 4th pixel along the GPU's own ray;
+pixels turned more than 70° from the eye are left out there).
+
+| case | samples (inputs) | max vs GPU inputs | samples (scene) | colour max vs float64 scene | P rel. | N (rad) |
+|---|---|---|---|---|---|---|
+${conventions.map((c) => `| ${c.name} | ${c.inputs.pixels.toLocaleString('en')} | ${e(c.inputs.max255)} | ${c.scene.samples.toLocaleString('en')} | ${e(c.scene.alongRay.color255)} | ${e(c.scene.alongRay.position)} | ${e(c.scene.alongRay.normal)} |`).join('\n')}
+
+**The eye far away.** Camera coordinates put the origin at the eye. With the eye 10⁴ units from the sphere, P is
+about 10⁴ long and float32 rounds it by about 6·10⁻⁴ (absolute): L = light − P turns by up to 10⁻⁴ rad, and near the
+peak at n = 10⁴ the factor changes by about 0.6·√n ≈ 60 per radian. Lit from such positions the highlight was
+0.38/255 (eye 10³ away) and 6.5/255 (10⁴) off the scene, while the shader's error on its inputs stayed at 0.002/255.
+The renderer now hands the GPU positions relative to the mesh's centre (Frame.origin, in the camera's axes): P, L and
+the lights stay small, V = normalize(eye − P) with the eye at −origin, whose rounding turns V by at most 6·10⁻⁸ rad.
+N, L, V and R are the same vectors as in camera coordinates. With the eye ${far.map((c) => c.name.replace(/.*eye /, '').replace(' away', '')).join(' and ')} away the
+error against the scene is now ${far.map((c) => e(c.scene.alongRay.color255)).join(' and ')}/255 (the end-to-end test asserts the 10⁴ case within
+0.01/255). At n = 10⁵ the error against the scene (${e(conventions[1].scene.alongRay.color255)}/255) exceeds the shader's own
+(${e(conventions[1].inputs.max255)}/255): the normal matrix and a_normal are float32, which turns N by about 2·10⁻⁷ rad and R by twice
+that, and the factor's slope there is about 190 per radian.
+
+Against the float64 scene the rounding of P to float32 (a relative 6·10⁻⁸ of |P|) and of the vertex data enter, and
+so does the conditioning: a light farther than 2²⁰ mesh extents is moved closer along its line (direction error below
+2⁻²⁰ rad, f_att frozen at the mesh centre's value). \`tests/browser/end-to-end.spec.ts\` asserts, along the GPU's ray,
+P within 5·10⁻⁶ of |P|, N within 2·10⁻⁵ rad and the colour within 0.01/255 under rotation, non-uniform scale, mirroring
+and moved cameras, and through the pixel centre (which adds SwiftShader's sub-pixel sampling, about 0.03 px) P within
+3·10⁻³. The pitfall "normals × M" fails it (N off by more than 0.1 rad). It found mirrored models drawn inside out
+(culled by the wrong winding), now fixed.
+
+## Whole-sphere stress renders (against the GPU's inputs, 384²)
+
+| case | pixels | max error (1/255) | mean | NaN/Inf pixels |
+|---|---|---|---|---|
+${gpuStress.map((g) => `| ${g.name} | ${g.report.pixels.toLocaleString('en')} | ${e(g.report.max255)} | ${e(g.report.mean255)} | ${g.report.nonFinite} |`).join('\n')}
+
+## Where the range of n ends: 0, or n ≥ 1
+
+The factor x^n with x = max(0, R·V) has the derivative n·x^(n−1). float32 knows R·V only to about 6·10⁻⁸, so the
+factor's error is about n·x^(n−1)·6·10⁻⁸: for n ≥ 1 at most n·6·10⁻⁸ (largest at the peak, where the stable form takes
+over), but for 0 < n < 1 it grows without bound as x → 0⁺, along the highlight's edge, which for such n covers the whole
+lit side. Measured: 0.1–0.31/255 at the app's framing and up to 43/255 zoomed onto the R·V = 0 contour, for both forms.
+No float32 evaluation can do better without R·V in more than float32. So n is 0 (the factor is 1) or at least 1: scene
+files, permalinks and the number field refuse 0 < n < 1 with this reason (\`limits.minPositiveExponent\`; the slider
+only takes whole numbers). The renderer still gives a defined, finite result for such n from code that bypasses
+validation.
+
+## Naive pow at R·V ≤ 0
+
+\`pow(0, n)\` is \`exp2(n·log2(0))\`, and SwiftShader's \`log2(0)\` is −127, not −∞: the naive form drew a highlight of
+2^(−127·n) where R·V ≤ 0 (84.6/255 off at n = 0.01). It now returns 0 there explicitly (tested at n = 0.01 and 0.5,
+specialised and generic programs).
+
+## Gated mode at the terminator
+
+With "specular only where N·L > 0" the specular term jumps from I_s·k_s·factor to 0 where N·L crosses 0. float32
+knows N·L to about 3·10⁻⁸ there, so in a band that narrow around the terminator float32 and float64 can disagree on
+the sign, and such a pixel differs from the reference by the whole jump, I_s·k_s·max(0, R·V)^n. This is the
+discontinuity of the gated equation, not an error of its arithmetic: a pixel's centre falls into the band only under
+extreme zoom (at the app's framing the band is about 10⁻⁶ px wide), and no rounding can decide a sign that the inputs
+do not determine. The ungated lecture form is continuous there. The measurements above contain no such pixel; the
+gated rows equal the ungated ones because the highlight's peak lies far from the terminator.
 `;
 mkdirSync('docs', { recursive: true });
 writeFileSync('docs/accuracy.md', md);

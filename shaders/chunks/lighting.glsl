@@ -38,7 +38,12 @@ uniform vec3 u_ka;
 #endif
 
 #if MAX_LIGHTS > 0
-uniform vec3 u_lightPosition[MAX_LIGHTS];   // camera coordinates
+// Positions are camera coordinates taken relative to a point near the mesh
+// (the renderer's Frame.origin), so that float32 keeps them small: the eye
+// is then at u_eye instead of the origin. The axes, and so N, L, V and R, are
+// the camera's.
+uniform vec3 u_eye;
+uniform vec3 u_lightPosition[MAX_LIGHTS];   // camera coordinates, relative like P
 uniform vec3 u_attenuation[MAX_LIGHTS];     // c1, c2, c3
 #if HAS_DIFFUSE
 uniform vec3 u_kd;
@@ -103,7 +108,7 @@ float oneMinusRdotV(vec3 N, vec3 L, vec3 V, float NN) {
   return 0.5 * (ND * ND / NN + dot(perp, perp));
 }
 
-// I at camera-space point P with normal N: unit where unitN, else used as it
+// I at point P (relative camera coordinates) with normal N: unit where unitN, else used as it
 // is (the pitfall of not normalising after the transformation)
 vec3 lighting(vec3 P, vec3 N, bool unitN) {
   vec3 I = vec3(0.0);
@@ -113,8 +118,9 @@ vec3 lighting(vec3 P, vec3 N, bool unitN) {
 #if MAX_LIGHTS > 0 && (HAS_DIFFUSE || HAS_SPECULAR)
   // a zero normal (degenerate-normal) has no direction: no diffuse, no specular
   if (dot(N, N) == 0.0) return I;
-  vec3 V = normalize(-P);      // the eye is the origin of camera coordinates
-  float eyeOff = dot(P, P) > 0.0 ? 1.0 : 0.0;   // 0 when the eye sits at the point
+  vec3 toEye = u_eye - P;      // −P in camera coordinates, whose origin is the eye
+  vec3 V = normalize(toEye);
+  float eyeOff = dot(toEye, toEye) > 0.0 ? 1.0 : 0.0;   // 0 when the eye sits at the point
   // a constant trip count in specialised programs, so the loop unrolls
   for (int i = 0; i < MAX_LIGHTS; ++i) {
   #ifdef GENERIC

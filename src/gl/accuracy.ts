@@ -2,7 +2,7 @@
  * The GPU image against the float64 reference: every covered interior pixel
  * of a G-buffer is lit again with `src/math` from exactly the float32 values
  * the shader's lighting received (the fragment's camera-space P and N, and
- * the uniforms as uploaded: light positions and attenuation after
+ * the uniforms as uploaded: the eye, light positions and attenuation after
  * conditioning, I_a, k_a, k_d, k_s, n, I_d, I_s), and the difference is
  * measured in units of 1/255. This is the error of the shader's arithmetic
  * alone; the error against the float64 scene itself (the transforms, the
@@ -69,11 +69,52 @@ function chosenTerms(shading: PointShading, ambient: boolean, diffuse: boolean, 
   return ref;
 }
 
-export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array): AccuracyReport {
+/**
+ * Where a light's highlight peaks on a sphere of `radius` about the origin
+ * (world coordinates): the point whose normal bisects the directions to the
+ * light and to the eye, so that R = V (and N = H). Fixed-point iteration.
+ */
+export function highlightPeak(light: readonly number[], eye: readonly number[], radius: number): [number, number, number] {
+  let N = [0, 0, 1];
+  for (let i = 0; i < 60; i++) {
+    const P = N.map((x) => x * radius);
+    const l = light.map((x, j) => x - P[j]), e = eye.map((x, j) => x - P[j]);
+    const ll = Math.hypot(...l), le = Math.hypot(...e);
+    const h = l.map((x, j) => x / ll + e[j] / le);
+    const lh = Math.hypot(...h);
+    if (!(lh > 0)) break;
+    N = h.map((x) => x / lh);
+  }
+  return N.map((x) => x * radius) as [number, number, number];
+}
+
+/**
+ * A vertical field of view (radians) that just holds the region around the
+ * peak where the factor is at least highlightThreshold: there the angle
+ * between R and V is at most acos(0.01^(1/n)), which the normal reaches after
+ * half that turn (Phong) or the whole of it (Blinn-Phong, N·H); seen from
+ * `distance`, with a margin of a third. At most 45°; 45° for n = 0.
+ */
+export function highlightFieldOfView(n: number, distance: number, radius: number, blinn: boolean): number {
+  const wide = (45 * Math.PI) / 180;
+  if (!(n > 0)) return wide;
+  const alpha = Math.acos(Math.min(1, highlightThreshold ** (1 / n)));
+  const turn = blinn ? alpha : alpha / 2;
+  return Math.min(wide, (2 * 1.33 * radius * turn) / distance);
+}
+
+/**
+ * Compares a G-buffer with the reference (see the top of this file). With
+ * `errorMap` (width·height entries), each interior pixel's largest channel
+ * error in 1/255 is written there, and −1 for the other pixels.
+ */
+export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array, errorMap?: Float32Array): AccuracyReport {
   const { lighting, useAmbient, useDiffuse, useSpecular } = referenceSetup(scene, options);
   // the reference is lit from what the GPU was given, in its (scaled) camera coordinates
   const inputs = g.inputs;
-  const lights: CameraLight[] = inputs.lights;
+  // the core puts the eye at the origin: everything moved by −eye, exactly in float64 (float32 values and sums of two)
+  const e = inputs.eye;
+  const lights: CameraLight[] = inputs.lights.map((l) => ({ ...l, position: [l.position[0] - e[0], l.position[1] - e[1], l.position[2] - e[2]] }));
   const material = { ka: inputs.ka, kd: inputs.kd, ks: inputs.ks, n: inputs.n };
   const shading = createPointShading(lights.length);
   const { width, height, color, position, normal } = g;
@@ -86,13 +127,15 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
   for (let i = 0; i < width * height * 4; i += 4) {
     if (!Number.isFinite(color[i]) || !Number.isFinite(color[i + 1]) || !Number.isFinite(color[i + 2])) nonFinite++;
   }
+  errorMap?.fill(-1);
   for (let y = 1; y < height - 1; y++) {
     for (let x = 1; x < width - 1; x++) {
       let interior = true;
       for (let dy = -1; dy <= 1 && interior; dy++) for (let dx = -1; dx <= 1; dx++) if (!covered(x + dx, y + dy)) { interior = false; break; }
       if (!interior) continue;
       const i = (y * width + x) * 4;
-      P[0] = position[i]; P[1] = position[i + 1]; P[2] = position[i + 2];
+      let pixelError = 0;
+      P[0] = position[i] - e[0]; P[1] = position[i + 1] - e[1]; P[2] = position[i + 2] - e[2];
       N[0] = normal[i]; N[1] = normal[i + 1]; N[2] = normal[i + 2];
       shade(shading, P, N, inputs.Ia, material, lights, lighting);
       const ref = chosenTerms(shading, useAmbient, useDiffuse, useSpecular);
@@ -114,12 +157,14 @@ export function compareWithReference(g: GBuffer, scene: RenderScene, options: Re
         const e = Math.abs(color[i + c] - ref[c]) * 255;
         const err = Number.isFinite(e) ? e : Infinity;
         sum += err;
+        if (!(err <= pixelError)) pixelError = err;
         if (inHighlight && !(err <= highlight.max255)) highlight.max255 = err;
         if (err > max || worst === null) {
           if (err > max) max = err;
           if (err >= max) worst = { x, y, gpu: [color[i], color[i + 1], color[i + 2]], reference: ref };
         }
       }
+      if (errorMap) errorMap[y * width + x] = pixelError;
     }
   }
   const report: AccuracyReport = { pixels, max255: max, mean255: pixels ? sum / (pixels * 3) : 0, nonFinite, worst, highlight };
@@ -200,9 +245,11 @@ export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderSce
     }
     return true;
   };
-  const { width, height, color, position, normal } = g;
+  const { width, height, color, position, normal, origin } = g;
   const k = g.positionScale;
   const covered = (x: number, y: number) => x >= 0 && y >= 0 && x < width && y < height && position[(y * width + x) * 4 + 3] === 1;
+  /** the GPU's P in camera coordinates */
+  const gpuP = (i4: number) => [(position[i4] + origin[0]) * k, (position[i4 + 1] + origin[1]) * k, (position[i4 + 2] + origin[2]) * k];
   const errors = (): EndToEndErrors => ({ position: 0, normal: 0, color255: 0, worst: {} });
   const report: EndToEndReport = { samples: 0, pixelCentre: errors(), alongRay: errors() };
   const fields = { P: 'position', N: 'normal', color: 'color255' } as const;
@@ -215,7 +262,7 @@ export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderSce
     }
   };
   const compare = (e: EndToEndErrors, x: number, y: number, i4: number) => {
-    const gp = [position[i4] * k, position[i4 + 1] * k, position[i4 + 2] * k];
+    const gp = gpuP(i4);
     note(e, 'P', Math.hypot(gp[0] - P[0], gp[1] - P[1], gp[2] - P[2]) / Math.hypot(P[0], P[1], P[2]), x, y, gp, [...P]);
     const gn = [normal[i4], normal[i4 + 1], normal[i4 + 2]];
     const gl = Math.hypot(gn[0], gn[1], gn[2]);
@@ -241,8 +288,9 @@ export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderSce
       report.samples++;
       compare(report.pixelCentre, x, y, i4);
       // and the ray through the GPU's own P
-      if (cast(position[i4], position[i4 + 1], position[i4 + 2])) compare(report.alongRay, x, y, i4);
-      else note(report.alongRay, 'P', Infinity, x, y, [position[i4] * k, position[i4 + 1] * k, position[i4 + 2] * k], []);
+      const gp = gpuP(i4);
+      if (cast(gp[0], gp[1], gp[2])) compare(report.alongRay, x, y, i4);
+      else note(report.alongRay, 'P', Infinity, x, y, gp, []);
     }
   }
   return report;

@@ -16,7 +16,7 @@ import type { Scene, SceneLight } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
 import { deleteGeometry, drawGeometry, flatGeometry, hedgehogGeometry, smoothGeometry, type Geometry } from './geometry';
 import { ProgramCache, type Program } from './program';
-import { cameraScale, fitsFloat32, gpuLight, type GpuLight } from './conditioning';
+import { cameraScale, clampFloat32, fitsFloat32, gpuLight, type GpuLight } from './conditioning';
 import type { Defines } from './shader-source';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
@@ -61,10 +61,15 @@ export interface GBuffer {
   height: number;
   /** RGBA float: I in rgb */
   color: Float32Array;
-  /** camera-space position divided by `positionScale` in rgb, 1 in alpha where the mesh covers the pixel */
+  /**
+   * the fragment's position as the shader had it in rgb, 1 in alpha where the mesh covers the pixel:
+   * camera coordinates are (position + origin) · positionScale
+   */
   position: Float32Array;
   /** the power of two the positions are to be multiplied by (conditioning.ts) */
   positionScale: number;
+  /** the point positions are relative to, in scaled camera coordinates (Frame.origin) */
+  origin: [number, number, number];
   /** unit normal used for lighting, camera coordinates */
   normal: Float32Array;
   /** the uniforms the lighting received, as the float32 values uploaded (positions divided by `positionScale`) */
@@ -73,12 +78,14 @@ export interface GBuffer {
 
 /** What the shader's lighting was given, rounded to float32 as uploaded: the reference of compareWithReference. */
 export interface GpuInputs {
+  /** the eye relative to the frame's origin (−origin): V = normalize(eye − P) */
+  eye: XYZ;
   Ia: XYZ;
   ka: XYZ;
   kd: XYZ;
   ks: XYZ;
   n: number;
-  /** camera coordinates divided by the frame's scale, with c1–c3 for those distances (conditioning.ts) */
+  /** camera coordinates divided by the frame's scale, relative to its origin, with c1–c3 for those distances (conditioning.ts) */
   lights: Array<{ position: XYZ; Id: XYZ; Is: XYZ; attenuation: XYZ }>;
 }
 
@@ -148,10 +155,24 @@ export function genericVariant(options: RenderOptions, gbuffer = false): Defines
 
 interface Frame {
   view: Mat4;
-  /** Model·View with camera space divided by `scale` (see conditioning.ts) */
+  /**
+   * Model·View with camera space divided by `scale` (see conditioning.ts), then
+   * moved by −origin: the GPU's positions are relative to the mesh's centre
+   */
   modelView: Float32Array;
   normalMatrix: Float32Array;
+  /** from those positions to clip space: the projection · T(origin) */
   projection: Float32Array;
+  /**
+   * The point the GPU's positions are taken relative to, in scaled camera
+   * coordinates and exactly representable in float32: the mesh's centre.
+   * Camera coordinates put the origin at the eye, and float32 rounds a P
+   * 10⁴ away by 6·10⁻⁴, which turns L by 10⁻⁴ rad (6/255 at n = 10⁴);
+   * relative to the mesh, P, L and the lights stay small, and V comes from
+   * the eye's offset −origin, whose rounding turns V by 6·10⁻⁸ rad at most.
+   * The axes are the camera's: N, L, V and R are the same vectors.
+   */
+  origin: [number, number, number];
   /** the same map from scaled camera coordinates to clip space, in float64 (gizmos are placed with it on the CPU) */
   clipFromCamera: number[];
   /** the power of two camera space is divided by for the GPU */
@@ -589,7 +610,7 @@ export class Renderer {
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
       return out;
     };
-    const result = { width, height, color: read(0), position: read(1), normal: read(2), positionScale: frame.scale, inputs: this.uploaded! };
+    const result = { width, height, color: read(0), position: read(1), normal: read(2), positionScale: frame.scale, origin: frame.origin, inputs: this.uploaded! };
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     for (const t of textures) gl.deleteTexture(t);
     gl.deleteRenderbuffer(depth);
@@ -679,7 +700,9 @@ export class Renderer {
     const far = (dist + rs) * 1.05 + rs * 0.01;
     const near = Math.max(far * 1e-4, (dist - rs) * 0.95);
     const clip = glMat4.perspective(new Array<number>(16) as unknown as glMat4, this.options.fovY, aspect, near, far) as unknown as number[];
-    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection: Float32Array.from(clip), clipFromCamera: clip, scale, center, extent, radius: r, near, far };
+    const origin = center.map((x) => Math.fround(clampFloat32(x / scale))) as [number, number, number];
+    for (let c = 0; c < 3; c++) mv[12 + c] -= origin[c];
+    return { view, modelView: Float32Array.from(mv), normalMatrix: Float32Array.from(nm), projection: Float32Array.from(translated(clip, origin)), clipFromCamera: clip, origin, scale, center, extent, radius: r, near, far };
   }
 
   /**
@@ -706,7 +729,8 @@ export class Renderer {
     for (const x of m) big = Math.max(big, Math.abs(x));
     const k = big > 0 && Number.isFinite(big) ? 2 ** -Math.round(Math.log2(big)) : 1;
     for (let i = 0; i < 16; i++) m[i] *= k;
-    return { ...frame, projection: Float32Array.from(m), clipFromCamera: Array.from(m), near, far };
+    // the GPU's positions are relative to the frame's origin; the gizmos are placed from scaled camera coordinates
+    return { ...frame, projection: Float32Array.from(translated(m, frame.origin)), clipFromCamera: Array.from(m), near, far };
   }
 
   /**
@@ -730,10 +754,13 @@ export class Renderer {
   }
 
   /** Lights as the GPU gets them: scaled camera coordinates, attenuation for scaled distances, far lights brought closer. */
+  /** The lights for the GPU: conditioned (conditioning.ts), relative to the frame's origin. */
   gpuLights(frame: Frame, lights: readonly SceneLight[]): GpuLight[] {
     return lights.map((l) => {
       const p = transformPoint([0, 0, 0], frame.view, l.position) as number[];
-      return gpuLight({ position: [0, 0, 0], attenuation: [0, 0, 0], moved: false }, p, l.attenuation, frame.center, frame.extent, frame.scale);
+      const g = gpuLight({ position: [0, 0, 0], attenuation: [0, 0, 0], moved: false }, p, l.attenuation, frame.center, frame.extent, frame.scale);
+      for (let c = 0; c < 3; c++) g.position[c] = clampFloat32(g.position[c] - frame.origin[c]);
+      return g;
     });
   }
 
@@ -827,10 +854,13 @@ export class Renderer {
     const n = u.get('u_n');
     if (n) gl.uniform1f(n, s.material.n);
     const gpu = this.gpuLights(frame, lights);
+    const eye = [-frame.origin[0], -frame.origin[1], -frame.origin[2]];
     this.uploaded = {
+      eye: float32(eye),
       Ia: float32(s.ambient), ka: float32(s.material.ka), kd: float32(s.material.kd), ks: float32(s.material.ks), n: Math.fround(s.material.n),
       lights: lights.map((l, i) => ({ position: float32(gpu[i].position), Id: float32(l.Id), Is: float32(l.Is), attenuation: float32(gpu[i].attenuation) })),
     };
+    set3('u_eye', eye);
     setArray('u_lightPosition', gpu.map((l) => l.position));
     setArray('u_Id', lights.map((l) => l.Id));
     setArray('u_Is', lights.map((l) => l.Is));
@@ -1044,6 +1074,13 @@ export class Renderer {
     this.releaseGeometry();
     this.programs.clear();
   }
+}
+
+/** m · T(t) for a column-major 4×4 (a new array): what m does to p + t, for p */
+function translated(m: ArrayLike<number>, t: ArrayLike<number>): number[] {
+  const out = Array.from(m);
+  for (let r = 0; r < 4; r++) out[12 + r] = m[12 + r] + m[r] * t[0] + m[4 + r] * t[1] + m[8 + r] * t[2];
+  return out;
 }
 
 const modelPart: Mat3 = new Array<number>(9).fill(0);

@@ -19,6 +19,7 @@ import type { ExercisePanel, QuizPanel } from './exercise-panel';
 import { partSteps, Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
 import type { ShaderLab } from './shader-lab';
+import type { PrecisionLesson } from './precision';
 import type { OfflineStatus } from './offline';
 import { LazyPanels } from './lazy-panels';
 import { Interaction } from './interaction';
@@ -147,6 +148,16 @@ export function startApp(doc: Document): App {
     quiz = q;
     app.exercise = ex;
   }).catch((e: unknown) => showMessage(t(store.state.lang, 'error.unexpected', { detail: e instanceof Error ? e.message.slice(0, 120) : String(e) }), 'error'));
+  // the numerics lesson measures on the GPU when first opened: a chunk of its own, and no context before that
+  let precision: PrecisionLesson | null = null;
+  const precisionDetails = $('precision-details') as HTMLDetailsElement;
+  precisionDetails.addEventListener('toggle', () => {
+    if (!precisionDetails.open || precision) return;
+    void import('./precision').then(({ PrecisionLesson: Lesson }) => {
+      precision ??= new Lesson($('precision'), store.state.lang);
+      precision.run();
+    }).catch((e: unknown) => showMessage(t(store.state.lang, 'error.unexpected', { detail: e instanceof Error ? e.message.slice(0, 120) : String(e) }), 'error'));
+  });
   // the shader lab is a chunk of its own: CodeMirror and the grader are not needed for the first screen
   let shaderLab: ShaderLab | null = null;
   let shaderLabLoading: Promise<ShaderLab> | null = null;
@@ -318,6 +329,7 @@ export function startApp(doc: Document): App {
     for (const box of messagesEl.children) relabels.get(box)?.(s.lang);
     normalLab.render(s.lang);
     exercise?.render(s.lang);
+    precision?.setLanguage(s.lang);
     quiz?.render(s.lang);
     shaderLab?.render(s.lang);
     presenter.apply(s.lang);

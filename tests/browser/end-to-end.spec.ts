@@ -41,6 +41,9 @@ test.describe('GPU against float64 from the mesh, through the transforms', () =>
     ['mirrored (scale −1 in x) and rotated', { model: model([0.3, 1, 0.2], -0.9, [-1, 1, 1]), eye: [-1.5, 0.8, 3.0], n: 24 }],
     ['non-uniform, translated, seen from below', { model: model([0, 0, 1], 0.4, [0.8, 1.5, 0.6], [0.3, -0.2, 0.1]), eye: [0.5, -2.4, 2.2], lights: 3, n: 64 }],
     ['Blinn-Phong, mirrored twice (det > 0)', { model: model([1, 0, 0], 0.5, [-1.2, -0.8, 1]), eye: [1, 1, 3], reflectionModel: 'blinn', n: 60 }],
+    // camera coordinates put the origin at the eye, and float32 rounds a P 10⁴ away by 6·10⁻⁴: lit from such P, the
+    // highlight was 6.5/255 off at n = 10⁴; the GPU's positions are now relative to the mesh's centre (Frame.origin)
+    ['the eye 10⁴ away, the highlight at n = 10⁴ filling the image', { n: 10000, ks: 1, aim: 'highlight', eye: [0, 0, 10000], size: 256 }],
   ];
 
   for (const [name, cfg] of cases) {

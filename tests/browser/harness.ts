@@ -1,6 +1,6 @@
 // Test harness page: exposes the renderer and the float64 reference to Playwright.
 import { Renderer, defaultRenderOptions, specialisedVariant } from '../../src/gl/renderer';
-import { compareEndToEnd, compareWithReference } from '../../src/gl/accuracy';
+import { compareEndToEnd, compareWithReference, highlightFieldOfView, highlightPeak } from '../../src/gl/accuracy';
 import { uvSphere, icoSphere } from '../../src/mesh/sphere';
 import { cube, plane, torus } from '../../src/mesh/shapes';
 import { presets } from '../../src/scene/presets';
@@ -36,35 +36,6 @@ export interface MeasureConfig {
    * the highlight (dense sampling, #17)
    */
   aim?: 'highlight';
-}
-
-/**
- * Where the first light's highlight peaks on the sphere (radius `radius` about the origin): the
- * point whose normal bisects the directions to the light and to the eye, so that R = V and N = H.
- */
-export function highlightPeak(light: readonly number[], eye: readonly number[], radius: number): [number, number, number] {
-  let N = [0, 0, 1];
-  for (let i = 0; i < 60; i++) {
-    const P = N.map((x) => x * radius);
-    const l = light.map((x, j) => x - P[j]), e = eye.map((x, j) => x - P[j]);
-    const ll = Math.hypot(...l), le = Math.hypot(...e);
-    const h = l.map((x, j) => x / ll + e[j] / le);
-    const lh = Math.hypot(...h);
-    N = h.map((x) => x / lh);
-  }
-  return N.map((x) => x * radius) as [number, number, number];
-}
-
-/**
- * A field of view (radians) that holds the region of factor ≥ 0.01 around the peak: there the angle
- * between R and V is at most acos(0.01^(1/n)), which the normal reaches after half that turn
- * (Phong) or the whole of it (Blinn-Phong, N·H); seen from `distance`, with a margin of a third.
- */
-export function highlightFieldOfView(n: number, distance: number, radius: number, blinn: boolean): number {
-  if (!(n > 0)) return (45 * Math.PI) / 180;
-  const alpha = Math.acos(Math.min(1, 0.01 ** (1 / n)));
-  const turn = blinn ? alpha : alpha / 2;
-  return Math.min((45 * Math.PI) / 180, (2 * 1.33 * radius * turn) / distance);
 }
 
 /** A sphere scene with `lights` lights spread over the front, scaled by `scale` throughout. */
