@@ -158,7 +158,7 @@ the factor's slope in α is about 0.6·√n, so the error grows like √n.
 The same G-buffer in both conventions (512², the end-to-end comparison on every 4th pixel along the GPU's own ray;
 pixels turned more than 70° from the eye are left out there).
 
-| case | samples (inputs) | max vs GPU inputs | samples (scene) | colour max vs float64 scene | P rel. | N (rad) |
+| case | pixels compared (inputs) | max vs GPU inputs | rays (scene) | colour max vs float64 scene | P rel. | N (rad) |
 |---|---|---|---|---|---|---|
 ${conventions.map((c) => `| ${c.name} | ${c.inputs.pixels.toLocaleString('en')} | ${e(c.inputs.max255)} | ${c.scene.samples.toLocaleString('en')} | ${e(c.scene.alongRay.color255)} | ${e(c.scene.alongRay.position)} | ${e(c.scene.alongRay.normal)} |`).join('\n')}
 
