@@ -5,8 +5,8 @@
  * writes printable exercise sheets (HTML, A4). Exit status 0 on success, 2
  * on bad input or usage.
  */
-import { solveScene } from '../scene/solve';
-import { limits } from '../scene/types';
+import { solvePoints, solveScene } from '../scene/solve';
+import { limits, type Scene } from '../scene/types';
 import { formatProblem, parseSceneText, quoteName } from '../scene/validate';
 import { formatTable, type TableLanguage } from './table';
 import { exerciseSheet, parseSeeds } from './sheet';
@@ -85,9 +85,30 @@ export function run(argv: readonly string[], io: CliIO): number {
     io.stderr(parsed.problems.map((p) => `${quoteName(label)}: ${formatProblem(p)}\n`).join(''));
     return 2;
   }
-  const solution = solveScene(parsed.scene);
-  io.stdout(table ? formatTable(parsed.scene, solution, lang) : `${formatJson(solution)}\n`);
+  if (table) io.stdout(formatTable(parsed.scene, solveScene(parsed.scene), lang));
+  else writeSolutionJson(parsed.scene, io.stdout);
   return 0;
+}
+
+/** bytes gathered before a write: few system calls, and memory bounded by this and one point */
+const chunkSize = 1 << 16;
+
+/**
+ * The solution as formatJson would write it, produced point by point: at
+ * 10⁵ points × 16 lights the JSON is about 10⁹ characters, past what one
+ * string can hold, and the solved points would fill the memory.
+ */
+export function writeSolutionJson(scene: Scene, write: (text: string) => void): void {
+  let chunk = '{\n  "points": [';
+  let count = 0;
+  solvePoints(scene, {}, (point) => {
+    chunk += `${count++ === 0 ? '\n' : ',\n'}${formatJson(point).replace(/^/gm, '    ')}`;
+    if (chunk.length >= chunkSize) {
+      write(chunk);
+      chunk = '';
+    }
+  });
+  write(`${chunk}${count === 0 ? ']' : '\n  ]'}\n}\n`);
 }
 
 /** The value of an option given as `--name value` or `--name=value`; undefined when absent. */

@@ -5,24 +5,16 @@
  * random ones. Grading and the worked solution use src/math only.
  */
 import { solveScene, type SolvedLight } from '../scene/solve';
-import type { Scene, SceneLight, XYZ } from '../scene/types';
+import type { SceneLight, XYZ } from '../scene/types';
 import { reflectLecture } from '../math/reflect';
 import { direction } from '../math/vec3';
 import { mulberry32 } from './random';
+import { lectureTask, light, taskScene, type LightKind, type Task, type TaskId } from './lecture-task';
 
-export type TaskId = 'lecture' | number;
+export { lectureTask, type LightKind, type Task, type TaskId } from './lecture-task';
 
 /** Absolute tolerance for entered answers (factors lie in [0, 1]; f_att, a light's share and I are given to three places). */
 export const tolerance = 0.005;
-
-export interface Task {
-  id: TaskId;
-  scene: Scene;
-  /** what each light is there to teach */
-  kinds: LightKind[];
-}
-
-export type LightKind = 'headOn' | 'grazing' | 'behind' | 'mirror' | 'far';
 
 /**
  * What each kind of light must give, so that every answer tests something:
@@ -44,44 +36,6 @@ export function fitsKind(kind: LightKind, s: SolvedLight): boolean {
   const within = (x: number, [lo, hi]: [number, number]) => x >= lo && x <= hi;
   if (kind === 'behind') return s.NdotL <= -0.2 && s.RdotV <= -0.1;
   return within(s.diffuseFactor, r.diffuse) && within(s.specularFactor, r.specular) && (!r.d || within(s.d, r.d)) && (!r.fatt || within(s.fatt, r.fatt));
-}
-
-const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
-
-/** Grey lights and material, so that every intensity is one number; the lights' colours tell them apart in the 3D view only through their gizmos. */
-function taskScene(P: XYZ, eye: XYZ, n: number, lights: SceneLight[]): Scene {
-  return {
-    ambient: [0.2, 0.2, 0.2],
-    material: { ka: [0.5, 0.5, 0.5], kd: [0.6, 0.6, 0.6], ks: [0.4, 0.4, 0.4], n },
-    lights,
-    camera: { eye, target: [...P], up: [0, 1, 0] },
-    model: [...identity],
-    points: [{ position: P, normal: [0, 1, 0] }],
-    options: { specular: 'lecture', reflect: 'lecture' },
-  };
-}
-
-const light = (i: number, position: XYZ, attenuation: XYZ = [1, 0, 0]): SceneLight => ({
-  name: `Licht ${i + 1}`, position, Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5], attenuation,
-});
-
-/**
- * The lecture's five lights at the point P = (1, 0, 0) with N = (0, 1, 0) and
- * the eye at (3, 2, 1) (so V = (2, 2, 1)/3), n = 8. The preset "Übung: fünf
- * Lichtquellen" is this scene, so the projected numbers are the answers.
- */
-export function lectureTask(): Task {
-  return {
-    id: 'lecture',
-    scene: taskScene([1, 0, 0], [3, 2, 1], 8, [
-      light(0, [0, 3, 0]),
-      light(1, [-2.5, 0.5, 0]),
-      light(2, [1, -3, 1]),
-      light(3, [-2, 2, -1]),
-      light(4, [-10, 5, -2], [1, 0.1, 0.01]),
-    ]),
-    kinds: ['headOn', 'grazing', 'behind', 'mirror', 'far'],
-  };
 }
 
 const round = (x: number, step: number) => Math.round(x / step) * step;

@@ -3,12 +3,15 @@
  * any polygon size (fan-triangulated) and every index form (`v`, `v/vt`,
  * `v//vn`, `v/vt/vn`, negative = relative). Other statements (groups,
  * materials, texture coordinates, lines) are skipped. Missing normals are
- * computed from the faces (area-weighted).
+ * computed from the faces (area-weighted). The mesh comes centred and scaled
+ * to radius 1, done in float64 before float32 (fitPositions).
  *
  * Every problem is reported with its line number; a bad file yields no mesh,
  * so the caller keeps the one it had.
  */
 import type { Mesh } from './types';
+
+export { fitToUnitSphere } from './types';
 
 export interface ObjProblem {
   line: number;
@@ -16,7 +19,14 @@ export interface ObjProblem {
 }
 
 export type ObjResult =
-  | { ok: true; mesh: Mesh; triangles: number; computedNormals: boolean }
+  | {
+      ok: true;
+      /** positions centred and scaled to radius 1 (in float64, then stored as float32): p_file = fit.center + p / fit.scale */
+      mesh: Mesh;
+      triangles: number;
+      computedNormals: boolean;
+      fit: { center: [number, number, number]; scale: number };
+    }
   | { ok: false; problems: ObjProblem[] };
 
 export const objLimits = { maxTriangles: 2_000_000, maxProblems: 20, maxCoordinate: 1e30 } as const;
@@ -154,6 +164,11 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
     return fail([{ line: lineNo, message: positions.length === 0 ? 'no vertices ("v" lines) found: is this an OBJ file?' : 'no faces ("f" lines) found' }]);
   }
 
+  // conditioned in float64 before anything is computed or stored as float32: centred on the bounding box and
+  // scaled to radius 1, so that coordinates of 1e-50, or a shape 1e8 away from the origin, keep their shape
+  // (in float32 they would underflow to 0 or round to steps of 8)
+  const fit = fitPositions(positions);
+
   // triangulate as fans and check areas (float64)
   const tri: number[] = []; // corner offsets into `corners`
   faceStarts.forEach((s, f) => {
@@ -216,22 +231,29 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
     const l = Math.hypot(x, y, z);
     outN[i] = x / l; outN[i + 1] = y / l; outN[i + 2] = z / l;
   }
-  return { ok: true, mesh: { positions: Float32Array.from(outP), normals: Float32Array.from(outN), indices }, triangles: tri.length / 3, computedNormals };
+  return { ok: true, mesh: { positions: Float32Array.from(outP), normals: Float32Array.from(outN), indices }, triangles: tri.length / 3, computedNormals, fit };
 }
 
-/** Centres a mesh at the origin and scales it to radius 1 (copies). */
-export function fitToUnitSphere(mesh: Mesh): Mesh {
-  const p = mesh.positions;
+/**
+ * Moves and scales positions (x, y, z, …; in place, float64) so that their
+ * bounding box is centred on the origin and the farthest lies at distance 1.
+ * Returns what was done: p_file = center + p / scale.
+ */
+function fitPositions(p: number[]): { center: [number, number, number]; scale: number } {
   const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) {
-    min[k] = Math.min(min[k], p[i + k]);
-    max[k] = Math.max(max[k], p[i + k]);
+    if (p[i + k] < min[k]) min[k] = p[i + k];
+    if (p[i + k] > max[k]) max[k] = p[i + k];
   }
-  const c = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+  // the midpoint as min + half the width: (min + max)/2 could overflow for ±1e308 (the parser allows ±1e30)
+  const center = [0, 1, 2].map((k) => min[k] + (max[k] - min[k]) / 2) as [number, number, number];
   let r = 0;
-  for (let i = 0; i < p.length; i += 3) r = Math.max(r, Math.hypot(p[i] - c[0], p[i + 1] - c[1], p[i + 2] - c[2]));
-  const s = r > 0 ? 1 / r : 1;
-  const out = new Float32Array(p.length);
-  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) out[i + k] = (p[i + k] - c[k]) * s;
-  return { positions: out, normals: mesh.normals, indices: mesh.indices };
+  for (let i = 0; i < p.length; i += 3) {
+    for (let k = 0; k < 3; k++) p[i + k] -= center[k];
+    r = Math.max(r, Math.hypot(p[i], p[i + 1], p[i + 2]));
+  }
+  const scale = r > 0 && Number.isFinite(1 / r) ? 1 / r : 1;
+  for (let i = 0; i < p.length; i++) p[i] *= scale;
+  return { center, scale };
 }
+

@@ -67,3 +67,20 @@ export function isClosed(mesh: Mesh): boolean {
   for (const c of edges.values()) if (c !== 2) return false;
   return edges.size > 0;
 }
+
+/** Centres a mesh at the origin and scales it to radius 1 (copies). */
+export function fitToUnitSphere(mesh: Mesh): Mesh {
+  const p = mesh.positions;
+  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) {
+    min[k] = Math.min(min[k], p[i + k]);
+    max[k] = Math.max(max[k], p[i + k]);
+  }
+  const c = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
+  let r = 0;
+  for (let i = 0; i < p.length; i += 3) r = Math.max(r, Math.hypot(p[i] - c[0], p[i + 1] - c[1], p[i + 2] - c[2]));
+  const s = r > 0 ? 1 / r : 1;
+  const out = new Float32Array(p.length);
+  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) out[i + k] = (p[i + k] - c[k]) * s;
+  return { positions: out, normals: mesh.normals, indices: mesh.indices };
+}

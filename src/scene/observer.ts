@@ -91,3 +91,38 @@ export function defaultObserver(scene: Pick<Scene, 'camera' | 'model' | 'lights'
   const observerEye: XYZ = [target[0] + d[0] * distance, target[1] + d[1] * distance, target[2] + d[2] * distance];
   return { eye: observerEye, target, up };
 }
+
+/** The zoom's limits: never nearer the mesh than this share of its bounding radius beyond it, never farther than `zoomFar`. */
+export const zoomMargin = 0.05;
+export const zoomFar = 200;
+
+/**
+ * The eye's next distance from its target when zooming by `factor` (< 1 in):
+ * a ray from `target` along the unit `direction` (towards the eye) leaves the
+ * mesh's bounding sphere (`center`, `radius`, world coordinates) at s₂; zooming
+ * in stops at s₂·(1 + zoomMargin), so the eye never enters the mesh (the view
+ * went black inside the sphere). An eye already nearer is not pushed out: it
+ * only stops moving in; beside the mesh it stops zoomMargin·radius from the
+ * target. Zooming out ends at zoomFar. Never NaN: a
+ * non-finite or zero distance stays as it is.
+ */
+export function zoomDistance(distance: number, factor: number, target: readonly number[], direction: readonly number[], center: readonly number[], radius: number): number {
+  if (!(distance > 0) || !Number.isFinite(distance) || !(factor > 0) || !Number.isFinite(factor)) return distance;
+  const wanted = distance * factor;
+  if (factor >= 1) return Math.max(distance, Math.min(zoomFar, wanted));
+  // no usable bounding sphere (none, or not finite): only the step towards the target is limited
+  if (!(radius > 0) || !Number.isFinite(radius)) radius = 0;
+  // |target + s·direction − center|² = radius²: s² + 2s·b + c = 0
+  const o = [target[0] - center[0], target[1] - center[1], target[2] - center[2]];
+  const b = o[0] * direction[0] + o[1] * direction[1] + o[2] * direction[2];
+  const c = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - radius * radius;
+  const disc = b * b - c;
+  let nearest = 0;
+  if (radius > 0 && Number.isFinite(disc) && disc >= 0) {
+    const s2 = -b + Math.sqrt(disc);
+    // the ray meets the sphere ahead of the target: the eye stays beyond where it leaves it
+    if (s2 > 0) nearest = s2 + radius * zoomMargin;
+  }
+  // beside the mesh, the eye may come near the target, but not onto it
+  return Math.max(wanted, Math.min(distance, Math.max(nearest, radius * zoomMargin)));
+}

@@ -102,7 +102,12 @@ function snapshot(position: Vec3, s: PointShading, blinn: boolean): SolvedPoint 
   };
 }
 
-export function solveScene(scene: Scene, view: SolveView = {}): Solution {
+/**
+ * The scene's points solved one at a time, in order, each handed to `each`
+ * as soon as it is done: what solveScene collects, and what the CLI writes
+ * out point by point so that its memory does not grow with the output.
+ */
+export function solvePoints(scene: Scene, view: SolveView, each: (point: SolvedPoint, index: number) => void): void {
   const cs = toCameraSpace(scene);
   const blinn = view.highlight === 'blinn';
   const raw = view.renormalize === false;
@@ -120,11 +125,16 @@ export function solveScene(scene: Scene, view: SolveView = {}): Solution {
   const P: Vec3 = [0, 0, 0];
   const N: Vec3 = [0, 0, 0];
   const extra = cs.singular ? Flags.degenerateNormal : 0;
-  const points = scene.points.map((pt) => {
+  scene.points.forEach((pt, i) => {
     transformPoint(P, cs.modelView, pt.position);
     mat3TransformVec3(N, cs.normalMatrix, pt.normal);
     shade(shading, P, N, scene.ambient, scene.material, cs.lights, options, extra);
-    return snapshot(P, shading, blinn);
+    each(snapshot(P, shading, blinn), i);
   });
+}
+
+export function solveScene(scene: Scene, view: SolveView = {}): Solution {
+  const points: SolvedPoint[] = [];
+  solvePoints(scene, view, (p) => points.push(p));
   return { points };
 }

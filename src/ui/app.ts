@@ -269,7 +269,7 @@ export function startApp(doc: Document): App {
       showMessage((l) => t(l, 'obj.tooLarge', { file: file.name }), 'error');
       return;
     }
-    view.loadObj(await file.text(), file.name);
+    await view.loadObj(await file.text(), file.name);
   });
 
   // symbol legend: focusable chips that highlight a symbol everywhere

@@ -9,7 +9,14 @@
 import { compareWithReference, highlightFieldOfView, highlightPeak, type AccuracyReport } from '../gl/accuracy';
 import { Renderer, type RenderScene } from '../gl/renderer';
 import { uvSphere } from '../mesh/sphere';
-import { formatNumber, t, type Language } from './i18n';
+import { formatNumber, type Language } from './i18n';
+
+import { texts } from './precision-texts';
+
+/** A text of the lesson with {name} filled in. */
+function t(lang: Language, key: keyof typeof texts, vars: Record<string, string | number> = {}): string {
+  return texts[key][lang].replace(/\{(\w+)\}/g, (_, name: string) => String(vars[name] ?? `{${name}}`));
+}
 
 /** the exponent of the lesson: the naive form's error is about n·6·10⁻⁸, about one 8-bit step here */
 export const lessonExponent = 10000;
@@ -160,7 +167,7 @@ export class PrecisionLesson {
   /** Measures now (a click, or the panel opened for the first time) and shows the result. */
   run(): void {
     this.root.dataset.precision = 'measuring';
-    this.status.textContent = t(this.lang, 'precision.measuring');
+    this.status.textContent = t(this.lang, 'measuring');
     // let the status paint before the GPU work blocks the page for a moment
     setTimeout(() => {
       try {
@@ -182,25 +189,25 @@ export class PrecisionLesson {
 
   private show(): void {
     const lang = this.lang;
-    this.intro.textContent = t(lang, 'precision.intro', { n: lessonExponent.toLocaleString(lang === 'de' ? 'de-DE' : 'en') });
-    this.button.textContent = t(lang, this.result ? 'precision.again' : 'precision.measure');
-    this.legend.replaceChildren(el('span', 'precision-legend-title', t(lang, 'precision.scale')), legendBar());
+    this.intro.textContent = t(lang, 'intro', { n: lessonExponent.toLocaleString(lang === 'de' ? 'de-DE' : 'en') });
+    this.button.textContent = t(lang, this.result ? 'again' : 'measure');
+    this.legend.replaceChildren(el('span', 'precision-legend-title', t(lang, 'scale')), legendBar());
     const r = this.result;
-    if (this.failed) this.status.textContent = t(lang, 'precision.failed');
+    if (this.failed) this.status.textContent = t(lang, 'failed');
     else if (!r) this.status.textContent = '';
-    else this.status.textContent = t(lang, 'precision.done');
+    else this.status.textContent = t(lang, 'done');
     for (const form of ['naive', 'stable'] as const) {
       const report = r?.[form];
-      const name = t(lang, form === 'naive' ? 'precision.naive' : 'precision.stable');
-      this.captions[form].textContent = report ? `${name}: ${t(lang, 'precision.max', { value: formatError(report.highlight.max255, lang) })}` : name;
-      this.images[form].setAttribute('aria-label', report ? t(lang, 'precision.imageLabel', { form: name, value: formatError(report.highlight.max255, lang) }) : name);
+      const name = t(lang, form === 'naive' ? 'naive' : 'stable');
+      this.captions[form].textContent = report ? `${name}: ${t(lang, 'max', { value: formatError(report.highlight.max255, lang) })}` : name;
+      this.images[form].setAttribute('aria-label', report ? t(lang, 'imageLabel', { form: name, value: formatError(report.highlight.max255, lang) }) : name);
       this.images[form].hidden = !report;
       if (report && r) drawErrorMap(this.images[form], form === 'naive' ? r.naiveMap : r.stableMap, r.size);
       this.images[form].dataset.max = report ? String(report.highlight.max255) : '';
     }
     if (r) {
       const ratio = r.stable.highlight.max255 > 0 ? r.naive.highlight.max255 / r.stable.highlight.max255 : Infinity;
-      this.figures.textContent = t(lang, 'precision.figures', {
+      this.figures.textContent = t(lang, 'figures', {
         samples: r.stable.highlight.pixels.toLocaleString(lang === 'de' ? 'de-DE' : 'en'),
         naive: formatError(r.naive.highlight.max255, lang),
         stable: formatError(r.stable.highlight.max255, lang),

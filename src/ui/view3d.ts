@@ -6,17 +6,16 @@
 import { Renderer, type RenderOptions, type RenderScene } from '../gl/renderer';
 import { lookAt, lookAtProblem, mat4Identity, mat4Invert, mat4Multiply, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
 import { cross, normalize, type Vec3 } from '../math/vec3';
-import { fitToUnitSphere, parseObj } from '../mesh/obj';
 import { pickMesh } from '../mesh/pick';
 import { cube, plane, torus } from '../mesh/shapes';
 import { icoSphere, uvSphere } from '../mesh/sphere';
 import { teapot } from '../mesh/teapot';
-import type { Mesh } from '../mesh/types';
+import { bounds, fitToUnitSphere, type Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
 import { t, type MessageText } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
-import { worldVectors, type ViewCamera } from '../scene/observer';
+import { worldVectors, zoomDistance, type ViewCamera } from '../scene/observer';
 import { Overlay3D, throughCamera } from './overlay3d';
 export { throughCamera } from './overlay3d';
 
@@ -139,15 +138,19 @@ export class View3D {
     return buildMesh(s.mesh, s.detail);
   }
 
-  /** Loads an OBJ file; on any problem the current mesh stays and the problems are shown. */
-  loadObj(text: string, fileName: string): boolean {
+  /**
+   * Loads an OBJ file; on any problem the current mesh stays and the problems are shown.
+   * The reader is a chunk of its own: the first screen does not need it.
+   */
+  async loadObj(text: string, fileName: string): Promise<boolean> {
+    const { parseObj } = await import('../mesh/obj');
     const result = parseObj(text);
     if (!result.ok) {
       const problems = result.problems;
       this.onMessage((l) => problems.map((p) => `${fileName}, ${t(l, 'obj.line')} ${p.line}: ${p.message}`).join('\n'), 'error');
       return false;
     }
-    this.objMesh = fitToUnitSphere(result.mesh);
+    this.objMesh = result.mesh;
     this.meshKey = '';
     const triangles = result.triangles, computed = result.computedNormals;
     this.onMessage((l) => `${fileName}: ${triangles} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
@@ -385,14 +388,35 @@ export class View3D {
     });
   }
 
+  /** Moves the eye towards its target (factor < 1) or away, never into the mesh's bounding sphere (zoomDistance). */
   zoom(factor: number): void {
     this.store.update((d) => {
       const { eye, target } = throughCamera(d.render) ? d.camera : d.observer;
       const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
       const r = Math.hypot(off[0], off[1], off[2]);
-      const next = Math.max(0.2, Math.min(200, r * factor));
+      if (!(r > 0) || !Number.isFinite(r)) return;
+      const { center, radius } = this.worldBounds(d.model);
+      const next = zoomDistance(r, factor, target, off.map((x) => x / r), center, radius);
       for (let k = 0; k < 3; k++) eye[k] = target[k] + (off[k] * next) / r;
     });
+  }
+
+  private boundsOf: { mesh: Mesh; center: XYZ; radius: number } | null = null;
+
+  /** A sphere around the mesh in world coordinates: M·centre, and the radius times M's largest axis scale. */
+  private worldBounds(model: readonly number[]): { center: XYZ; radius: number } {
+    if (this.boundsOf?.mesh !== this.mesh) {
+      // about the box's centre, the farthest vertex: tighter than half the box's diagonal (1 against √3 for a sphere)
+      const b = bounds(this.mesh);
+      const center = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as XYZ;
+      const p = this.mesh.positions;
+      let radius = 0;
+      for (let i = 0; i < p.length; i += 3) radius = Math.max(radius, Math.hypot(p[i] - center[0], p[i + 1] - center[1], p[i + 2] - center[2]));
+      this.boundsOf = { mesh: this.mesh, center, radius };
+    }
+    const m = model;
+    const scale = Math.max(Math.hypot(m[0], m[1], m[2]), Math.hypot(m[4], m[5], m[6]), Math.hypot(m[8], m[9], m[10]));
+    return { center: transformPoint([0, 0, 0], m, this.boundsOf.center) as XYZ, radius: this.boundsOf.radius * scale };
   }
 
   /** The selected point and its unit normal in world coordinates. */

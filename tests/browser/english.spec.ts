@@ -10,6 +10,7 @@ import { messages } from '../../src/ui/i18n';
 import { sceneParams, lightParams, pointParams, modeParams, modelParams, normalModeParams } from '../../src/ui/params';
 import { questions } from '../../src/lesson/quiz';
 import { stages } from '../../src/lesson/shader-stages';
+import { texts as precisionTexts } from '../../src/ui/precision-texts';
 import { settle } from './helpers';
 
 /** Every { de, en } pair of strings reachable from `root`. */
@@ -26,7 +27,7 @@ function pairs(root: unknown, out: Array<{ de: string; en: string }> = [], seen 
 function germanFragments(): string[] {
   const de = Object.values(messages.de);
   const en = Object.values(messages.en);
-  for (const p of pairs([sceneParams, lightParams, pointParams, modeParams, modelParams, normalModeParams, questions, stages])) { de.push(p.de); en.push(p.en); }
+  for (const p of pairs([sceneParams, lightParams, pointParams, modeParams, modelParams, normalModeParams, questions, stages, precisionTexts])) { de.push(p.de); en.push(p.en); }
   const english = en.join('\n');
   const out = new Set<string>();
   for (const text of de) {

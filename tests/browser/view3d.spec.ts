@@ -50,6 +50,38 @@ test('the orbit turns the observer by mouse drag, zooms by wheel and by keys, an
   expect((await appState(page)).camera).toEqual(before.camera);
 });
 
+test('zooming in by keys stops outside the mesh, in the observer and through the camera', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const canvas = page.locator('.view3d-canvas');
+  // the sphere preset's mesh: the unit sphere about the origin (identity model)
+  const distance = (e: number[]) => Math.hypot(e[0], e[1], e[2]);
+  for (const viewpoint of ['observer', 'camera'] as const) {
+    await page.locator('select[data-param="viewpoint"]').selectOption(viewpoint);
+    await settle(page);
+    await canvas.focus();
+    for (let i = 0; i < 60; i++) await page.keyboard.press('+');
+    await settle(page);
+    const s = await appState(page);
+    const { eye, target } = viewpoint === 'camera' ? s.camera : s.observer;
+    // before, the eye ended 0.2 from its target, inside the sphere when the target is in it, and the view went black
+    expect(distance(eye), viewpoint).toBeGreaterThan(1);
+    // and it came as near as that allows: just outside the sphere (the camera looks at its centre), or beside
+    // the mesh 5 % of the radius from the observer's target
+    if (viewpoint === 'camera') expect(distance(eye)).toBeLessThan(1.2);
+    else if (distance(target) > 1.1) expect(Math.hypot(eye[0] - target[0], eye[1] - target[1], eye[2] - target[2])).toBeLessThan(0.06);
+    if (viewpoint === 'observer') continue;
+    // still a lit surface in front of the eye: some pixels bright, not all background
+    const lit = await page.evaluate(() => {
+      const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
+      const px = r.readCanvas();
+      let n = 0;
+      for (let i = 0; i < px.length; i += 4) if (px[i] > 60) n++;
+      return n / (px.length / 4);
+    });
+    expect(lit, viewpoint).toBeGreaterThan(0.2);
+  }
+});
+
 test('a light is dragged in the view, and with Shift along one axis', async ({ page }) => {
   await choosePreset(page, 'sphere');
   const canvas = page.locator('.view3d-canvas');

@@ -103,6 +103,40 @@ describe('phong-lab solve', () => {
   });
 });
 
+/** A scene with `points` points on the unit sphere and `lights` lights (valid input for phong-lab solve). */
+function bigScene(points: number, lights: number): string {
+  const base = JSON.parse(example);
+  base.lights = Array.from({ length: lights }, (_, i) => ({ position: [3 * Math.cos(i), 2, 3 * Math.sin(i) + 1], Id: [0.5, 0.4, 0.3], Is: [1, 1, 1], attenuation: [1, 0.01, 0.001] }));
+  base.points = Array.from({ length: points }, (_, i) => {
+    const z = 1 - (2 * (i + 0.5)) / points, r = Math.sqrt(1 - z * z), a = i * 2.399963;
+    const n = [r * Math.cos(a), r * Math.sin(a), z];
+    return { position: n, normal: n };
+  });
+  return JSON.stringify(base);
+}
+
+describe('the JSON written point by point', () => {
+  it('is exactly the whole solution formatted at once, for 0, 1 and many points', async () => {
+    const { formatJson, writeSolutionJson } = await import('../../../src/cli/main');
+    const { parseSceneText } = await import('../../../src/scene/validate');
+    const { solveScene } = await import('../../../src/scene/solve');
+    for (const text of [example, bigScene(1, 1), bigScene(700, 5)]) {
+      const parsed = parseSceneText(text);
+      if (!parsed.ok) throw new Error(JSON.stringify(parsed.problems));
+      const chunks: string[] = [];
+      writeSolutionJson(parsed.scene, (t) => chunks.push(t));
+      expect(chunks.join('')).toBe(`${formatJson(solveScene(parsed.scene))}\n`);
+      // no points (scene files need one, but the writer does not rely on it): "points": [] as formatJson writes it
+      const none: string[] = [];
+      writeSolutionJson({ ...parsed.scene, points: [] }, (t) => none.push(t));
+      expect(none.join('')).toBe(`${formatJson({ points: [] })}\n`);
+      // written in pieces of about 64 KiB (a point more at most), not as one string
+      for (const c of chunks) expect(c.length).toBeLessThan(65536 + 20_000);
+      if (parsed.scene.points.length === 700) expect(chunks.length).toBeGreaterThan(10);
+    }
+  });
+});
+
 // each case starts npx and compiles the CLI with tsx: seconds on a cold or busy machine, so vitest's
 // 5-second default is too tight (the subprocess has its own 60-second limit)
 describe('npx phong-lab (the installed command)', { timeout: 90_000 }, () => {
@@ -110,6 +144,18 @@ describe('npx phong-lab (the installed command)', { timeout: 90_000 }, () => {
     const r = spawnSync('npx', ['--no-install', 'phong-lab', 'solve', '-'], { input: example, encoding: 'utf8', timeout: 60_000 });
     expect(r.status).toBe(0);
     expect(JSON.parse(r.stdout).points).toHaveLength(1);
+  });
+
+  it('streams 2·10⁴ points × 16 lights (130 MB of JSON) within a 64 MB heap', () => {
+    // formatted at once, the solution's objects and its string alone need twice that: the old way ran out of memory
+    const path = file('big.json', bigScene(20_000, 16));
+    const r = spawnSync(process.execPath, ['--max-old-space-size=64', 'bin/phong-lab.mjs', 'solve', path], { encoding: 'utf8', timeout: 80_000, maxBuffer: 1 << 29 });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(r.stdout.length).toBeGreaterThan(1e8);
+    const sol = JSON.parse(r.stdout);
+    expect(sol.points).toHaveLength(20_000);
+    expect(sol.points[19_999].lights).toHaveLength(16);
   });
 
   it('exits with 2 and the path on bad input', () => {

@@ -114,3 +114,33 @@ describe('one polygon with very many corners', () => {
     }
   });
 });
+
+describe('coordinates beyond float32, conditioned in float64', () => {
+  // a tetrahedron-like pair of faces, written at different scales and offsets
+  const shape = (k: number, offset: number) => {
+    const v = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, -1]].map((p) => `v ${p.map((x) => offset + x * k).join(' ')}`);
+    return `${v.join('\n')}\nf 1 2 3\nf 1 4 3\n`;
+  };
+  const unit = parseObj(shape(1, 0));
+  if (!unit.ok) throw new Error('shape');
+
+  for (const [name, k, offset] of [['tiny (1e-50)', 1e-50, 0], ['huge (1e25)', 1e25, 0], ['1e8 away from the origin', 1, 1e8], ['1e-45 in size, 1e-40 away', 1e-45, 1e-40]] as const) {
+    it(`${name}: the same shape and normals as at scale 1, and the fit reported`, () => {
+      const r = parseObj(shape(k, offset));
+      expect(r.ok, JSON.stringify(r)).toBe(true);
+      if (!r.ok) return;
+      for (let i = 0; i < unit.mesh.positions.length; i++) expect(r.mesh.positions[i]).toBeCloseTo(unit.mesh.positions[i], 6);
+      for (let i = 0; i < unit.mesh.normals.length; i++) expect(r.mesh.normals[i]).toBeCloseTo(unit.mesh.normals[i], 6);
+      // p_file = center + p / scale
+      expect(Math.abs(r.fit.center[0] + r.mesh.positions[3] / r.fit.scale - (offset + k)) / (Math.abs(offset) + k)).toBeLessThan(1e-6);
+    });
+  }
+
+  it('the mesh comes with its bounding sphere at the origin, radius 1', () => {
+    const r = parseObj(shape(3, 7));
+    if (!r.ok) throw new Error('shape');
+    let far = 0;
+    for (let i = 0; i < r.mesh.positions.length; i += 3) far = Math.max(far, Math.hypot(r.mesh.positions[i], r.mesh.positions[i + 1], r.mesh.positions[i + 2]));
+    expect(far).toBeCloseTo(1, 6);
+  });
+});

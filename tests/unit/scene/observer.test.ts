@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { broadsideDirection, defaultObserver, worldVectors } from '../../../src/scene/observer';
+import { broadsideDirection, defaultObserver, worldVectors, zoomDistance, zoomFar, zoomMargin } from '../../../src/scene/observer';
 import { presets, type PresetName } from '../../../src/scene/presets';
 import { lookAt, mat4Identity, transformPoint } from '../../../src/math/mat4';
 import type { Vec3 } from '../../../src/math/vec3';
@@ -63,5 +63,39 @@ describe('defaultObserver', () => {
       for (const v of [o.eye, o.target, o.up]) for (const x of v) expect(Number.isFinite(x)).toBe(true);
       expect(o.eye).not.toEqual(o.target);
     }
+  });
+});
+
+describe('zoomDistance: the eye never enters the mesh', () => {
+  const z = [0, 0, 1];
+  it('stops just outside the bounding sphere around the target', () => {
+    expect(zoomDistance(3, 0.1, [0, 0, 0], z, [0, 0, 0], 1)).toBeCloseTo(1 + zoomMargin, 12);
+    let d = 3;
+    for (let i = 0; i < 200; i++) d = zoomDistance(d, 1 / 1.1, [0, 0, 0], z, [0, 0, 0], 1);
+    expect(d).toBeCloseTo(1 + zoomMargin, 12);
+    // a model that scales the sphere by 2 (the caller passes the world radius)
+    expect(zoomDistance(10, 0.01, [0, 0, 0], z, [0, 0, 0], 2)).toBeCloseTo(2 + 2 * zoomMargin, 12);
+  });
+  it('a target off the centre: where the ray towards the eye leaves the sphere', () => {
+    // from (0, 0.6, 0) along +z the unit sphere is left at z = 0.8
+    expect(zoomDistance(5, 0.01, [0, 0.6, 0], z, [0, 0, 0], 1)).toBeCloseTo(0.8 + zoomMargin, 12);
+    // a target outside, the sphere between it and the eye: the eye stays beyond the sphere
+    expect(zoomDistance(10, 0.01, [0, 0, -3], z, [0, 0, 0], 1)).toBeCloseTo(4 + zoomMargin, 12);
+  });
+  it('beside the mesh it may come near the target, not onto it', () => {
+    expect(zoomDistance(5, 0.001, [3, 0, 0], z, [0, 0, 0], 1)).toBeCloseTo(zoomMargin, 12);
+    expect(zoomDistance(5, 0.5, [3, 0, 0], z, [0, 0, 0], 1)).toBe(2.5);
+  });
+  it('an eye already inside only stops moving in, and zooms out freely', () => {
+    expect(zoomDistance(0.5, 0.9, [0, 0, 0], z, [0, 0, 0], 1)).toBe(0.5);
+    expect(zoomDistance(0.5, 1.1, [0, 0, 0], z, [0, 0, 0], 1)).toBeCloseTo(0.55, 12);
+  });
+  it('zooming out ends at zoomFar; nothing becomes NaN', () => {
+    expect(zoomDistance(150, 2, [0, 0, 0], z, [0, 0, 0], 1)).toBe(zoomFar);
+    expect(zoomDistance(300, 1.1, [0, 0, 0], z, [0, 0, 0], 1)).toBe(300);
+    expect(zoomDistance(3, NaN, [0, 0, 0], z, [0, 0, 0], 1)).toBe(3);
+    expect(zoomDistance(3, 0.5, [0, 0, 0], z, [0, 0, 0], NaN)).toBe(1.5);
+    expect(zoomDistance(3, 0.5, [NaN, 0, 0], z, [0, 0, 0], 1)).toBe(1.5);
+    expect(zoomDistance(3, 0.5, [0, 0, 0], z, [0, 0, 0], Infinity)).toBe(1.5);
   });
 });
