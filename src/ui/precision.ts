@@ -116,8 +116,10 @@ export function formatError(x: number, lang: Language): string {
   if (!Number.isFinite(x)) return '–';
   if (x === 0) return '0';
   if (x >= 0.1) return formatNumber(x, lang, 2);
-  const exp = Math.floor(Math.log10(x));
-  const mantissa = x / 10 ** exp;
+  let exp = Math.floor(Math.log10(x));
+  let mantissa = x / 10 ** exp;
+  // 9.96·10⁻³ is shown as 1,0·10⁻², not 10,0·10⁻³
+  if (Math.round(mantissa * 10) >= 100) { mantissa /= 10; exp += 1; }
   const m = formatNumber(mantissa, lang, 1);
   return `${m}·10${String(exp).split('').map((c) => superscript[c]).join('')}`;
 }

@@ -37,3 +37,18 @@ export async function canvasDigest(page: Page): Promise<string> {
     return `${r.canvas.width}x${r.canvas.height}:${h.toString(16)}`;
   });
 }
+
+/**
+ * Console messages that mean a number went wrong on its way to the page: an SVG attribute given NaN
+ * (`<line> attribute x2: Expected length, "NaN"`), and KaTeX's warnings about its input (an unknown
+ * character, strict mode). Collected from now on; a test asserts the list stays empty.
+ */
+export function watchConsole(page: Page): string[] {
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    const text = m.text();
+    if (/attribute/.test(text) && /NaN/.test(text)) problems.push(text);
+    else if (/LaTeX-incompatible|No character metrics|KaTeX/i.test(text) && m.type() !== 'log') problems.push(text);
+  });
+  return problems;
+}

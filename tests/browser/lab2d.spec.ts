@@ -5,7 +5,7 @@
  * (N × L)·z in camera coordinates.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { choosePreset, settle } from './helpers';
+import { choosePreset, settle, watchConsole } from './helpers';
 
 async function drawnDirections(page: Page): Promise<Record<string, [number, number]>> {
   return page.evaluate(() => {
@@ -38,6 +38,7 @@ test('the lecture example is drawn as on the slides: L up-left, R up-right, N up
 });
 
 test('for random scenes the drawing keeps the camera\'s orientation and the angles of the numbers', async ({ page }) => {
+  const consoleProblems = watchConsole(page);
   await page.goto('/');
   await settle(page);
   await page.locator('#lab2d').scrollIntoViewIfNeeded();
@@ -63,6 +64,8 @@ test('for random scenes the drawing keeps the camera\'s orientation and the angl
     expect(cos2, `scene ${k}`).toBeCloseTo(sol.NdotL, 3);
     if (Math.abs(crossZ) > 1e-3) expect(Math.sign(cross2), `scene ${k}: light ${light}, eye ${eye}`).toBe(Math.sign(crossZ));
   }
+  // no NaN reached an SVG attribute (the 2D lab, the 3D view's labels) and KaTeX warned about nothing
+  expect(consoleProblems).toEqual([]);
 });
 
 test('no label of the 2D lab lies on another or on a handle, with the construction on', async ({ page }) => {

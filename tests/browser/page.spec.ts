@@ -1,9 +1,11 @@
 import { expect, test } from '@playwright/test';
+import { watchConsole } from './helpers';
 
 test('the page loads with the typeset equation, no console error and no foreign request', async ({ page, baseURL }) => {
   const errors: string[] = [];
   const foreign: string[] = [];
   const origin = new URL(baseURL!).origin;
+  const consoleProblems = watchConsole(page);
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(m.text());
   });
@@ -35,6 +37,8 @@ test('the page loads with the typeset equation, no console error and no foreign 
 
   expect(errors).toEqual([]);
   expect(foreign).toEqual([]);
+  // KaTeX warns on the console about characters it does not know (it did, for an en dash, on every render)
+  expect(consoleProblems).toEqual([]);
 });
 
 test('the language toggle switches to English and back, and is remembered', async ({ page }) => {

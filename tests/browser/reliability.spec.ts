@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { appState, settle } from './helpers';
+import { appState, settle, watchConsole } from './helpers';
 
 test('an unexpected exception shows the error boundary; reloading keeps the scene', async ({ page }) => {
   await page.goto('/');
@@ -130,6 +130,7 @@ test('cancelling an idle callback never cancels somebody else\'s timeout (ids of
 
 test('a flood of 1000 slider events per second for 10 s queues at most one frame of work per animation frame', async ({ page }) => {
   test.setTimeout(60_000);
+  const consoleProblems = watchConsole(page);
   await page.goto('/');
   await settle(page);
   const r = await page.evaluate(async () => {
@@ -181,6 +182,8 @@ test('a flood of 1000 slider events per second for 10 s queues at most one frame
   expect(r.n).toBe(r.again);
   // nothing is left queued once the flood stops (at most the refinement frame, within its delay)
   expect(r.idle, `idle ${r.settleMs} ms after the flood`).toBe(true);
+  // no NaN reached an SVG attribute and KaTeX had nothing to warn about, at any of the 10 000 values
+  expect(consoleProblems).toEqual([]);
 });
 
 test('context loss in the middle of a mesh switch and of a variant warm-up is recovered', async ({ page }) => {
