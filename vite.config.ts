@@ -67,4 +67,6 @@ export default defineConfig({
   plugins: [csp(), offline],
   server: { port: 5173 },
   build: { target: 'es2022', assetsInlineLimit: 0 },
+  // the import worker (src/ui/import-worker.ts) loads the OBJ reader on demand: module workers split chunks
+  worker: { format: 'es' },
 });

@@ -273,7 +273,7 @@ export class Renderer {
     const b = bounds(mesh);
     this.meshCenter = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as [number, number, number];
     this.meshRadius = Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) / 2);
-    this.meshClosed = isClosed(mesh);
+    this.meshClosed = mesh.closed ?? isClosed(mesh);
     this.releaseGeometry();
     this.requestDraw();
   }

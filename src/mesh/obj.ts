@@ -38,7 +38,11 @@ function fail(problems: ObjProblem[]): ObjResult {
   return { ok: false, problems };
 }
 
-export function parseObj(text: string, maxTriangles: number = objLimits.maxTriangles): ObjResult {
+/**
+ * `onProgress` (optional) is told the fraction of the text read so far, every
+ * 65 536 lines: the app's import worker turns it into its progress bar.
+ */
+export function parseObj(text: string, maxTriangles: number = objLimits.maxTriangles, onProgress?: (fraction: number) => void): ObjResult {
   if (text.includes('\u0000')) return fail([{ line: 1, message: 'this is a binary file, not a text OBJ file' }]);
   const positions: number[] = [];
   const normals: number[] = [];
@@ -59,6 +63,7 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
     let end = text.indexOf('\n', start);
     if (end === -1) end = text.length;
     lineNo++;
+    if (onProgress && (lineNo & 0xffff) === 0) onProgress(start / text.length);
     const raw = text.slice(start, end);
     start = end + 1;
     const hash = raw.indexOf('#');

@@ -14,7 +14,7 @@ export interface Hit {
 }
 
 /** What picking reads of a mesh: positions and normals in any coordinates (camera coordinates in float64 for the accuracy test). */
-export type PickableMesh = { [K in keyof Mesh]: ArrayLike<number> };
+export type PickableMesh = { [K in keyof Pick<Mesh, 'positions' | 'normals' | 'indices'>]: ArrayLike<number> };
 
 export function pickMesh(mesh: PickableMesh, origin: readonly number[], dir: readonly number[], cullBackFaces = false): Hit | null {
   const p = mesh.positions, n = mesh.normals, idx = mesh.indices;

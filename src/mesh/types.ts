@@ -7,6 +7,12 @@ export interface Mesh {
   positions: Float32Array;
   normals: Float32Array;
   indices: Uint32Array;
+  /**
+   * Whether the surface is closed (isClosed), when it is known already: the
+   * import worker works it out for a large OBJ (seconds at 10⁶ triangles),
+   * so the page does not have to.
+   */
+  closed?: boolean;
 }
 
 export function vertexCount(mesh: Mesh): number {

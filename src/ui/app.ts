@@ -4,7 +4,8 @@
  */
 import { solveScene, type SolvedPoint } from '../scene/solve';
 import { presets, type PresetName } from '../scene/presets';
-import { formatProblem, parseSceneText } from '../scene/validate';
+import { quoteName } from '../scene/validate';
+import type { FileImport } from './file-import';
 import { renderEquation, renderLive } from './equation';
 import { messages, storedLanguage, storeLanguage, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { Controls } from './controls';
@@ -41,6 +42,8 @@ export interface App {
   presenter: Presenter;
   /** the shader lab, once its code (CodeMirror and the grader) has loaded: on demand, not with the first screen */
   shaderLab: ShaderLab | null;
+  /** scene and OBJ files: null until the first file is opened */
+  fileImport: FileImport | null;
   /** loads the shader lab now (it also loads itself when its panel comes near, or when the page is idle) */
   loadShaderLab: () => Promise<ShaderLab>;
   /** the panels drawn on demand; `pending` while one shows older numbers than the state */
@@ -232,25 +235,30 @@ export function startApp(doc: Document): App {
   };
   presetSelect.addEventListener('change', () => store.replace(presetState(presetSelect.value as PresetName, store.state, store.state.lang)));
 
-  // scene import / export: the format of `phong-lab solve`
-  const importInput = $('scene-import') as HTMLInputElement;
-  importInput.addEventListener('change', async () => {
-    const file = importInput.files?.[0];
-    importInput.value = '';
+  // scene import / export: the format of `phong-lab solve`; files are read in a worker (src/ui/file-import.ts, loaded on first use)
+  let importer: Promise<FileImport> | null = null;
+  const openFile = async (kind: 'scene' | 'obj', input: HTMLInputElement) => {
+    const file = input.files?.[0];
+    input.value = '';
     if (!file) return;
-    const text = file.size > 50 * 1024 * 1024 ? 'x'.repeat(0) + '\u0000too-large' : await file.text();
-    const result = file.size > 50 * 1024 * 1024
-      ? { ok: false as const, problems: [{ path: '', message: 'is too large (over 50 MB)' }] }
-      : parseSceneText(text);
-    const l = store.state.lang;
-    if (!result.ok) {
-      const problems = result.problems;
-      showMessage((l) => `${t(l, 'scene.importFailed', { file: file.name })}\n${problems.map((p) => `${file.name}: ${formatProblem(p)}`).join('\n')}`, 'error');
-      return;
-    }
-    store.replace(stateFromScene(result.scene, store.state, l));
-    showMessage((l) => t(l, 'scene.imported', { file: file.name }), 'info');
-  });
+    importer ??= import('./file-import').then(({ FileImport: Import }) => new Import({
+      messages: messagesEl,
+      lang: () => store.state.lang,
+      showMessage: (text, kind) => showMessage(text, kind),
+      relabel: (box, label) => relabels.set(box, label),
+      acceptScene: (scene, fileName, points) => {
+        store.replace(stateFromScene(scene, store.state, store.state.lang));
+        const name = quoteName(fileName);
+        showMessage((l) => `${t(l, 'scene.imported', { file: name })}${points > 1 ? ` ${t(l, 'scene.firstPoint', { count: points.toLocaleString(l === 'de' ? 'de-DE' : 'en') })}` : ''}`, 'info');
+      },
+      acceptMesh: (result, fileName) => view.showObj(result, fileName),
+    }));
+    const files = await importer;
+    app.fileImport = files;
+    await files.open(kind, file);
+  };
+  const importInput = $('scene-import') as HTMLInputElement;
+  importInput.addEventListener('change', () => void openFile('scene', importInput));
   $('scene-export').addEventListener('click', () => {
     const scene = sceneOf(store.state);
     const blob = new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: 'application/json' });
@@ -261,16 +269,7 @@ export function startApp(doc: Document): App {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   });
   const objInput = $('obj-import') as HTMLInputElement;
-  objInput.addEventListener('change', async () => {
-    const file = objInput.files?.[0];
-    objInput.value = '';
-    if (!file) return;
-    if (file.size > 200 * 1024 * 1024) {
-      showMessage((l) => t(l, 'obj.tooLarge', { file: file.name }), 'error');
-      return;
-    }
-    await view.loadObj(await file.text(), file.name);
-  });
+  objInput.addEventListener('change', () => void openFile('obj', objInput));
 
   // symbol legend: focusable chips that highlight a symbol everywhere
   const legend = $('symbol-legend');
@@ -422,7 +421,7 @@ export function startApp(doc: Document): App {
     urlTimer = window.setTimeout(keep, 300);
   });
   refresh();
-  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction, exercise: null, offline: null };
+  const app: App = { store, view, lab, solution: () => solved, stepper, normalLab, presenter, shaderLab, loadShaderLab, panels, interaction, exercise: null, offline: null, fileImport: null };
   // once the first screen is up and the page is idle, the shader lab loads too (a link to it, or scrolling near it, loads it sooner)
   const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
   const later = () => void loadShaderLab().catch(() => {});

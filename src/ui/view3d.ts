@@ -12,6 +12,8 @@ import { icoSphere, uvSphere } from '../mesh/sphere';
 import { teapot } from '../mesh/teapot';
 import { bounds, fitToUnitSphere, type Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
+import { quoteName } from '../scene/validate';
+import type { ObjResult } from '../mesh/obj';
 import { t, type MessageText } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
@@ -139,21 +141,20 @@ export class View3D {
   }
 
   /**
-   * Loads an OBJ file; on any problem the current mesh stays and the problems are shown.
-   * The reader is a chunk of its own: the first screen does not need it.
+   * Shows a read OBJ file (src/ui/file-import.ts reads it in a worker); on any
+   * problem the current mesh stays and the problems are shown.
    */
-  async loadObj(text: string, fileName: string): Promise<boolean> {
-    const { parseObj } = await import('../mesh/obj');
-    const result = parseObj(text);
+  showObj(result: ObjResult, fileName: string): boolean {
+    const name = quoteName(fileName);
     if (!result.ok) {
       const problems = result.problems;
-      this.onMessage((l) => problems.map((p) => `${fileName}, ${t(l, 'obj.line')} ${p.line}: ${p.message}`).join('\n'), 'error');
+      this.onMessage((l) => problems.map((p) => `${name}, ${t(l, 'obj.line')} ${p.line}: ${p.message}`).join('\n'), 'error');
       return false;
     }
     this.objMesh = result.mesh;
     this.meshKey = '';
     const triangles = result.triangles, computed = result.computedNormals;
-    this.onMessage((l) => `${fileName}: ${triangles} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
+    this.onMessage((l) => `${name}: ${triangles.toLocaleString(l === 'de' ? 'de-DE' : 'en')} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
     this.store.update((d) => {
       d.mesh = 'obj';
     });

@@ -114,6 +114,10 @@ test('the built site works from a sub-path with no request to any other origin',
   await page.keyboard.press('p');
   await expect(page.locator('body')).toHaveClass(/presenter/);
   await page.keyboard.press('p');
+  // an OBJ file is read by the import worker (a module worker from the sub-path, allowed by script-src 'self')
+  await page.locator('#obj-import').setInputFiles({ name: 'tri.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n') });
+  await expect(page.locator('.message-info')).toContainText('tri.obj: 1 Dreiecke geladen.');
+  expect(await page.evaluate(() => (window as unknown as { phongLab: { fileImport: { lastReader: string } } }).phongLab.fileImport.lastReader)).toBe('worker');
   const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
   expect(csp).toContain("script-src 'self'");
   expect(csp).not.toContain('unsafe-eval');
@@ -168,6 +172,10 @@ test('after the first visit the site works offline: the page, its fonts, the 3D 
   await page.goto(`${base}?stage=2#shader-lab`);
   await expect(page.locator('.lab-editor .cm-editor')).toBeVisible();
   await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
+  // the import worker and the OBJ reader it loads come from the cache as well
+  await page.locator('#obj-import').setInputFiles({ name: 'tri.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n') });
+  await expect(page.locator('.message-info')).toContainText('tri.obj: 1 Dreiecke geladen.');
+  expect(await page.evaluate(() => (window as unknown as { phongLab: { fileImport: { lastReader: string } } }).phongLab.fileImport.lastReader)).toBe('worker');
   expect(errors).toEqual([]);
   // what reached the server while it was down: at most the browser's own update checks of the service worker
   expect(whileDown.filter((p) => !p.endsWith('/sw.js'))).toEqual([]);
