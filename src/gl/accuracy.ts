@@ -40,8 +40,18 @@ export interface AccuracyReport {
   };
 }
 
-/** The reference's lights and options for the chosen terms; the lights in the scene camera's coordinates, in float64. */
-export function referenceSetup(scene: RenderScene, options: RenderOptions) {
+/** The reference's lighting options and which terms the render options show. */
+function referenceChoice(scene: RenderScene, options: RenderOptions) {
+  const lighting: LightingOptions = { ...scene.options, highlight: options.reflectionModel === 'blinn' ? 'blinn' : 'phong', renormalize: options.renormalize };
+  const terms = options.terms;
+  const useAmbient = terms === 'full' || terms === 'ambient';
+  const useDiffuse = terms !== 'ambient' && terms !== 'specular';
+  const useSpecular = terms !== 'ambient' && terms !== 'diffuse';
+  return { lighting, useAmbient, useDiffuse, useSpecular };
+}
+
+/** referenceChoice with the scene's lights in its camera's coordinates, in float64 (the end-to-end reference). */
+function referenceSetup(scene: RenderScene, options: RenderOptions) {
   const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
   const lights: CameraLight[] = viewedLights(scene, options).map((l) => ({
     position: transformPoint([0, 0, 0], view, l.position),
@@ -49,13 +59,7 @@ export function referenceSetup(scene: RenderScene, options: RenderOptions) {
     Is: l.Is,
     attenuation: l.attenuation,
   }));
-  const lighting: LightingOptions = { ...scene.options, highlight: options.reflectionModel === 'blinn' ? 'blinn' : 'phong', renormalize: options.renormalize };
-  const terms = options.terms;
-  const useAmbient = terms === 'full' || terms === 'ambient';
-  const useDiffuse = terms !== 'ambient' && terms !== 'specular';
-  const useSpecular = terms !== 'ambient' && terms !== 'diffuse';
-  const shading = createPointShading(lights.length);
-  return { lights, lighting, useAmbient, useDiffuse, useSpecular, shading };
+  return { ...referenceChoice(scene, options), lights, shading: createPointShading(lights.length) };
 }
 
 /** I of the terms the render options show (the terms switch), from a shaded point. */
@@ -109,7 +113,8 @@ export function highlightFieldOfView(n: number, distance: number, radius: number
  * error in 1/255 is written there, and −1 for the other pixels.
  */
 export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array, errorMap?: Float32Array): AccuracyReport {
-  const { lighting, useAmbient, useDiffuse, useSpecular } = referenceSetup(scene, options);
+  // lit from what the GPU was given (below), not from the scene's own float64 lights
+  const { lighting, useAmbient, useDiffuse, useSpecular } = referenceChoice(scene, options);
   // the reference is lit from what the GPU was given, in its (scaled) camera coordinates
   const inputs = g.inputs;
   // the core puts the eye at the origin: everything moved by −eye, exactly in float64 (float32 values and sums of two)

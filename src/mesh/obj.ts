@@ -9,7 +9,7 @@
  * Every problem is reported with its line number; a bad file yields no mesh,
  * so the caller keeps the one it had.
  */
-import type { Mesh } from './types';
+import { boundingSphere, type Mesh } from './types';
 
 export { fitToUnitSphere } from './types';
 
@@ -245,20 +245,9 @@ export function parseObj(text: string, maxTriangles: number = objLimits.maxTrian
  * Returns what was done: p_file = center + p / scale.
  */
 function fitPositions(p: number[]): { center: [number, number, number]; scale: number } {
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) {
-    if (p[i + k] < min[k]) min[k] = p[i + k];
-    if (p[i + k] > max[k]) max[k] = p[i + k];
-  }
-  // the midpoint as min + half the width: (min + max)/2 could overflow for ±1e308 (the parser allows ±1e30)
-  const center = [0, 1, 2].map((k) => min[k] + (max[k] - min[k]) / 2) as [number, number, number];
-  let r = 0;
-  for (let i = 0; i < p.length; i += 3) {
-    for (let k = 0; k < 3; k++) p[i + k] -= center[k];
-    r = Math.max(r, Math.hypot(p[i], p[i + 1], p[i + 2]));
-  }
+  const { center, radius: r } = boundingSphere(p);
   const scale = r > 0 && Number.isFinite(1 / r) ? 1 / r : 1;
-  for (let i = 0; i < p.length; i++) p[i] *= scale;
+  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) p[i + k] = (p[i + k] - center[k]) * scale;
   return { center, scale };
 }
 

@@ -77,16 +77,33 @@ export function isClosed(mesh: Mesh): boolean {
 /** Centres a mesh at the origin and scales it to radius 1 (copies). */
 export function fitToUnitSphere(mesh: Mesh): Mesh {
   const p = mesh.positions;
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) {
-    min[k] = Math.min(min[k], p[i + k]);
-    max[k] = Math.max(max[k], p[i + k]);
-  }
-  const c = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
-  let r = 0;
-  for (let i = 0; i < p.length; i += 3) r = Math.max(r, Math.hypot(p[i] - c[0], p[i + 1] - c[1], p[i + 2] - c[2]));
+  const { center: c, radius: r } = boundingSphere(p);
   const s = r > 0 ? 1 / r : 1;
   const out = new Float32Array(p.length);
   for (let i = 0; i < p.length; i += 3) for (let k = 0; k < 3; k++) out[i + k] = (p[i + k] - c[k]) * s;
   return { positions: out, normals: mesh.normals, indices: mesh.indices };
+}
+
+/**
+ * A sphere around points (xyz, flat): the centre of their bounding box and
+ * the distance of the farthest point from it. Tighter than half the box's
+ * diagonal (1 against √3 for a sphere mesh). The centre is min/2 + max/2:
+ * halving is exact, and neither the sum nor the width (max − min) can
+ * overflow, as they would at ±1e308. No points:
+ * the origin and radius 0. Used to fit meshes (fitToUnitSphere, the OBJ
+ * reader) and to bound the orbit's zoom.
+ */
+export function boundingSphere(p: ArrayLike<number>): { center: [number, number, number]; radius: number } {
+  if (p.length < 3) return { center: [0, 0, 0], radius: 0 };
+  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i += 3) {
+    for (let k = 0; k < 3; k++) {
+      if (p[i + k] < min[k]) min[k] = p[i + k];
+      if (p[i + k] > max[k]) max[k] = p[i + k];
+    }
+  }
+  const center = [0, 1, 2].map((k) => min[k] / 2 + max[k] / 2) as [number, number, number];
+  let radius = 0;
+  for (let i = 0; i < p.length; i += 3) radius = Math.max(radius, Math.hypot(p[i] - center[0], p[i + 1] - center[1], p[i + 2] - center[2]));
+  return { center, radius };
 }

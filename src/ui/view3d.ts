@@ -10,7 +10,7 @@ import { pickMesh } from '../mesh/pick';
 import { cube, plane, torus } from '../mesh/shapes';
 import { icoSphere, uvSphere } from '../mesh/sphere';
 import { teapot } from '../mesh/teapot';
-import { bounds, fitToUnitSphere, type Mesh } from '../mesh/types';
+import { boundingSphere, fitToUnitSphere, type Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
 import { quoteName } from '../scene/validate';
 import type { ObjResult } from '../mesh/obj';
@@ -406,18 +406,11 @@ export class View3D {
 
   /** A sphere around the mesh in world coordinates: M·centre, and the radius times M's largest axis scale. */
   private worldBounds(model: readonly number[]): { center: XYZ; radius: number } {
-    if (this.boundsOf?.mesh !== this.mesh) {
-      // about the box's centre, the farthest vertex: tighter than half the box's diagonal (1 against √3 for a sphere)
-      const b = bounds(this.mesh);
-      const center = [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2) as XYZ;
-      const p = this.mesh.positions;
-      let radius = 0;
-      for (let i = 0; i < p.length; i += 3) radius = Math.max(radius, Math.hypot(p[i] - center[0], p[i + 1] - center[1], p[i + 2] - center[2]));
-      this.boundsOf = { mesh: this.mesh, center, radius };
-    }
+    if (this.boundsOf?.mesh !== this.mesh) this.boundsOf = { mesh: this.mesh, ...boundingSphere(this.mesh.positions) };
+    const { center, radius } = this.boundsOf;
     const m = model;
     const scale = Math.max(Math.hypot(m[0], m[1], m[2]), Math.hypot(m[4], m[5], m[6]), Math.hypot(m[8], m[9], m[10]));
-    return { center: transformPoint([0, 0, 0], m, this.boundsOf.center) as XYZ, radius: this.boundsOf.radius * scale };
+    return { center: transformPoint([0, 0, 0], m, center) as XYZ, radius: radius * scale };
   }
 
   /** The selected point and its unit normal in world coordinates. */
