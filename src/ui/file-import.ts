@@ -160,7 +160,8 @@ export class FileImport {
   private progressBox(name: string): { box: HTMLElement; update(p: ImportProgress): void } {
     const doc = this.host.messages.ownerDocument;
     const box = doc.createElement('div');
-    box.className = 'message message-info message-progress';
+    // not message-info: that is the class of a finished import's message
+    box.className = 'message message-progress';
     box.setAttribute('role', 'status');
     const text = doc.createElement('pre');
     const bar = doc.createElement('progress');
