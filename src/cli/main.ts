@@ -102,7 +102,7 @@ export function writeSolutionJson(scene: Scene, write: (text: string) => void): 
   let chunk = '{\n  "points": [';
   let count = 0;
   solvePoints(scene, {}, (point) => {
-    chunk += `${count++ === 0 ? '\n' : ',\n'}${formatJson(point).replace(/^/gm, '    ')}`;
+    chunk += `${count++ === 0 ? '\n' : ',\n'}    ${formatJson(point, '    ')}`;
     if (chunk.length >= chunkSize) {
       write(chunk);
       chunk = '';
@@ -160,7 +160,35 @@ function runSheet(args: readonly string[], io: CliIO): number {
   return 0;
 }
 
-/** JSON with two-space indentation, but each array of numbers on one line. */
-export function formatJson(value: unknown): string {
-  return JSON.stringify(value, null, 2).replace(/\[\s+([-+\d.eE,\s]+?)\s+\]/g, (_, inner: string) => `[${inner.split(/,\s*/).join(', ')}]`);
+/**
+ * JSON with two-space indentation, but each array of finite numbers on one
+ * line (`[0.1, 0.2, 0.3]`): JSON.stringify(value, null, 2) with those arrays
+ * joined by ', ', written directly (the stringify-then-regex way spent most
+ * of the CLI's time at 10⁵ points). `indent` starts every line after the
+ * first. Values as JSON.stringify treats them: non-finite numbers are null,
+ * undefined and functions are left out of objects and null in arrays.
+ */
+export function formatJson(value: unknown, indent = ''): string {
+  switch (typeof value) {
+    case 'number': return Number.isFinite(value) ? String(value) : 'null';
+    case 'string': return JSON.stringify(value);
+    case 'boolean': return value ? 'true' : 'false';
+    case 'object': break;
+    default: return 'null';
+  }
+  if (value === null) return 'null';
+  const inner = `${indent}  `;
+  if (Array.isArray(value)) {
+    if (value.length === 0) return '[]';
+    if (value.every((x) => typeof x === 'number' && Number.isFinite(x))) return `[${value.join(', ')}]`;
+    return `[\n${value.map((x) => `${inner}${formatJson(x, inner)}`).join(',\n')}\n${indent}]`;
+  }
+  const record = value as Record<string, unknown>;
+  const lines: string[] = [];
+  for (const key of Object.keys(record)) {
+    const v = record[key];
+    if (v === undefined || typeof v === 'function' || typeof v === 'symbol') continue;
+    lines.push(`${inner}${JSON.stringify(key)}: ${formatJson(v, inner)}`);
+  }
+  return lines.length === 0 ? '{}' : `{\n${lines.join(',\n')}\n${indent}}`;
 }

@@ -115,6 +115,41 @@ function bigScene(points: number, lights: number): string {
   return JSON.stringify(base);
 }
 
+/** What formatJson wrote before it was written out directly: JSON.stringify, then each array of numbers joined onto one line. */
+const formatJsonByRegex = (value: unknown) =>
+  JSON.stringify(value, null, 2).replace(/\[\s+([-+\d.eE,\s]+?)\s+\]/g, (_, inner: string) => `[${inner.split(/,\s*/).join(', ')}]`);
+
+describe('formatJson', () => {
+  it('writes what JSON.stringify with two spaces and one-line number arrays wrote, for solutions and for odd values', async () => {
+    const { formatJson } = await import('../../../src/cli/main');
+    const { parseSceneText } = await import('../../../src/scene/validate');
+    const { solveScene } = await import('../../../src/scene/solve');
+    const parsed = parseSceneText(bigScene(50, 16));
+    if (!parsed.ok) throw new Error(JSON.stringify(parsed.problems));
+    const solution = solveScene(parsed.scene);
+    expect(formatJson(solution)).toBe(formatJsonByRegex(solution));
+    const odd = {
+      empty: [], none: {}, nested: [[1, 2], [3, [4]]], mixed: [1, 'two', null, true, { a: [-0, 1e21, 1e-7, -2.5e-300] }],
+      nonFinite: [NaN, Infinity, 1], skipped: undefined, fn: () => 1, inArray: [undefined, () => 1],
+      'quote"key\n': 'line\nbreak "quoted" \u001b[31m', deep: { a: { b: { c: [0.1, 0.2, 0.30000000000000004] } } }, big: 1e300, neg: -1,
+    };
+    expect(formatJson(odd)).toBe(formatJsonByRegex(odd));
+    // random trees of numbers, strings, arrays and objects
+    let seed = 7;
+    const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32);
+    const tree = (depth: number): unknown => {
+      const r = rnd();
+      if (depth > 3 || r < 0.3) return rnd() < 0.5 ? (rnd() - 0.5) * 10 ** Math.floor(rnd() * 40 - 20) : rnd() < 0.5 ? `s${Math.floor(rnd() * 100)}` : rnd() < 0.5;
+      if (r < 0.6) return Array.from({ length: Math.floor(rnd() * 5) }, () => (rnd() < 0.6 ? rnd() * 100 - 50 : tree(depth + 1)));
+      return Object.fromEntries(Array.from({ length: Math.floor(rnd() * 5) }, (_, i) => [`k${i}`, tree(depth + 1)]));
+    };
+    for (let i = 0; i < 500; i++) {
+      const v = tree(0);
+      expect(formatJson(v)).toBe(formatJsonByRegex(v));
+    }
+  });
+});
+
 describe('the JSON written point by point', () => {
   it('is exactly the whole solution formatted at once, for 0, 1 and many points', async () => {
     const { formatJson, writeSolutionJson } = await import('../../../src/cli/main');
