@@ -147,7 +147,7 @@ ${legendMarkers}${legend}
       const ratios = rs.map((r) => r.medianMs / run.results.find((q) => q.method === 'fill' && q.mesh === r.mesh && q.triangles === r.triangles && q.lights === r.lights)!.medianMs);
       return { method: m, timeToFill: ratios.reduce((a, b) => a + b, 0) / ratios.length, maxError255: Math.max(...rs.map((r) => r.maxError255 ?? Infinity)) };
     });
-    writeFileSync('bench/results/quality.json', `${JSON.stringify({ date: run.date, rows: summary }, null, 1)}\n`);
+    writeFileSync('src/gl/quality-table.json', `${JSON.stringify({ date: run.date, rows: summary }, null, 1)}\n`);
   }
 
   const md = `# Performance
@@ -199,8 +199,42 @@ what the ratios to the fill compare against.
 `;
   if (!quick) {
     mkdirSync('docs', { recursive: true });
-    writeFileSync('docs/performance.md', md);
+    // the sections other benchmarks write (bench:ui, bench:cli) stay as they were
+    const old = existsSync('docs/performance.md') ? readFileSync('docs/performance.md', 'utf8') : '';
+    let kept = md;
+    for (const heading of keptSections) {
+      const section = sectionOf(old, heading);
+      if (section) kept = `${kept.trimEnd()}\n\n${section.trimEnd()}\n`;
+    }
+    writeFileSync('docs/performance.md', kept);
   } else {
     writeFileSync('bench/results/quick.md', md);
   }
+}
+
+/** Sections of docs/performance.md written by other benchmarks than `npm run bench`'s browser part. */
+const keptSections = ['## Interaction (`npm run bench:ui`)', '## The command line (`npm run bench:cli`)'];
+
+/** Where the section that starts with `heading` lies in a Markdown text: [start, end) up to the next `## ` heading, or null. */
+function sectionRange(text: string, heading: string): [number, number] | null {
+  const start = text.startsWith(`${heading}\n`) ? 0 : text.indexOf(`\n${heading}\n`) + 1;
+  if (start === 0 && !text.startsWith(`${heading}\n`)) return null;
+  const next = text.indexOf('\n## ', start + heading.length);
+  return [start, next >= 0 ? next + 1 : text.length];
+}
+
+/** The section of a Markdown text that starts with `heading`, up to the next `## ` heading (null if none). */
+export function sectionOf(text: string, heading: string): string | null {
+  const r = sectionRange(text, heading);
+  return r ? text.slice(r[0], r[1]) : null;
+}
+
+/** Replaces the section with the same heading (the section's first line) in a Markdown file, or appends it. */
+export function replaceSection(path: string, section: string): void {
+  const heading = section.slice(0, section.indexOf('\n'));
+  const text = existsSync(path) ? readFileSync(path, 'utf8') : '';
+  const r = sectionRange(text, heading);
+  const body = section.trimEnd();
+  if (!r) writeFileSync(path, `${text.trimEnd()}\n\n${body}\n`);
+  else writeFileSync(path, `${text.slice(0, r[0])}${body}\n${r[1] < text.length ? '\n' : ''}${text.slice(r[1])}`);
 }

@@ -13,7 +13,7 @@ import { tmpdir } from 'node:os';
 import { createServer } from 'vite';
 import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
 import type { BenchCase, BenchResult } from './bench';
-import { writeReport } from './report';
+import { replaceSection, writeReport } from './report';
 
 const quick = process.argv.includes('--quick');
 const tiny = process.argv.includes('--tiny');
@@ -77,3 +77,12 @@ mkdirSync('bench/results', { recursive: true });
 writeFileSync(`bench/results/${quick ? 'quick' : 'latest'}.json`, `${JSON.stringify(run, null, 1)}\n`);
 writeReport(run, quick);
 console.log('wrote bench/results and docs/performance.md');
+
+// the command line's scaling with points and lights (bench/cli.ts)
+const { cliBench, cliSection } = await import('./cli');
+const cli = { date: new Date().toISOString(), ...(await cliBench(quick)) };
+if (!quick) {
+  writeFileSync('bench/results/cli.json', `${JSON.stringify(cli, null, 1)}\n`);
+  replaceSection('docs/performance.md', cliSection(cli));
+}
+console.log(cliSection(cli));

@@ -9,7 +9,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { createServer } from 'vite';
 import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
 import { cpuThroughput } from './cpu';
-import { runStress } from './stress';
+import { runStress } from '../tests/fuzz/stress';
 
 const count = Number(process.argv.find((a) => a.startsWith('--cases='))?.slice(8) ?? 1_000_000);
 // throughput first: the stress's garbage would otherwise be collected during its loop and counted there

@@ -18,6 +18,7 @@ import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
 import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
+import { replaceSection } from './report';
 
 const arg = (name: string) => {
   const i = process.argv.indexOf(name);
@@ -292,10 +293,5 @@ const section = [
   ...rows,
   '',
 ].join('\n');
-const perf = join(root, 'docs/performance.md');
-const text = readFileSync(perf, 'utf8');
-const start = text.indexOf('## Interaction (`npm run bench:ui`)');
-const next = start >= 0 ? text.indexOf('\n## ', start + 10) : -1;
-const updated = start >= 0 ? `${text.slice(0, start)}${section}${next >= 0 ? text.slice(next + 1) : ''}` : `${text.trimEnd()}\n\n${section}`;
-writeFileSync(perf, updated);
+replaceSection(join(root, 'docs/performance.md'), section);
 console.log(section);

@@ -1,9 +1,9 @@
 /**
  * The "auto" quality: the cheapest shading method whose error stays within a
- * budget, read from the benchmark's table (bench/results/quality.json,
+ * budget, read from the benchmark's table (src/gl/quality-table.json,
  * written by `npm run bench`).
  */
-import table from '../../bench/results/quality.json';
+import table from './quality-table.json';
 import type { ShadingMethod } from './render-options';
 
 export interface QualityRow {

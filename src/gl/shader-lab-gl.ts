@@ -4,11 +4,7 @@
  * separate context, a broken or lost one never touches the main view.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { normalMatrix } from '../math/mat4';
 import { uvSphere } from '../mesh/sphere';
-import type { LabImages } from '../lesson/shader-grading';
-import { cameraLights, labMatrices } from '../lesson/shader-grading';
-import type { Stage } from '../lesson/shader-stages';
 import labVert from '../../shaders/lab.vert.glsl?raw';
 import labFrag from '../../shaders/lab.frag.glsl?raw';
 
@@ -20,6 +16,41 @@ export interface CompileProblem {
 }
 
 export type CompileResult = { ok: true; program: WebGLProgram } | { ok: false; problems: CompileProblem[] };
+
+type RGB = ArrayLike<number>;
+
+/**
+ * What one lab frame draws, as plain data: the lesson works it out from its
+ * stage (labFrame in src/lesson/shader-grading.ts), so this GL code knows
+ * matrices, lights and a material, not stages.
+ */
+export interface LabFrame {
+  /** lights in the template: 0 for a stage without diffuse and specular terms */
+  lightCount: number;
+  /** the stage computes its lights' positions in the vertex shader (from the world positions) */
+  vertexSide: boolean;
+  view: ArrayLike<number>;
+  modelView: ArrayLike<number>;
+  /** (T^T)^-1 of modelView's 3×3, column-major */
+  normalMatrix: ArrayLike<number>;
+  Ia: RGB;
+  ka: RGB;
+  kd: RGB;
+  ks: RGB;
+  n: number;
+  /** at most 3: the template's arrays hold three */
+  lights: ReadonlyArray<{ world: RGB; camera: RGB; Id: RGB; Is: RGB; attenuation: RGB }>;
+}
+
+/** The lab's float targets as read back: the student's I, camera-space P, the interpolated N and the object normal (RGBA each). */
+export interface LabImages {
+  width: number;
+  height: number;
+  color: Float32Array;
+  position: Float32Array;
+  normal: Float32Array;
+  object: Float32Array;
+}
 
 export class ShaderLabGL {
   readonly canvas: HTMLCanvasElement;
@@ -54,10 +85,9 @@ export class ShaderLabGL {
   }
 
   /** Compiles the student's code in the template; problems carry the student's line numbers. */
-  compile(studentCode: string, stage: Stage): CompileResult {
+  compile(studentCode: string, frame: Pick<LabFrame, 'lightCount' | 'vertexSide'>): CompileResult {
     const gl = this.gl;
-    const lights = stage.terms.diffuse || stage.terms.specular ? stage.scene.lights.length : 0;
-    const header = `#define LIGHTS ${lights}\n#define VERTEX_SIDE ${stage.vertexSide ? 1 : 0}\n`;
+    const header = `#define LIGHTS ${frame.lightCount}\n#define VERTEX_SIDE ${frame.vertexSide ? 1 : 0}\n`;
     const frag = labFrag.replace(/^(#version[^\n]*\n)/, `$1${header}`).replace('STUDENT_CODE', studentCode);
     const compileOne = (type: number, src: string) => {
       const sh = gl.createShader(type)!;
@@ -98,7 +128,7 @@ export class ShaderLabGL {
   }
 
   /** Renders a program into the float targets and reads them back. */
-  render(program: WebGLProgram, stage: Stage): LabImages {
+  render(program: WebGLProgram, frame: LabFrame): LabImages {
     const gl = this.gl;
     const n = this.size;
     if (!this.vao) {
@@ -144,28 +174,25 @@ export class ShaderLabGL {
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
     gl.useProgram(program);
-    const { view, modelView } = labMatrices(stage);
+    const { view, modelView } = frame;
     const u = (name: string) => gl.getUniformLocation(program, name);
     const projection = glMat4.perspective(new Float32Array(16), (40 * Math.PI) / 180, 1, 0.5, 10) as Float32Array;
     gl.uniformMatrix4fv(u('u_projection'), false, projection);
     gl.uniformMatrix4fv(u('u_modelView'), false, Float32Array.from(modelView));
     gl.uniformMatrix4fv(u('u_view'), false, Float32Array.from(view));
-    const nm = new Array<number>(9).fill(0);
-    normalMatrix(nm, modelView);
-    gl.uniformMatrix3fv(u('u_normalMatrixTrue'), false, Float32Array.from(nm));
-    const s = stage.scene;
-    gl.uniform3fv(u('u_Ia'), s.ambient);
-    gl.uniform3fv(u('u_ka'), s.ka);
-    gl.uniform3fv(u('u_kd'), s.kd);
-    gl.uniform3fv(u('u_ks'), s.ks);
-    gl.uniform1f(u('u_n'), s.n);
-    const pad = (rows: number[][]) => Float32Array.from([...rows.flat(), ...new Array(Math.max(0, 9 - rows.length * 3)).fill(0)]);
-    const cam = cameraLights(stage).map((l) => [...l.position]);
-    gl.uniform3fv(u('u_lightPosition[0]'), pad(stage.vertexSide ? [] : cam));
-    gl.uniform3fv(u('u_lightWorld[0]'), pad(s.lights.map((l) => l.position)));
-    gl.uniform3fv(u('u_Id[0]'), pad(s.lights.map((l) => l.Id)));
-    gl.uniform3fv(u('u_Is[0]'), pad(s.lights.map((l) => l.Is)));
-    gl.uniform3fv(u('u_attenuation[0]'), pad(s.lights.map((l) => l.attenuation)));
+    gl.uniformMatrix3fv(u('u_normalMatrixTrue'), false, Float32Array.from(frame.normalMatrix));
+    gl.uniform3fv(u('u_Ia'), Float32Array.from(frame.Ia));
+    gl.uniform3fv(u('u_ka'), Float32Array.from(frame.ka));
+    gl.uniform3fv(u('u_kd'), Float32Array.from(frame.kd));
+    gl.uniform3fv(u('u_ks'), Float32Array.from(frame.ks));
+    gl.uniform1f(u('u_n'), frame.n);
+    const pad = (rows: ReadonlyArray<RGB>) => Float32Array.from([...rows.flatMap((r) => Array.from(r)), ...new Array(Math.max(0, 9 - rows.length * 3)).fill(0)]);
+    const lights = frame.lights;
+    gl.uniform3fv(u('u_lightPosition[0]'), pad(frame.vertexSide ? [] : lights.map((l) => l.camera)));
+    gl.uniform3fv(u('u_lightWorld[0]'), pad(lights.map((l) => l.world)));
+    gl.uniform3fv(u('u_Id[0]'), pad(lights.map((l) => l.Id)));
+    gl.uniform3fv(u('u_Is[0]'), pad(lights.map((l) => l.Is)));
+    gl.uniform3fv(u('u_attenuation[0]'), pad(lights.map((l) => l.attenuation)));
     gl.bindVertexArray(this.vao);
     gl.drawElements(gl.TRIANGLES, this.count, gl.UNSIGNED_INT, 0);
     gl.bindVertexArray(null);

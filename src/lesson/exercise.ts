@@ -9,9 +9,9 @@ import type { SceneLight, XYZ } from '../scene/types';
 import { reflectLecture } from '../math/reflect';
 import { direction } from '../math/vec3';
 import { mulberry32 } from './random';
-import { lectureTask, light, taskScene, type LightKind, type Task, type TaskId } from './lecture-task';
+import { lectureTask, light, taskScene, type LightKind, type Task, type TaskId } from '../scene/lecture-task';
 
-export { lectureTask, type LightKind, type Task, type TaskId } from './lecture-task';
+export { lectureTask, type LightKind, type Task, type TaskId } from '../scene/lecture-task';
 
 /** Absolute tolerance for entered answers (factors lie in [0, 1]; f_att, a light's share and I are given to three places). */
 export const tolerance = 0.005;

@@ -8,18 +8,12 @@
 import { createPointShading, shade, type CameraLight } from '../math/lighting';
 import { lookAt, mat4Identity, mat4Multiply, normalMatrix, transformPoint } from '../math/mat4';
 import type { Stage } from './shader-stages';
+import type { LabFrame, LabImages } from '../gl/shader-lab-gl';
 
 /** A stage passes when every interior pixel is within this of the reference. */
 export const passTolerance255 = 0.5;
 
-export interface LabImages {
-  width: number;
-  height: number;
-  color: Float32Array;
-  position: Float32Array;
-  normal: Float32Array;
-  object: Float32Array;
-}
+export type { LabImages } from '../gl/shader-lab-gl';
 
 export interface Grade {
   pixels: number;
@@ -48,6 +42,22 @@ export function labMatrices(stage: Stage) {
 export function cameraLights(stage: Stage): CameraLight[] {
   const { view } = labMatrices(stage);
   return stage.scene.lights.map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
+}
+
+/** The stage as the lab's GL code draws it: matrices, material and lights as plain data. */
+export function labFrame(stage: Stage): LabFrame {
+  const { view, modelView } = labMatrices(stage);
+  const s = stage.scene;
+  const camera = cameraLights(stage);
+  const nm = new Array<number>(9).fill(0);
+  normalMatrix(nm, modelView);
+  return {
+    lightCount: stage.terms.diffuse || stage.terms.specular ? s.lights.length : 0,
+    vertexSide: stage.vertexSide ?? false,
+    view, modelView, normalMatrix: nm,
+    Ia: s.ambient, ka: s.ka, kd: s.kd, ks: s.ks, n: s.n,
+    lights: s.lights.map((l, i) => ({ world: l.position, camera: camera[i].position, Id: l.Id, Is: l.Is, attenuation: l.attenuation })),
+  };
 }
 
 type Mistake = 'noNormalize' | 'reversedL' | 'noMaxDiffuse' | 'noMaxSpecular' | 'normalsByM' | 'lightWorld' | 'noAttenuation' | 'noSpecularPower'

@@ -3,7 +3,7 @@
  * presets in the app, fixtures in the tests and pictures in the README.
  */
 import type { Scene, SceneLight } from './types';
-import { lectureTask } from '../lesson/lecture-task';
+import { lectureTask } from './lecture-task';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 const s = Math.SQRT1_2;

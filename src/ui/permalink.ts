@@ -9,7 +9,7 @@ import type { Scene, XYZ } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
 import { lookAtProblem } from '../math/mat4';
 import { validateScene, formatProblem, quoteText } from '../scene/validate';
-import type { TaskId } from '../lesson/lecture-task';
+import type { TaskId } from '../scene/lecture-task';
 import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
 import { t, type MessageKey } from './i18n';
 

@@ -10,7 +10,7 @@ import { StateEffect, StateField } from '@codemirror/state';
 import { StreamLanguage } from '@codemirror/language';
 import { glsl } from './glsl-mode';
 import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
-import { gradeImages, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
+import { gradeImages, labFrame, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { forbidden, stages, type Stage } from '../lesson/shader-stages';
 import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
 
@@ -248,7 +248,8 @@ export class ShaderLab {
       this.show(() => this.showProblems([{ line: null, message: requires.message[this.lang] }]));
       return null;
     }
-    const result = lab.compile(this.code, stage);
+    const frame = labFrame(stage);
+    const result = lab.compile(this.code, frame);
     this.compiles++;
     if (!result.ok) {
       const problems = result.problems;
@@ -260,7 +261,7 @@ export class ShaderLab {
       this.show(() => { status.className = 'lab-status lab-status-error'; status.textContent = t(this.lang, 'lab.noFloat'); });
       return null;
     }
-    const images = lab.render(result.program, stage);
+    const images = lab.render(result.program, frame);
     lab.gl.deleteProgram(result.program);
     const grade = gradeImages(images, stage, this.code);
     this.lastGrade = grade;

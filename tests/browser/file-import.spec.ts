@@ -33,7 +33,7 @@ async function watchLongTasks(page: Page): Promise<void> {
 
 const longest = (page: Page) => page.evaluate(() => Math.max(0, ...(window as unknown as Win).longTasks));
 
-/** A scene with 10⁵ points (the most a file may hold), printed with wide indentation: about 44 MB. */
+/** A scene with 10⁵ points, printed with wide indentation: about 44 MB (a file may hold 50 MB). */
 function bigScene(): { text: string; first: number[] } {
   const points = [];
   for (let i = 0; i < 100_000; i++) {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { runStress } from '../../../bench/stress';
+import { runStress } from '../../fuzz/stress';
 
 describe('numerical stress (10^4 adversarial cases; npm run stress runs 10^6)', () => {
   it('keeps every output finite and in range, every flag right, and the R formulas within 1e-12', () => {

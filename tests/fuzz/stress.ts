@@ -6,10 +6,10 @@
  * denominators. Every output must be finite and within its range, every
  * flag right; the two R formulas must agree to 1e-12 where R is defined.
  */
-import { createPointShading, Flags, shade, type CameraLight, type LightingOptions } from '../src/math/lighting';
-import { mat3TransformVec3, normalMatrixDirection } from '../src/math/mat4';
-import { reflectGLSLFromL, reflectLecture } from '../src/math/reflect';
-import { mulberry32 } from '../src/lesson/random';
+import { createPointShading, Flags, shade, type CameraLight, type LightingOptions } from '../../src/math/lighting';
+import { mat3TransformVec3, normalMatrixDirection } from '../../src/math/mat4';
+import { reflectGLSLFromL, reflectLecture } from '../../src/math/reflect';
+import { mulberry32 } from '../../src/lesson/random';
 
 export interface StressReport {
   cases: number;

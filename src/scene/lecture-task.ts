@@ -1,9 +1,11 @@
 /**
  * The lecture's own exercise task, apart from the generator and the grading:
  * the five-light preset needs it on the first screen, the rest of
- * src/lesson/exercise.ts loads with the exercise panel.
+ * src/lesson/exercise.ts (the generator and the grading) loads with the
+ * exercise panel. Scene data, so it lives with the scenes: the lesson builds
+ * on it, never the other way round.
  */
-import type { Scene, SceneLight, XYZ } from '../scene/types';
+import type { Scene, SceneLight, XYZ } from './types';
 
 export type TaskId = 'lecture' | number;
 
