@@ -27,9 +27,9 @@ export function definesKey(defines: Defines): string {
 }
 
 /**
- * Inserts `#define NAME value` lines after the `#version` line and resolves
- * includes. A value of `true` defines the name as 1... unless it is a
- * USE_* switch, which GLSL needs as a bool.
+ * Inserts `#define NAME value` lines, sorted by name, after the `#version`
+ * line and resolves includes. Booleans are written as GLSL's `true` and
+ * `false` (the USE_* switches are tested with `if (USE_X)`).
  */
 export function buildSource(source: string, defines: Defines): string {
   const lines = Object.keys(defines)

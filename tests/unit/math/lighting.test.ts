@@ -243,3 +243,42 @@ describe('renormalize: false, the pitfall of an un-normalised N', () => {
     }
   });
 });
+
+describe('shade with Blinn-Phong: max(0, N·H)^n with H = normalize(L + V)', () => {
+  // P = (0,0,−2), N = (0,0,1), V = (0,0,1); the light at (1,0,−1): L = (1/√2, 0, 1/√2),
+  // H = normalize(L + V) = (sin 22.5°, 0, cos 22.5°), N·H = cos 22.5°
+  const material: Material = { ka: [0, 0, 0], kd: [0, 0, 0], ks: [1, 0.5, 0.25], n: 8 };
+  const out = shade(createPointShading(1), [0, 0, -2], [0, 0, 1], [0, 0, 0], material, [light([1, 0, -1])], { specular: 'lecture', reflect: 'lecture', highlight: 'blinn' });
+  const t = out.lights[0];
+  const c = Math.cos(Math.PI / 8);
+
+  it('finds H halfway between L and V, and N·H', () => {
+    expect(t.H[0]).toBeCloseTo(Math.sin(Math.PI / 8), 15);
+    expect(t.H[1]).toBe(0);
+    expect(t.H[2]).toBeCloseTo(c, 15);
+    expect(Math.hypot(...t.H)).toBeCloseTo(1, 15);
+    expect(t.NdotH).toBeCloseTo(c, 15);
+  });
+
+  it('raises N·H, not R·V, to n; R is still reported', () => {
+    expect(t.specularFactor).toBeCloseTo(c ** 8, 14);
+    expect(t.RdotV).toBeCloseTo(s, 15); // R = (−1/√2, 0, 1/√2): R·V = cos 45°, whose 8th power would be 1/16
+    expect(t.specularFactor).not.toBeCloseTo(s ** 8, 3);
+    expect(t.specular[0]).toBeCloseTo(c ** 8, 14);
+    expect(t.specular[1]).toBeCloseTo(0.5 * c ** 8, 14);
+    expect(t.specular[2]).toBeCloseTo(0.25 * c ** 8, 14);
+  });
+
+  it('leaves H and N·H at zero under Phong, and gives no half vector when L = −V', () => {
+    const phong = shade(createPointShading(1), [0, 0, -2], [0, 0, 1], [0, 0, 0], material, [light([1, 0, -1])]);
+    expect(Array.from(phong.lights[0].H)).toEqual([0, 0, 0]);
+    expect(phong.lights[0].NdotH).toBe(0);
+    // the light straight behind the point as seen from the eye: L = (0,0,−1) = −V
+    const opposite = shade(createPointShading(1), [0, 0, -2], [0, 0, 1], [0, 0, 0], material, [light([0, 0, -5])], { specular: 'lecture', reflect: 'lecture', highlight: 'blinn' });
+    const o = opposite.lights[0];
+    expect(Array.from(o.H)).toEqual([0, 0, 0]);
+    expect(o.NdotH).toBe(0);
+    expect(o.specularFactor).toBe(0);
+    for (const x of o.specular) expect(Number.isFinite(x)).toBe(true);
+  });
+});
