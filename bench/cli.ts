@@ -101,7 +101,32 @@ function shuffle<T>(xs: T[], seed: number): T[] {
   return a;
 }
 
-export async function cliBench(quick: boolean): Promise<{ startupSeconds: number; results: CliResult[]; rounds: number }> {
+/** The in-memory case past the file limit (bench/cli-large.ts): one run, its own time, bytes and peak memory. */
+export interface CliLarge {
+  points: number;
+  lights: number;
+  seconds: number;
+  bytes: number;
+  maxRssMB: number;
+}
+
+function solveLarge(points: number, lights: number): Promise<CliLarge> {
+  return new Promise((resolve, reject) => {
+    const devNull = openSync('/dev/null', 'w');
+    const child = spawn(process.execPath, ['--import', 'tsx', join(import.meta.dirname, 'cli-large.ts'), String(points), String(lights)], { stdio: ['ignore', devNull, 'pipe'] });
+    let stderr = '';
+    child.stderr?.on('data', (b: Buffer) => { stderr += b.toString(); });
+    child.on('error', reject);
+    child.on('exit', (code) => {
+      closeSync(devNull);
+      const line = stderr.trim().split('\n').pop() ?? '';
+      if (code !== 0) reject(new Error(`bench/cli-large.ts exited with ${code}: ${stderr.slice(0, 300)}`));
+      else resolve(JSON.parse(line) as CliLarge);
+    });
+  });
+}
+
+export async function cliBench(quick: boolean): Promise<{ startupSeconds: number; results: CliResult[]; rounds: number; large?: CliLarge }> {
   const dir = mkdtempSync(join(tmpdir(), 'phong-lab-cli-bench-'));
   try {
     // 10⁶ points do not fit a scene file: at about 68 bytes a point (four decimals) they are 68 MB, over the 50 MB limit
@@ -146,7 +171,13 @@ export async function cliBench(quick: boolean): Promise<{ startupSeconds: number
         outputBytes: Math.round(bytesPerPoint.get(c.lights)! * c.points),
       };
     });
-    return { startupSeconds, results, rounds };
+    // past the file limit, once: the solver and the streamed writer for 10⁶ points × 16 lights (minutes)
+    let large: CliLarge | undefined;
+    if (!quick && !process.argv.includes('--no-large')) {
+      large = await solveLarge(1e6, limits.maxLights);
+      console.log(`in memory: ${large.points} points × ${large.lights} lights: ${large.seconds.toFixed(1)} s, ${size(large.bytes)}, peak ${large.maxRssMB.toFixed(0)} MB`);
+    }
+    return { startupSeconds, results, rounds, large };
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
@@ -155,7 +186,12 @@ export async function cliBench(quick: boolean): Promise<{ startupSeconds: number
 const fmt = (x: number, d = 2) => x.toFixed(d);
 const size = (bytes: number) => (bytes >= 1e9 ? `${fmt(bytes / 1e9, 1)} GB` : `${fmt(bytes / 1e6, bytes >= 1e7 ? 0 : 1)} MB`);
 
-export function cliSection(run: { date: string; startupSeconds: number; results: CliResult[]; rounds: number }): string {
+export function cliSection(run: { date: string; startupSeconds: number; results: CliResult[]; rounds: number; large?: CliLarge }): string {
+  const large = run.large;
+  const sameLights = large ? run.results.filter((r) => r.lights === large.lights).sort((a, b) => b.points - a.points)[0] : undefined;
+  const largeText = large
+    ? ` Past the file limit, the solver and the streamed writer alone (\`bench/cli-large.ts\`: the scene checked as a file, then given its points in memory, one run): ${large.points.toLocaleString('en')} points × ${large.lights} lights wrote ${size(large.bytes)} of JSON in ${fmt(large.seconds, 0)} s with a peak of ${fmt(large.maxRssMB, 0)} MB resident, ${fmt((large.seconds / (large.points * large.lights)) * 1e6)} µs per point·light${sameLights ? ` (the CLI at ${sameLights.points.toLocaleString('en')} points: ${fmt(sameLights.microsecondsPerPointLight)})` : ''}.`
+    : '';
   const rows = [...run.results].sort((a, b) => a.lights - b.lights || a.points - b.points).map((r) => {
     const lo = Math.min(...r.seconds), hi = Math.max(...r.seconds);
     const spread = r.seconds.length > 1 ? `(${fmt(lo)}–${fmt(hi)})` : '(one run)';
@@ -181,7 +217,7 @@ export function cliSection(run: { date: string; startupSeconds: number; results:
     '|---|---|---|---|---|---|',
     ...rows,
     '',
-    `What the table says: ${notes.join('; ')}. The time grows linearly once the JIT has warmed up (the small cases pay for the warm-up, which is why their time per point·light is higher). The memory grows with the input, not with the output: the parsed and checked scene of 10⁵ points is held (about 1.5 kB a point), while the result is written point by point in 64 KiB pieces (\`writeSolutionJson\`). 10⁶ points do not fit a scene file: at about 68 bytes a point they would be 68 MB, over the 50 MB limit.`,
+    `What the table says: ${notes.join('; ')}. The time grows linearly once the JIT has warmed up (the small cases pay for the warm-up, which is why their time per point·light is higher). The memory grows with the input, not with the output: the parsed and checked scene of 10⁵ points is held (about 1.5 kB a point), while the result is written point by point in 64 KiB pieces (\`writeSolutionJson\`). 10⁶ points do not fit a scene file: at about 68 bytes a point they would be 68 MB, over the 50 MB limit.${largeText}`,
     '',
   ].join('\n');
 }
@@ -190,7 +226,7 @@ if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) 
   const quick = process.argv.includes('--quick');
   // --report: the section again from the last run's numbers, without measuring
   const run = process.argv.includes('--report')
-    ? JSON.parse(readFileSync('bench/results/cli.json', 'utf8')) as { date: string; startupSeconds: number; results: CliResult[]; rounds: number }
+    ? JSON.parse(readFileSync('bench/results/cli.json', 'utf8')) as { date: string; startupSeconds: number; results: CliResult[]; rounds: number; large?: CliLarge }
     : { date: new Date().toISOString(), ...(await cliBench(quick)) };
   if (!quick) {
     writeFileSync('bench/results/cli.json', `${JSON.stringify(run, null, 1)}\n`);
