@@ -113,7 +113,6 @@ export function highlightFieldOfView(n: number, distance: number, radius: number
  * error in 1/255 is written there, and −1 for the other pixels.
  */
 export function compareWithReference(g: GBuffer, scene: RenderScene, options: RenderOptions, canvas8?: Uint8Array, errorMap?: Float32Array): AccuracyReport {
-  // lit from what the GPU was given (below), not from the scene's own float64 lights
   const { lighting, useAmbient, useDiffuse, useSpecular } = referenceChoice(scene, options);
   // the reference is lit from what the GPU was given, in its (scaled) camera coordinates
   const inputs = g.inputs;

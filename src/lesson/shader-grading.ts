@@ -48,7 +48,6 @@ export function cameraLights(stage: Stage): CameraLight[] {
 export function labFrame(stage: Stage): LabFrame {
   const { view, modelView } = labMatrices(stage);
   const s = stage.scene;
-  const camera = cameraLights(stage);
   const nm = new Array<number>(9).fill(0);
   normalMatrix(nm, modelView);
   return {
@@ -56,7 +55,8 @@ export function labFrame(stage: Stage): LabFrame {
     vertexSide: stage.vertexSide ?? false,
     view, modelView, normalMatrix: nm,
     Ia: s.ambient, ka: s.ka, kd: s.kd, ks: s.ks, n: s.n,
-    lights: s.lights.map((l, i) => ({ world: l.position, camera: camera[i].position, Id: l.Id, Is: l.Is, attenuation: l.attenuation })),
+    // cameraLights' positions, by the view matrix already at hand
+    lights: s.lights.map((l) => ({ world: l.position, camera: transformPoint([0, 0, 0], view, l.position), Id: l.Id, Is: l.Is, attenuation: l.attenuation })),
   };
 }
 

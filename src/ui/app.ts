@@ -7,7 +7,7 @@ import { presets, type PresetName } from '../scene/presets';
 import { quoteName } from '../scene/validate';
 import type { FileImport } from './file-import';
 import { renderEquation, renderLive } from './equation';
-import { messages, storedLanguage, storeLanguage, t, type Language, type MessageKey, type MessageText } from './i18n';
+import { formatCount, messages, storedLanguage, storeLanguage, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { Controls } from './controls';
 import { Lab2D } from './lab2d';
 import { renderTable } from './table';
@@ -249,7 +249,7 @@ export function startApp(doc: Document): App {
       acceptScene: (scene, fileName, points) => {
         store.replace(stateFromScene(scene, store.state, store.state.lang));
         const name = quoteName(fileName);
-        showMessage((l) => `${t(l, 'scene.imported', { file: name })}${points > 1 ? ` ${t(l, 'scene.firstPoint', { count: points.toLocaleString(l === 'de' ? 'de-DE' : 'en') })}` : ''}`, 'info');
+        showMessage((l) => `${t(l, 'scene.imported', { file: name })}${points > 1 ? ` ${t(l, 'scene.firstPoint', { count: formatCount(points, l) })}` : ''}`, 'info');
       },
       acceptMesh: (result, fileName) => view.showObj(result, fileName),
     }));

@@ -109,22 +109,14 @@ export class FileImport {
     const name = quoteName(file.name);
     const host = this.host;
     const size = file.size;
-    if (kind === 'scene' && size > limits.maxFileBytes) {
-      host.showMessage((l) => t(l, 'import.tooLarge', { file: name, size: megabytes(size, l), limit: megabytes(limits.maxFileBytes, l) }), 'error');
-      return;
-    }
-    if (kind === 'obj' && size > maxObjBytes) {
-      host.showMessage((l) => t(l, 'import.tooLarge', { file: name, size: megabytes(size, l), limit: megabytes(maxObjBytes, l) }), 'error');
+    const limit = kind === 'scene' ? limits.maxFileBytes : maxObjBytes;
+    if (size > limit) {
+      host.showMessage((l) => t(l, 'import.tooLarge', { file: name, size: megabytes(size, l), limit: megabytes(limit, l) }), 'error');
       return;
     }
     const { box, update } = this.progressBox(name);
-    let shown = false;
-    const show = () => {
-      if (shown || this.current?.box !== box) return;
-      shown = true;
-      host.messages.replaceChildren(box);
-    };
-    const timer = setTimeout(show, progressDelay);
+    // shown once, unless the file is done or replaced by then
+    const timer = setTimeout(() => { if (this.current?.box === box) host.messages.replaceChildren(box); }, progressDelay);
     const job = startJob(kind, file, update);
     this.current = { job, box };
     const outcome = await job.outcome;

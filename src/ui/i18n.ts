@@ -714,6 +714,11 @@ export function t(lang: Language, key: MessageKey, vars: Record<string, string |
   return messages[lang][key].replace(/\{(\w+)\}/g, (m, name: string) => (name in vars ? String(vars[name]) : m));
 }
 
+/** A whole count with the language's digit grouping (100.000 in German, 100,000 in English). */
+export function formatCount(n: number, lang: Language): string {
+  return n.toLocaleString(lang === 'de' ? 'de-DE' : 'en');
+}
+
 /** Like formatNumber, but tiny non-zero values in scientific notation (3,0·10⁻⁷), so they do not read as 0. */
 export function formatSmart(x: number, lang: Language, digits = 4): string {
   if (x !== 0 && Number.isFinite(x) && Math.abs(x) < 0.5 * 10 ** -digits) {

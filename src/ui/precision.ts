@@ -9,7 +9,7 @@
 import { compareWithReference, highlightFieldOfView, highlightPeak, type AccuracyReport } from '../gl/accuracy';
 import { Renderer, type RenderScene } from '../gl/renderer';
 import { uvSphere } from '../mesh/sphere';
-import { formatNumber, type Language } from './i18n';
+import { formatCount, formatNumber, type Language } from './i18n';
 
 import { texts } from './precision-texts';
 
@@ -191,7 +191,7 @@ export class PrecisionLesson {
 
   private show(): void {
     const lang = this.lang;
-    this.intro.textContent = t(lang, 'intro', { n: lessonExponent.toLocaleString(lang === 'de' ? 'de-DE' : 'en') });
+    this.intro.textContent = t(lang, 'intro', { n: formatCount(lessonExponent, lang) });
     this.button.textContent = t(lang, this.result ? 'again' : 'measure');
     this.legend.replaceChildren(el('span', 'precision-legend-title', t(lang, 'scale')), legendBar());
     const r = this.result;
@@ -210,10 +210,10 @@ export class PrecisionLesson {
     if (r) {
       const ratio = r.stable.highlight.max255 > 0 ? r.naive.highlight.max255 / r.stable.highlight.max255 : Infinity;
       this.figures.textContent = t(lang, 'figures', {
-        samples: r.stable.highlight.pixels.toLocaleString(lang === 'de' ? 'de-DE' : 'en'),
+        samples: formatCount(r.stable.highlight.pixels, lang),
         naive: formatError(r.naive.highlight.max255, lang),
         stable: formatError(r.stable.highlight.max255, lang),
-        ratio: Number.isFinite(ratio) ? Math.round(ratio).toLocaleString(lang === 'de' ? 'de-DE' : 'en') : '∞',
+        ratio: Number.isFinite(ratio) ? formatCount(Math.round(ratio), lang) : '∞',
         steps: formatNumber(r.naive.highlight.max255, lang, 1),
       });
     } else this.figures.textContent = '';

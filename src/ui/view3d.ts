@@ -14,7 +14,7 @@ import { boundingSphere, fitToUnitSphere, type Mesh } from '../mesh/types';
 import type { XYZ } from '../scene/types';
 import { quoteName } from '../scene/validate';
 import type { ObjResult } from '../mesh/obj';
-import { t, type MessageText } from './i18n';
+import { formatCount, t, type MessageText } from './i18n';
 import { autoShading } from '../gl/quality';
 import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
 import { worldVectors, zoomDistance, type ViewCamera } from '../scene/observer';
@@ -154,7 +154,7 @@ export class View3D {
     this.objMesh = result.mesh;
     this.meshKey = '';
     const triangles = result.triangles, computed = result.computedNormals;
-    this.onMessage((l) => `${name}: ${triangles.toLocaleString(l === 'de' ? 'de-DE' : 'en')} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
+    this.onMessage((l) => `${name}: ${formatCount(triangles, l)} ${t(l, 'obj.loaded')}${computed ? ` ${t(l, 'obj.computedNormals')}` : ''}`, 'info');
     this.store.update((d) => {
       d.mesh = 'obj';
     });
