@@ -158,10 +158,15 @@ test('after the first visit the site works offline: the page, its fonts, the 3D 
   await untilOfflineReady(page);
   const manifest = await page.evaluate(() => document.querySelector('link[rel="manifest"]')?.getAttribute('href'));
   expect(manifest).toBe('./manifest.webmanifest');
+  // the first visit ends with its own lazy loads: this page is not controlled by the worker, so a chunk it
+  // fetched after the server went down would reach the server (and be counted below) without being the
+  // offline page's request
+  await page.waitForFunction(() => (window as unknown as { phongLab: { exercise: unknown } }).phongLab.exercise !== null);
+  await page.evaluate(() => (window as unknown as { phongLab: { loadShaderLab(): Promise<unknown> } }).phongLab.loadShaderLab());
   // no network at all: the browser is offline and the server refuses every connection
+  await context.setOffline(true);
   whileDown.length = 0;
   mode = 'down';
-  await context.setOffline(true);
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.reload();
