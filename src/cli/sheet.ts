@@ -8,7 +8,7 @@
  */
 import { extraAnswers, farLight, taskFor, tolerance, type TaskId } from '../lesson/exercise';
 import { solveScene } from '../scene/solve';
-import { formatNumber, t, type Language } from '../ui/i18n';
+import { formatNumber, formatVector, t, type Language } from '../ui/i18n';
 
 /** At most this many tasks in one sheet (a course has a few hundred students at most). */
 export const maxSheetTasks = 500;
@@ -77,7 +77,7 @@ td.num { font-variant-numeric: tabular-nums; text-align: right; }
 /** The sheet: every task on its own page, then the answer key (tasks, key or both). */
 export function exerciseSheet(ids: readonly TaskId[], lang: Language, part: 'both' | 'tasks' | 'key' = 'both'): string {
   const f = (x: number, d = 3) => formatNumber(x, lang, d);
-  const v = (a: readonly number[], d = 2) => `(${a.map((x) => f(x, d)).join(lang === 'de' ? '; ' : ', ')})`;
+  const v = (a: readonly number[], d = 2) => formatVector(a, lang, d);
   const title = (id: TaskId) => id === 'lecture' ? t(lang, 'exercise.lecture') : `${t(lang, 'exercise.seed')} ${id}`;
   const pages: string[] = [];
   if (part !== 'key') for (const id of ids) {

@@ -1,8 +1,9 @@
 /** The `--table` output of `phong-lab solve`: an answer key a lecturer can read. */
 import type { Solution } from '../scene/solve';
+import { formatVector, withDecimalMark, type Language } from '../ui/i18n';
 import type { Scene } from '../scene/types';
 
-export type TableLanguage = 'de' | 'en';
+export type TableLanguage = Language;
 
 const words = {
   de: {
@@ -45,11 +46,11 @@ const words = {
 
 function num(x: number, lang: TableLanguage): string {
   const text = Math.abs(x) >= 1e6 || (x !== 0 && Math.abs(x) < 1e-4) ? x.toExponential(3) : x.toFixed(4);
-  return lang === 'de' ? text.replace('.', ',') : text;
+  return withDecimalMark(text, lang);
 }
 
 function vec(v: readonly number[], lang: TableLanguage): string {
-  return `(${v.map((x) => num(x, lang)).join(lang === 'de' ? '; ' : ', ')})`;
+  return formatVector(v, lang, 4, (x: number) => num(x, lang));
 }
 
 function pad(rows: string[][]): string {

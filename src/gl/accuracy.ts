@@ -11,7 +11,8 @@
  */
 import { createPointShading, shade, type CameraLight, type LightingOptions, type PointShading } from '../math/lighting';
 import { pickMesh, type PickableMesh } from '../mesh/pick';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, transformPoint, type Mat3 } from '../math/mat4';
+import { mat3TransformVec3, mat4Identity, transformPoint } from '../math/mat4';
+import { lightsToCamera, toCameraSpace, viewMatrix } from '../scene/camera-space';
 import type { Vec3 } from '../math/vec3';
 import type { GBuffer, RenderOptions, RenderScene } from './renderer';
 import { viewedLights } from './renderer';
@@ -52,13 +53,7 @@ function referenceChoice(scene: RenderScene, options: RenderOptions) {
 
 /** referenceChoice with the scene's lights in its camera's coordinates, in float64 (the end-to-end reference). */
 function referenceSetup(scene: RenderScene, options: RenderOptions) {
-  const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
-  const lights: CameraLight[] = viewedLights(scene, options).map((l) => ({
-    position: transformPoint([0, 0, 0], view, l.position),
-    Id: l.Id,
-    Is: l.Is,
-    attenuation: l.attenuation,
-  }));
+  const lights = lightsToCamera(viewMatrix(mat4Identity(), scene.camera), viewedLights(scene, options));
   return { ...referenceChoice(scene, options), lights, shading: createPointShading(lights.length) };
 }
 
@@ -219,10 +214,7 @@ export interface EndToEndReport {
  */
 export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderScene, options: RenderOptions, clipFromCamera: ArrayLike<number>, stride = 3, minFacing = 0.35): EndToEndReport {
   const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
-  const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
-  const mv = mat4Multiply(mat4Identity(), view, scene.model);
-  const nm: Mat3 = new Array<number>(9).fill(0);
-  normalMatrixDirection(nm, mv);
+  const { modelView: mv, normalMatrix: nm } = toCameraSpace({ camera: scene.camera, model: scene.model, lights: [] });
   const vertexCount = mesh.positions.length / 3;
   // the mesh in camera coordinates, float64
   const cp = new Float64Array(vertexCount * 3), cn = new Float64Array(vertexCount * 3);

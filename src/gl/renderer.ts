@@ -9,7 +9,8 @@
  * identical pixels. Nothing is drawn unless something changed.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
-import { lookAt, mat3Determinant, mat3FromMat4, mat4Identity, mat4Invert, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { mat3Determinant, mat3FromMat4, mat4Identity, mat4Invert, mat4Multiply, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
+import { lightToCamera, modelViewMatrix, normalTransform, viewMatrix } from '../scene/camera-space';
 import type { Mesh } from '../mesh/types';
 import { bounds, isClosed } from '../mesh/types';
 import type { Scene, SceneLight } from '../scene/types';
@@ -673,18 +674,12 @@ export class Renderer {
   /** Camera-space matrices, in float64 until the upload, conditioned for float32 (conditioning.ts). */
   frame(aspect: number): Frame {
     const s = this.scene;
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
-    const mv = mat4Multiply(mat4Identity(), view, s.model);
+    const view = viewMatrix(mat4Identity(), s.camera);
+    const mv = modelViewMatrix(mat4Identity(), view, s.model);
     const nm: Mat3 = new Array<number>(9).fill(0);
-    if (this.options.normalMatrix === 'model') {
-      // the pitfall: normals transformed like positions (the direction is what is shown; scale does not matter)
-      nm[0] = mv[0]; nm[1] = mv[1]; nm[2] = mv[2]; nm[3] = mv[4]; nm[4] = mv[5]; nm[5] = mv[6]; nm[6] = mv[8]; nm[7] = mv[9]; nm[8] = mv[10];
-    } else if (!this.options.renormalize) {
-      // without re-normalisation the length matters: the exact (T^T)^-1
-      normalMatrixWithLength(nm, mv);
-    } else {
-      normalMatrixDirection(nm, mv);
-    }
+    // the pitfall of normals × M: transformed like positions (the direction is what is shown);
+    // without re-normalisation the length matters: the exact (T^T)^-1
+    normalTransform(nm, mv, this.options.normalMatrix === 'model' ? 'model' : this.options.renormalize ? 'inverseTranspose' : 'withLength');
     // the mesh's bounding sphere in camera coordinates decides the scale and the near and far planes
     const center = transformPoint([0, 0, 0], mv, this.meshCenter) as number[];
     const size = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));
@@ -716,7 +711,7 @@ export class Renderer {
     if (!o) return frame;
     const viewInverse = mat4Invert(mat4Identity(), frame.view);
     if (!viewInverse) return frame;
-    const observerFromCamera = mat4Multiply(mat4Identity(), lookAt(mat4Identity(), o.eye, o.target, o.up), viewInverse);
+    const observerFromCamera = mat4Multiply(mat4Identity(), viewMatrix(mat4Identity(), o), viewInverse);
     const c = transformPoint([0, 0, 0], observerFromCamera, frame.center as unknown as [number, number, number]);
     const dist = -c[2], r = frame.radius;
     const far = Math.max((dist + r) * 1.05 + r * 0.01, r * 1e-3);
@@ -757,7 +752,7 @@ export class Renderer {
   /** The lights for the GPU: conditioned (conditioning.ts), relative to the frame's origin. */
   gpuLights(frame: Frame, lights: readonly SceneLight[]): GpuLight[] {
     return lights.map((l) => {
-      const p = transformPoint([0, 0, 0], frame.view, l.position) as number[];
+      const p = lightToCamera([0, 0, 0], frame.view, l.position) as number[];
       const g = gpuLight({ position: [0, 0, 0], attenuation: [0, 0, 0], moved: false }, p, l.attenuation, frame.center, frame.extent, frame.scale);
       for (let c = 0; c < 3; c++) g.position[c] = clampFloat32(g.position[c] - frame.origin[c]);
       return g;
@@ -770,7 +765,7 @@ export class Renderer {
    * plane clips it), or null behind the viewer.
    */
   private gizmoPosition(frame: Frame, light: SceneLight): number[] | null {
-    const p = (transformPoint([0, 0, 0], frame.view, light.position) as number[]).map((x) => x / frame.scale);
+    const p = (lightToCamera([0, 0, 0], frame.view, light.position) as number[]).map((x) => x / frame.scale);
     const m = frame.clipFromCamera;
     const clip = [0, 1, 3].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
     if (!(clip[2] > 0) || !Number.isFinite(clip[0] / clip[2]) || !Number.isFinite(clip[1] / clip[2])) return null;

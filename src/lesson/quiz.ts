@@ -2,7 +2,7 @@
  * The lecture's discussion questions as predict-then-reveal quizzes: choose,
  * then reveal which choices are right and why. Texts in our own words.
  */
-export type Text = { de: string; en: string };
+import type { Text } from './text';
 
 export interface Question {
   id: string;

@@ -5,8 +5,13 @@
  * normal. Typical mistakes are recognised by re-rendering them in float64
  * ("mistake models") and finding the one the student's image matches.
  */
+import { attenuation } from '../math/attenuation';
 import { createPointShading, shade, type CameraLight } from '../math/lighting';
-import { lookAt, mat4Identity, mat4Multiply, normalMatrix, transformPoint } from '../math/mat4';
+import { reflectLecture } from '../math/reflect';
+import { diffuseFactor, specularFactor } from '../math/specular';
+import type { Vec3 } from '../math/vec3';
+import { mat4Identity, normalMatrix } from '../math/mat4';
+import { lightToCamera, lightsToCamera, modelViewMatrix, viewMatrix } from '../scene/camera-space';
 import type { Stage } from './shader-stages';
 import type { LabFrame, LabImages } from '../gl/shader-lab-gl';
 
@@ -32,16 +37,15 @@ export interface Grade {
 export const labEye: [number, number, number] = [0, 0.4, 4.4];
 
 export function labMatrices(stage: Stage) {
-  const view = lookAt(mat4Identity(), labEye, [0, 0, 0], [0, 1, 0]);
+  const view = viewMatrix(mat4Identity(), { eye: labEye, target: [0, 0, 0], up: [0, 1, 0] });
   const [sx, sy, sz] = stage.scene.scale;
   const model = [sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, sz, 0, 0, 0, 0, 1];
-  const modelView = mat4Multiply(mat4Identity(), view, model);
+  const modelView = modelViewMatrix(mat4Identity(), view, model);
   return { view, model, modelView };
 }
 
 export function cameraLights(stage: Stage): CameraLight[] {
-  const { view } = labMatrices(stage);
-  return stage.scene.lights.map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
+  return lightsToCamera(labMatrices(stage).view, stage.scene.lights);
 }
 
 /** The stage as the lab's GL code draws it: matrices, material and lights as plain data. */
@@ -56,7 +60,7 @@ export function labFrame(stage: Stage): LabFrame {
     view, modelView, normalMatrix: nm,
     Ia: s.ambient, ka: s.ka, kd: s.kd, ks: s.ks, n: s.n,
     // cameraLights' positions, by the view matrix already at hand
-    lights: s.lights.map((l) => ({ world: l.position, camera: transformPoint([0, 0, 0], view, l.position), Id: l.Id, Is: l.Is, attenuation: l.attenuation })),
+    lights: s.lights.map((l) => ({ world: l.position, camera: lightToCamera([0, 0, 0], view, l.position), Id: l.Id, Is: l.Is, attenuation: l.attenuation })),
   };
 }
 
@@ -92,14 +96,14 @@ function mistakeColor(kind: Mistake, stage: Stage, P: number[], Nraw: number[], 
     const L = kind === 'lNotNormalized' ? toL : toL.map((x) => x / d);
     const NdotL = N[0] * L[0] + N[1] * L[1] + N[2] * L[2];
     // reflect(L, N) = L − 2(N·L)N is −R; R = 2N(N·L) + L has the wrong sign on L
-    const R = [0, 1, 2].map((k) => (kind === 'reflectLN' ? L[k] - 2 * N[k] * NdotL : kind === 'plusL' ? 2 * N[k] * NdotL + L[k] : 2 * N[k] * NdotL - L[k]));
+    const R = kind === 'reflectLN' ? [0, 1, 2].map((k) => L[k] - 2 * N[k] * NdotL) : kind === 'plusL' ? [0, 1, 2].map((k) => 2 * N[k] * NdotL + L[k]) : reflectLecture([0, 0, 0], N as Vec3, L as Vec3);
     const RdotV = R[0] * V[0] + R[1] * V[1] + R[2] * V[2];
+    // where the mistake is elsewhere, the equation's own factors (src/math), unclamped above as a shader's
     const c = l.attenuation;
-    const denominator = c[0] + c[1] * d + c[2] * d * d;
-    const fatt = kind === 'noAttenuation' ? 1 : kind === 'noMinFatt' ? 1 / denominator : Math.min(1, 1 / denominator);
-    const diff = kind === 'noMaxDiffuse' ? NdotL : Math.max(0, NdotL);
+    const fatt = kind === 'noAttenuation' ? 1 : kind === 'noMinFatt' ? 1 / (c[0] + c[1] * d + c[2] * d * d) : attenuation(c[0], c[1], c[2], d);
+    const diff = kind === 'noMaxDiffuse' ? NdotL : diffuseFactor(NdotL, Infinity);
     // pow of a negative number is undefined in GLSL; some drivers give NaN, others |x|^n
-    const spec = kind === 'noSpecularPower' ? Math.max(0, RdotV) : kind === 'noMaxSpecular' ? Math.pow(Math.abs(RdotV), s.n) : s.n === 0 ? 1 : Math.pow(Math.max(0, RdotV), s.n);
+    const spec = kind === 'noSpecularPower' ? Math.max(0, RdotV) : kind === 'noMaxSpecular' ? Math.pow(Math.abs(RdotV), s.n) : specularFactor(RdotV, s.n, Infinity);
     // I_d·k_d and I_s·k_s as dot products: one grey number instead of a colour
     const dotDiffuse = l.Id[0] * s.kd[0] + l.Id[1] * s.kd[1] + l.Id[2] * s.kd[2], dotSpecular = l.Is[0] * s.ks[0] + l.Is[1] * s.ks[1] + l.Is[2] * s.ks[2];
     for (let k = 0; k < 3; k++) {

@@ -4,7 +4,7 @@
  * The student writes functions only; a fixed template around them sums over
  * the lights, so no student code needs (or may contain) a loop.
  */
-import type { Text } from './quiz';
+import type { Text } from './text';
 
 export interface StageScene {
   ambient: [number, number, number];

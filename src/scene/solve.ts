@@ -5,34 +5,11 @@
  * vertices (object) × Model·View, normals × (T^T)^-1 of Model·View's 3×3;
  * then the equation in camera coordinates.
  */
-import { createPointShading, flagNames, Flags, shade, type CameraLight, type PointShading } from '../math/lighting';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
-import type { Vec3 } from '../math/vec3';
+import { createPointShading, flagNames, Flags, shade, type LightingOptions, type PointShading } from '../math/lighting';
+import { mat3TransformVec3, transformPoint } from '../math/mat4';
+import type { ReadonlyVec3, Vec3 } from '../math/vec3';
+import { toCameraSpace, type CameraSpace, type NormalTransform } from './camera-space';
 import type { Scene } from './types';
-
-export interface CameraSpace {
-  view: Mat4;
-  modelView: Mat4;
-  /** a positive multiple of (T^T)^-1 for T = Model·View (see normalMatrixDirection) */
-  normalMatrix: Mat3;
-  /** Model·View has no inverse: every normal is degenerate */
-  singular: boolean;
-  lights: CameraLight[];
-}
-
-export function toCameraSpace(scene: Scene): CameraSpace {
-  const view = lookAt(mat4Identity(), scene.camera.eye, scene.camera.target, scene.camera.up);
-  const modelView = mat4Multiply(mat4Identity(), view, scene.model);
-  const normalMatrix: Mat3 = new Array<number>(9).fill(0);
-  const det = normalMatrixDirection(normalMatrix, modelView);
-  const lights = scene.lights.map((l) => ({
-    position: transformPoint([0, 0, 0], view, l.position),
-    Id: l.Id,
-    Is: l.Is,
-    attenuation: l.attenuation,
-  }));
-  return { view, modelView, normalMatrix, singular: !(det !== 0 && Number.isFinite(det)), lights };
-}
 
 export interface SolvedLight {
   L: number[];
@@ -108,29 +85,36 @@ function snapshot(position: Vec3, s: PointShading, blinn: boolean): SolvedPoint 
  * out point by point so that its memory does not grow with the output.
  */
 export function solvePoints(scene: Scene, view: SolveView, each: (point: SolvedPoint, index: number) => void): void {
-  const cs = toCameraSpace(scene);
   const blinn = view.highlight === 'blinn';
   const raw = view.renormalize === false;
   const options = blinn || raw ? { ...scene.options, ...(blinn ? { highlight: 'blinn' as const } : {}), ...(raw ? { renormalize: false } : {}) } : scene.options;
-  if (raw && view.normals !== 'model' && !cs.singular) {
-    // without re-normalisation the length counts: the exact (T^T)^-1, as the renderer uploads it
-    normalMatrixWithLength(cs.normalMatrix, cs.modelView);
-  }
-  if (view.normals === 'model') {
-    // the pitfall: normals × the 3×3 of Model·View, like positions (the direction is what shows)
-    const m = cs.modelView;
-    [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]].forEach((x, i) => { cs.normalMatrix[i] = x; });
-  }
+  // without re-normalisation the length counts: the exact (T^T)^-1, as the renderer uploads it;
+  // the pitfall of normals × M: the 3×3 of Model·View, like positions (the direction is what shows)
+  const normals: NormalTransform = view.normals === 'model' ? 'model' : raw ? 'withLength' : 'inverseTranspose';
+  const cs = toCameraSpace(scene, normals);
   const shading = createPointShading(scene.lights.length);
-  const P: Vec3 = [0, 0, 0];
-  const N: Vec3 = [0, 0, 0];
-  const extra = cs.singular ? Flags.degenerateNormal : 0;
   scene.points.forEach((pt, i) => {
-    transformPoint(P, cs.modelView, pt.position);
-    mat3TransformVec3(N, cs.normalMatrix, pt.normal);
-    shade(shading, P, N, scene.ambient, scene.material, cs.lights, options, extra);
-    each(snapshot(P, shading, blinn), i);
+    each(snapshot(shadePoint(shading, cs, pt, scene, options), shading, blinn), i);
   });
+}
+
+const P: Vec3 = [0, 0, 0];
+const N: Vec3 = [0, 0, 0];
+
+/**
+ * One surface point (object coordinates) through the camera-space pipeline:
+ * its position by Model·View, its normal by the normal matrix, then the
+ * equation in camera coordinates, written into `out`. Returns P in camera
+ * coordinates (a shared vector: copy it to keep it).
+ */
+export function shadePoint(
+  out: PointShading, cs: CameraSpace, point: { position: ReadonlyVec3; normal: ReadonlyVec3 },
+  scene: Pick<Scene, 'ambient' | 'material'>, options: LightingOptions,
+): Vec3 {
+  transformPoint(P, cs.modelView, point.position);
+  mat3TransformVec3(N, cs.normalMatrix, point.normal);
+  shade(out, P, N, scene.ambient, scene.material, cs.lights, options, cs.singular ? Flags.degenerateNormal : 0);
+  return P;
 }
 
 export function solveScene(scene: Scene, view: SolveView = {}): Solution {

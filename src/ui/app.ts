@@ -16,6 +16,8 @@ import { View3D } from './view3d';
 import { Stepper } from './stepper';
 import { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
+import { renderSettings } from './render-settings';
+import { legendSymbols, symbolStyles, symbolText } from './symbols';
 import type { ExercisePanel, QuizPanel } from './exercise-panel';
 import { partSteps, Presenter } from './presenter';
 import { decodeState, encodeState } from './permalink';
@@ -25,9 +27,6 @@ import type { OfflineStatus } from './offline';
 import { LazyPanels } from './lazy-panels';
 import { Interaction } from './interaction';
 
-const symbols: Array<[string, string]> = [
-  ['N', 'N'], ['L', 'L'], ['R', 'R'], ['V', 'V'], ['Ia', 'I_a'], ['ka', 'k_a'], ['kd', 'k_d'], ['ks', 'k_s'], ['n', 'n'], ['Id', 'I_d'], ['Is', 'I_s'], ['fatt', 'f_att'],
-];
 
 const sceneKey = 'phong-lab.scene.v1';
 
@@ -57,6 +56,10 @@ export interface App {
 }
 
 export function startApp(doc: Document): App {
+  // the symbols' colours and highlight, from their declaration; first in <head>, so the style sheet's own rules come after
+  const symbolStyle = doc.createElement('style');
+  symbolStyle.textContent = symbolStyles();
+  doc.head.prepend(symbolStyle);
   const lang: Language = storedLanguage();
   const store = new Store(presetState('sphere', null, lang));
   // a permalink restores the whole state; a bad one is reported once the page is up
@@ -274,13 +277,14 @@ export function startApp(doc: Document): App {
   // symbol legend: focusable chips that highlight a symbol everywhere
   const legend = $('symbol-legend');
   const highlight = (name: string | null) => {
-    for (const [s] of symbols) doc.body.classList.toggle(`hl-${s}`, s === name);
+    for (const c of [...doc.body.classList]) if (c.startsWith('hl-') && c !== `hl-${name}`) doc.body.classList.remove(c);
+    if (name) doc.body.classList.add(`hl-${name}`);
   };
-  legend.replaceChildren(...symbols.map(([name, label]) => {
+  legend.replaceChildren(...legendSymbols().map((name) => {
     const b = doc.createElement('button');
     b.type = 'button';
     b.className = `sym-chip sym sym-${name}`;
-    b.textContent = label;
+    b.textContent = symbolText(name);
     b.addEventListener('mouseenter', () => highlight(name));
     b.addEventListener('mouseleave', () => highlight(null));
     b.addEventListener('focus', () => highlight(name));
@@ -318,10 +322,10 @@ export function startApp(doc: Document): App {
       return p;
     }));
     fillPresets(s.lang);
-    axesSelect.replaceChildren(...(['none', 'object', 'world', 'camera'] as const).map((a) => {
+    axesSelect.replaceChildren(...renderSettings.axes.choices.map((a) => {
       const o = doc.createElement('option');
-      o.value = a;
-      o.textContent = t(s.lang, `axes.${a}`);
+      o.value = a.value;
+      o.textContent = a.label[s.lang];
       return o;
     }));
     axesSelect.value = s.render.axes;

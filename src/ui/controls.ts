@@ -179,7 +179,7 @@ export class Controls {
       label.append(symbol, ' ');
     }
     label.append(p.label[lang]);
-    const owner = () => (p === lightParams.find((q) => q.id === p.id) ? ` (${lang === 'de' ? 'Licht' : 'light'} ${light() + 1})` : '');
+    const owner = () => (p === lightParams.find((q) => q.id === p.id) ? ` ${t(lang, 'controls.ofLight', { light: light() + 1 })}` : '');
 
     if (p.kind === 'choice') {
       const select = document.createElement('select');

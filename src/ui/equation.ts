@@ -1,19 +1,16 @@
 import katex from 'katex';
 import type { SolvedPoint } from '../scene/solve';
-import { formatNumber, t, type Language } from './i18n';
+import { argumentSeparator, formatNumber, t, type Language } from './i18n';
 import type { AppState } from './state';
+import { symbolTeX } from './symbols';
 
-/** Wraps TeX in a class so every view can highlight the same symbol. */
-function sym(name: string, tex: string): string {
-  return `\\htmlClass{sym sym-${name}}{${tex}}`;
-}
-
+/** The equation's symbols (symbols.ts), each marked so that every view can highlight the same symbol. */
 const S = {
-  Ia: sym('Ia', 'I_a'), ka: sym('ka', 'k_a'), kd: sym('kd', 'k_d'), ks: sym('ks', 'k_s'), n: sym('n', 'n'),
-  Id: (i: string) => sym('Id', `I_{d_{${i}}}`), Is: (i: string) => sym('Is', `I_{s_{${i}}}`),
-  fatt: (i: string) => sym('fatt', `f_{att_{${i}}}`),
-  N: sym('N', 'N'), L: (i: string) => sym('L', `L_{${i}}`), R: (i: string) => sym('R', `R_{${i}}`), V: sym('V', 'V'),
-  H: (i: string) => sym('H', `H_{${i}}`),
+  Ia: symbolTeX('Ia'), ka: symbolTeX('ka'), kd: symbolTeX('kd'), ks: symbolTeX('ks'), n: symbolTeX('n'),
+  Id: (i: string) => symbolTeX('Id', i), Is: (i: string) => symbolTeX('Is', i),
+  fatt: (i: string) => symbolTeX('fatt', i),
+  N: symbolTeX('N'), L: (i: string) => symbolTeX('L', i), R: (i: string) => symbolTeX('R', i), V: symbolTeX('V'),
+  H: (i: string) => symbolTeX('H', i),
 };
 
 /** The lecture's equation in TeX, with the three parts labelled in the chosen language. */
@@ -45,14 +42,7 @@ export function renderEquation(el: HTMLElement, lang: Language): void {
   katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
 }
 
-/**
- * The separator between function arguments and between vector components:
- * a semicolon in German, where the comma is the decimal mark ("max(0; 0,882)"
- * cannot be misread as three arguments), a comma in English.
- */
-export function argumentSeparator(lang: Language): string {
-  return lang === 'de' ? ';' : ',';
-}
+export { argumentSeparator } from './i18n';
 
 function v3(v: readonly number[], lang: Language, digits = 3): string {
   return `\\left(${v.map((x) => num(x, lang, digits)).join(`${argumentSeparator(lang)}\\, `)}\\right)`;

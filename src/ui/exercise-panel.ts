@@ -6,7 +6,7 @@
 import { farLight, grade, gradeExtra, solutionSteps, taskFor, tolerance, type ExtraAnswers, type Graded, type GradedExtra, type Task, type TaskId } from '../lesson/exercise';
 import { loadProgress, saveProgress, type Progress } from '../lesson/progress';
 import { questions, isCorrect, type Question } from '../lesson/quiz';
-import { formatNumber, formatSmart, t, type Language, type MessageKey, type MessageText } from './i18n';
+import { formatNumber, formatSmart, formatVector, t, type Language, type MessageKey, type MessageText } from './i18n';
 import { stateFromScene, type Store } from './state';
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, text?: string): HTMLElementTagNameMap[K] {
@@ -60,7 +60,7 @@ export class ExercisePanel {
     }
     if (this.answers.length !== this.task.scene.lights.length) this.answers = this.task.scene.lights.map(() => ({ diffuse: '', specular: '' }));
     const f = (x: number, d = 3) => formatNumber(x, lang, d);
-    const v = (a: readonly number[], d = 3) => `(${a.map((x) => f(x, d)).join(lang === 'de' ? '; ' : ', ')})`;
+    const v = (a: readonly number[], d = 3) => formatVector(a, lang, d);
     const s = this.task.scene;
     const root = this.root;
     root.replaceChildren();

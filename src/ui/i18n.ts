@@ -2,7 +2,9 @@
  * Message tables. German is the default; the choice is kept in localStorage
  * (when it is available: private modes may refuse it).
  */
-export type Language = 'de' | 'en';
+import type { Language } from '../lesson/text';
+
+export type { Language } from '../lesson/text';
 /** A message's words: fixed, or made in the current language (and made again when it changes). */
 export type MessageText = string | ((lang: Language) => string);
 
@@ -66,6 +68,10 @@ const de = {
   'lab.label': '2D-Zeichnung von Oberfläche, N, L, R und V',
   'lab.handleN': 'Normale N drehen (Pfeiltasten)',
   'lab.handleLight': 'Licht {light} verschieben (Pfeiltasten)',
+  'light.name': 'Licht {light}',
+  'controls.ofLight': '(Licht {light})',
+  'view3d.splitWrong': 'Normalen × M (falsch)',
+  'view3d.splitRight': 'Normalen × (Mᵀ)⁻¹ (richtig)',
   'lab.handleEye': 'Kamera (V) verschieben (Pfeiltasten)',
   'lab.construction': 'Konstruktion von R zeigen (N·cosθ, S)',
   'lab.outOfPlane': 'Anteil von V außerhalb der Ebene: {value}',
@@ -143,10 +149,6 @@ const de = {
   'stepper.rigid': 'Die View-Matrix ist starr (Drehung und Verschiebung): Längen und Winkel bleiben, daher sind N·L und R·V in Welt- und Kamerakoordinaten gleich. Eine gestreckte View (y mal 2) verzerrt Winkel, und die Skalarprodukte stimmen nicht mehr.',
   'stepper.model': 'Model-Transformation',
   'stepper.axes': 'Achsen zeigen',
-  'axes.none': 'keine',
-  'axes.object': 'Objektkoordinaten',
-  'axes.world': 'Weltkoordinaten',
-  'axes.camera': 'Kamerakoordinaten',
   'normals.heading': 'Normalentransformation: (Tᵀ)⁻¹',
   'normals.reset': 'Vorlesungsbeispiel T = diag(2, 1, 1)',
   'normals.figure': 'Ebene durch V1 und V2 nach der Transformation, mit T·N und (Tᵀ)⁻¹·N',
@@ -408,6 +410,10 @@ const en: Record<MessageKey, string> = {
   'lab.label': '2D drawing of the surface, N, L, R and V',
   'lab.handleN': 'Turn the normal N (arrow keys)',
   'lab.handleLight': 'Move light {light} (arrow keys)',
+  'light.name': 'Light {light}',
+  'controls.ofLight': '(light {light})',
+  'view3d.splitWrong': 'normals × M (wrong)',
+  'view3d.splitRight': 'normals × (Mᵀ)⁻¹ (right)',
   'lab.handleEye': 'Move the camera (V) (arrow keys)',
   'lab.construction': 'Show the construction of R (N·cosθ, S)',
   'lab.outOfPlane': 'Part of V outside the plane: {value}',
@@ -485,10 +491,6 @@ const en: Record<MessageKey, string> = {
   'stepper.rigid': 'The view matrix is rigid (rotation and translation): lengths and angles stay, so N·L and R·V agree in world and camera coordinates. A stretched View (y times 2) distorts angles, and the dot products no longer agree.',
   'stepper.model': 'Model transform',
   'stepper.axes': 'Show axes',
-  'axes.none': 'none',
-  'axes.object': 'object coordinates',
-  'axes.world': 'world coordinates',
-  'axes.camera': 'camera coordinates',
   'normals.heading': 'Normal transformation: (Tᵀ)⁻¹',
   'normals.reset': 'Lecture example T = diag(2, 1, 1)',
   'normals.figure': 'Plane through V1 and V2 after the transformation, with T·N and (Tᵀ)⁻¹·N',
@@ -714,9 +716,11 @@ export function t(lang: Language, key: MessageKey, vars: Record<string, string |
   return messages[lang][key].replace(/\{(\w+)\}/g, (m, name: string) => (name in vars ? String(vars[name]) : m));
 }
 
+const locales: Record<Language, string> = { de: 'de-DE', en: 'en' };
+
 /** A whole count with the language's digit grouping (100.000 in German, 100,000 in English). */
 export function formatCount(n: number, lang: Language): string {
-  return n.toLocaleString(lang === 'de' ? 'de-DE' : 'en');
+  return n.toLocaleString(locales[lang]);
 }
 
 /** Like formatNumber, but tiny non-zero values in scientific notation (3,0·10⁻⁷), so they do not read as 0. */
@@ -724,15 +728,33 @@ export function formatSmart(x: number, lang: Language, digits = 4): string {
   if (x !== 0 && Number.isFinite(x) && Math.abs(x) < 0.5 * 10 ** -digits) {
     const [m, e] = x.toExponential(1).split('e');
     const sup = String(Number(e)).replace(/[-0-9]/g, (c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)]);
-    return `${lang === 'de' ? m.replace('.', ',') : m}·10${sup}`;
+    return `${withDecimalMark(m, lang)}·10${sup}`;
   }
   return formatNumber(x, lang, digits);
 }
 
-/** A number as the language writes it (decimal comma in German). */
+/**
+ * The separator between function arguments and between vector components:
+ * a semicolon in German, where the comma is the decimal mark ("max(0; 0,882)"
+ * cannot be misread as three arguments), a comma in English.
+ */
+export function argumentSeparator(lang: Language): string {
+  return lang === 'de' ? ';' : ',';
+}
+
+/** A number written with a point, with the language's decimal mark (a comma in German). */
+export function withDecimalMark(text: string, lang: Language): string {
+  return lang === 'de' ? text.replace('.', ',') : text;
+}
+
+/** A vector as plain text, "(0,250; 1,000; 0,000)" or "(0.250, 1.000, 0.000)", each component by `format`. */
+export function formatVector(v: ArrayLike<number>, lang: Language, digits = 3, format: (x: number, lang: Language, digits: number) => string = formatNumber): string {
+  return `(${Array.from(v, (x) => format(x, lang, digits)).join(`${argumentSeparator(lang)} `)})`;
+}
+
+/** A number as the language writes it (decimal comma in German), '–' for one that is not finite. */
 export function formatNumber(x: number, lang: Language, digits = 3): string {
   if (!Number.isFinite(x)) return '–';
   const v = Math.abs(x) < 0.5 * 10 ** -digits ? 0 : x;
-  const s = v.toFixed(digits);
-  return lang === 'de' ? s.replace('.', ',') : s;
+  return withDecimalMark(v.toFixed(digits), lang);
 }

@@ -5,13 +5,15 @@
  * construction on request, and both R formulas are shown with the numbers.
  */
 import { attenuation } from '../math/attenuation';
+import { specularFactor } from '../math/specular';
 import { mat3TransformVec3, normalMatrixDirection, objectNormalFromWorld, transformPoint } from '../math/mat4';
 import { reflectGLSL, reflectLecture } from '../math/reflect';
 import { cross, dot, negate, normalize, scale, subtract, type Vec3 } from '../math/vec3';
-import { lookAt, mat4Identity } from '../math/mat4';
+import { mat4Identity } from '../math/mat4';
+import { cameraAxes, directionToWorld, viewMatrix } from '../scene/camera-space';
 import type { SolvedPoint } from '../scene/solve';
 import type { XYZ } from '../scene/types';
-import { formatNumber, formatSmart, t, type Language } from './i18n';
+import { formatNumber, formatSmart, formatVector, t, type Language } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
 import { argumentSeparator } from './equation';
 import { LabelPlacer } from './labels';
@@ -36,10 +38,8 @@ function setText(e: Element, attribute: string | null, value: string): void {
   } else if (e.getAttribute(attribute) !== value) e.setAttribute(attribute, value);
 }
 
-/** Camera-space vector back to world coordinates (View is a rotation plus translation). */
-function toWorld(view: number[], v: readonly number[]): Vec3 {
-  return [view[0] * v[0] + view[1] * v[1] + view[2] * v[2], view[4] * v[0] + view[5] * v[1] + view[6] * v[2], view[8] * v[0] + view[9] * v[1] + view[10] * v[2]];
-}
+/** A camera-space vector of the solution back in world coordinates, where the lab draws. */
+const toWorld = (view: ArrayLike<number>, v: readonly number[]): Vec3 => directionToWorld([0, 0, 0], view as number[], v as Vec3);
 
 export class Lab2D {
   readonly svg: SVGSVGElement;
@@ -140,8 +140,7 @@ export class Lab2D {
     const planeOk = normalize(e3, cross(e3, L, N)) > 1e-6;
     // seen from the camera's side of the plane, as the camera sees it (and as on the slides: x right, y up,
     // z towards the viewer), so the drawing is never the mirror image of its numbers
-    const towardViewer: Vec3 = [view[2], view[6], view[10]];
-    const cameraRight: Vec3 = [view[0], view[4], view[8]];
+    const { back: towardViewer, right: cameraRight } = cameraAxes(view);
     if (planeOk) {
       const facing = dot(e3, towardViewer);
       const e1probe = cross([0, 0, 0], N, e3);
@@ -180,7 +179,7 @@ export class Lab2D {
       this.svg.replaceChildren();
       return;
     }
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up) as number[];
+    const view = viewMatrix(mat4Identity(), s.camera) as number[];
     const b = this.ensureBasis(s, p, view);
     const k = enabledIndex(s, s.selectedLight);
     const term = k >= 0 ? p.lights[k] : undefined;
@@ -430,7 +429,7 @@ export class Lab2D {
     };
     const n = s.material.n;
     const alphas = Array.from({ length: 181 }, (_, i) => -90 + i);
-    plot(t(lang, 'lab.specPlot'), alphas, alphas.map((a) => (n === 0 ? 1 : Math.pow(Math.max(0, Math.cos((a * Math.PI) / 180)), n))),
+    plot(t(lang, 'lab.specPlot'), alphas, alphas.map((a) => specularFactor(Math.cos((a * Math.PI) / 180), n)),
       angleDegrees(term.RdotV, Math.hypot(...term.R)), Math.min(1, term.specularFactor), 'α [°]', 'sym-R');
     const light = s.lights[s.selectedLight];
     const dmax = Math.max(1, term.d * 2);
@@ -443,7 +442,7 @@ export class Lab2D {
   private renderSteps(lang: Language, N: Vec3, L: Vec3 | null): void {
     const blocks: Node[] = [];
     if (!L) return patchChildren(this.steps, blocks);
-    const f = (v: ArrayLike<number>) => `(${Array.from(v).map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+    const f = (v: ArrayLike<number>) => formatVector(v, lang);
     const cos = dot(L, N);
     const nc = scale([0, 0, 0], N, cos);
     const S = subtract([0, 0, 0], nc, L);

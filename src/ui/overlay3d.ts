@@ -4,7 +4,8 @@
  * numbers, the axes of the chosen space and the captions of side-by-side
  * views. It reads the state and draws; the view it belongs to handles input.
  */
-import { lookAt, mat4Identity, transformPoint } from '../math/mat4';
+import { mat4Identity, transformPoint } from '../math/mat4';
+import { cameraAxes, viewMatrix } from '../scene/camera-space';
 import { normalize, type Vec3 } from '../math/vec3';
 import { worldVectors, type ViewCamera } from '../scene/observer';
 import { formatNumber, t } from './i18n';
@@ -156,7 +157,7 @@ export class Overlay3D {
       }
     }
     if (s.render.splitNormals) {
-      this.drawSplit(s.lang === 'de' ? 'Normalen × M (falsch)' : 'normals × M (wrong)', s.lang === 'de' ? 'Normalen × (Mᵀ)⁻¹ (richtig)' : 'normals × (Mᵀ)⁻¹ (right)', r);
+      this.drawSplit(t(s.lang, 'view3d.splitWrong'), t(s.lang, 'view3d.splitRight'), r);
     }
     // light labels beside the gizmos (numbers, so colour is not the only cue)
     if (s.render.gizmos) {
@@ -221,8 +222,7 @@ export class Overlay3D {
       svg.append(ray);
     }
     // the frustum: the camera looks down its −z axis; corners at a depth of 0.8 arrow lengths
-    const view = lookAt(mat4Identity(), eye, target, up);
-    const right = [view[0], view[4], view[8]], upv = [view[1], view[5], view[9]], back = [view[2], view[6], view[10]];
+    const { right, up: upv, back } = cameraAxes(viewMatrix(mat4Identity(), { eye, target, up }));
     const depth = len * 0.8, tan = Math.tan((this.host.renderer?.options.fovY ?? 0.8) / 2);
     const aspect = this.host.canvas.width / Math.max(1, this.host.canvas.height);
     const corners = [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(([a, b]) => proj([0, 1, 2].map((k) => eye[k] - back[k] * depth + right[k] * a * depth * tan * aspect + upv[k] * b * depth * tan)));
@@ -256,8 +256,8 @@ export class Overlay3D {
     } else if (s.render.axes === 'camera') {
       origin = [...s.camera.eye];
       // the rows of View's rotation are the camera axes in world coordinates, drawn at the arrows' length
-      const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
-      axes = [0, 1, 2].map((r) => [view[r] * len, view[4 + r] * len, view[8 + r] * len]);
+      const { right, up, back } = cameraAxes(viewMatrix(mat4Identity(), s.camera));
+      axes = [right, up, back].map((a) => [a[0] * len, a[1] * len, a[2] * len]);
       names = ['x_cam', 'y_cam', 'z_cam'];
     } else names = ['x_welt', 'y_welt', 'z_welt'];
     const o = proj(origin);

@@ -7,8 +7,10 @@
 import { composeTRS, identityTRS, type TRS } from '../math/transform';
 import type { AppState } from './state';
 import { limits } from '../scene/types';
+import { renderSettings, type RenderSettingKey, type RenderSettingTable } from './render-settings';
+import { symbolText, symbols, type SymbolName } from './symbols';
 
-export type Text = { de: string; en: string };
+import type { Text } from '../lesson/text';
 
 interface Base {
   id: string;
@@ -17,8 +19,8 @@ interface Base {
   /** plain-text symbol for buttons and screen readers */
   symbol: string;
   label: Text;
-  /** CSS colour token of the symbol, shared by every view */
-  colour?: string;
+  /** the symbol group whose colour the control's row takes (symbols.ts) */
+  colour?: SymbolName;
 }
 
 export interface NumberParam extends Base {
@@ -59,57 +61,61 @@ export interface BoolParam extends Base {
 export type Param = NumberParam | RGBParam | ChoiceParam | BoolParam;
 
 const L = (s: AppState, i: number) => s.lights[i];
+/** A parameter's symbol as the lecture writes it: TeX and plain text from symbols.ts. */
+const lectureSymbol = (name: SymbolName) => ({ tex: symbols[name].tex, symbol: symbolText(name) });
 
 /** Scene-wide and material parameters. */
 export const sceneParams: readonly Param[] = [
-  { id: 'Ia', kind: 'rgb', tex: 'I_a', symbol: 'I_a', colour: 'ambient', label: { de: 'Ambiente Intensität', en: 'Ambient intensity' }, min: 0, max: 2, step: 0.01, get: (s) => s.ambient, set: (s, v) => { s.ambient = v; } },
-  { id: 'ka', kind: 'rgb', tex: 'k_a', symbol: 'k_a', colour: 'ambient', label: { de: 'Ambienter Reflexionskoeffizient', en: 'Ambient reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ka, set: (s, v) => { s.material.ka = v; } },
-  { id: 'kd', kind: 'rgb', tex: 'k_d', symbol: 'k_d', colour: 'diffuse', label: { de: 'Diffuser Reflexionskoeffizient', en: 'Diffuse reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.kd, set: (s, v) => { s.material.kd = v; } },
-  { id: 'ks', kind: 'rgb', tex: 'k_s', symbol: 'k_s', colour: 'specular', label: { de: 'Spekularer Reflexionskoeffizient', en: 'Specular reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ks, set: (s, v) => { s.material.ks = v; } },
-  { id: 'n', kind: 'number', tex: 'n', symbol: 'n', colour: 'specular', label: { de: 'Spekularer Exponent', en: 'Specular exponent' }, min: 0, max: 10000, step: 1, log: true, gapBelow: limits.minPositiveExponent, get: (s) => s.material.n, set: (s, v) => { s.material.n = v; } },
+  { id: 'Ia', kind: 'rgb', ...lectureSymbol('Ia'), colour: 'ambient', label: { de: 'Ambiente Intensität', en: 'Ambient intensity' }, min: 0, max: 2, step: 0.01, get: (s) => s.ambient, set: (s, v) => { s.ambient = v; } },
+  { id: 'ka', kind: 'rgb', ...lectureSymbol('ka'), colour: 'ambient', label: { de: 'Ambienter Reflexionskoeffizient', en: 'Ambient reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ka, set: (s, v) => { s.material.ka = v; } },
+  { id: 'kd', kind: 'rgb', ...lectureSymbol('kd'), colour: 'diffuse', label: { de: 'Diffuser Reflexionskoeffizient', en: 'Diffuse reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.kd, set: (s, v) => { s.material.kd = v; } },
+  { id: 'ks', kind: 'rgb', ...lectureSymbol('ks'), colour: 'specular', label: { de: 'Spekularer Reflexionskoeffizient', en: 'Specular reflection coefficient' }, min: 0, max: 1, step: 0.01, get: (s) => s.material.ks, set: (s, v) => { s.material.ks = v; } },
+  { id: 'n', kind: 'number', ...lectureSymbol('n'), colour: 'specular', label: { de: 'Spekularer Exponent', en: 'Specular exponent' }, min: 0, max: 10000, step: 1, log: true, gapBelow: limits.minPositiveExponent, get: (s) => s.material.n, set: (s, v) => { s.material.n = v; } },
 ];
 
 /** Per-light parameters (index = position in state.lights). */
 export const lightParams: readonly Param[] = [
   { id: 'on', kind: 'bool', tex: '', symbol: 'on', label: { de: 'Eingeschaltet', en: 'On' }, get: (s, i) => L(s, i).enabled, set: (s, v, i) => { L(s, i).enabled = v; } },
-  { id: 'Id', kind: 'rgb', tex: 'I_d', symbol: 'I_d', colour: 'diffuse', label: { de: 'Diffuse Intensität', en: 'Diffuse intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Id, set: (s, v, i) => { L(s, i).Id = v; } },
-  { id: 'Is', kind: 'rgb', tex: 'I_s', symbol: 'I_s', colour: 'specular', label: { de: 'Spekulare Intensität', en: 'Specular intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Is, set: (s, v, i) => { L(s, i).Is = v; } },
-  { id: 'c1', kind: 'number', tex: 'c_1', symbol: 'c1', colour: 'attenuation', label: { de: 'Abschwächung konstant', en: 'Attenuation, constant' }, min: 0, max: 4, step: 0.01, get: (s, i) => L(s, i).attenuation[0], set: (s, v, i) => { L(s, i).attenuation[0] = v; } },
-  { id: 'c2', kind: 'number', tex: 'c_2', symbol: 'c2', colour: 'attenuation', label: { de: 'Abschwächung linear', en: 'Attenuation, linear' }, min: 0, max: 2, step: 0.005, get: (s, i) => L(s, i).attenuation[1], set: (s, v, i) => { L(s, i).attenuation[1] = v; } },
-  { id: 'c3', kind: 'number', tex: 'c_3', symbol: 'c3', colour: 'attenuation', label: { de: 'Abschwächung quadratisch', en: 'Attenuation, quadratic' }, min: 0, max: 1, step: 0.001, get: (s, i) => L(s, i).attenuation[2], set: (s, v, i) => { L(s, i).attenuation[2] = v; } },
+  { id: 'Id', kind: 'rgb', ...lectureSymbol('Id'), colour: 'diffuse', label: { de: 'Diffuse Intensität', en: 'Diffuse intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Id, set: (s, v, i) => { L(s, i).Id = v; } },
+  { id: 'Is', kind: 'rgb', ...lectureSymbol('Is'), colour: 'specular', label: { de: 'Spekulare Intensität', en: 'Specular intensity' }, min: 0, max: 2, step: 0.01, get: (s, i) => L(s, i).Is, set: (s, v, i) => { L(s, i).Is = v; } },
+  { id: 'c1', kind: 'number', ...lectureSymbol('c1'), colour: 'attenuation', label: { de: 'Abschwächung konstant', en: 'Attenuation, constant' }, min: 0, max: 4, step: 0.01, get: (s, i) => L(s, i).attenuation[0], set: (s, v, i) => { L(s, i).attenuation[0] = v; } },
+  { id: 'c2', kind: 'number', ...lectureSymbol('c2'), colour: 'attenuation', label: { de: 'Abschwächung linear', en: 'Attenuation, linear' }, min: 0, max: 2, step: 0.005, get: (s, i) => L(s, i).attenuation[1], set: (s, v, i) => { L(s, i).attenuation[1] = v; } },
+  { id: 'c3', kind: 'number', ...lectureSymbol('c3'), colour: 'attenuation', label: { de: 'Abschwächung quadratisch', en: 'Attenuation, quadratic' }, min: 0, max: 1, step: 0.001, get: (s, i) => L(s, i).attenuation[2], set: (s, v, i) => { L(s, i).attenuation[2] = v; } },
   { id: 'pos', kind: 'rgb', tex: '\\vec{p}', symbol: 'position', colour: 'light', label: { de: 'Position (Welt)', en: 'Position (world)' }, min: -20, max: 20, step: 0.05, get: (s, i) => L(s, i).position, set: (s, v, i) => { L(s, i).position = v; } },
 ];
 
 /** The selected point's normal and the camera, "by numbers" (the 3D and 2D views drag them too). */
 export const pointParams: readonly Param[] = [
-  { id: 'normal', kind: 'rgb', tex: 'N', symbol: 'N', colour: 'N', label: { de: 'Normale am Punkt (Objektkoordinaten)', en: 'Normal at the point (object coordinates)' }, min: -1, max: 1, step: 0.01, get: (s) => s.point.normal, set: (s, v) => { s.point.normal = v; } },
+  { id: 'normal', kind: 'rgb', ...lectureSymbol('N'), colour: 'N', label: { de: 'Normale am Punkt (Objektkoordinaten)', en: 'Normal at the point (object coordinates)' }, min: -1, max: 1, step: 0.01, get: (s) => s.point.normal, set: (s, v) => { s.point.normal = v; } },
   { id: 'eye', kind: 'rgb', tex: 'V', symbol: 'eye', colour: 'V', label: { de: 'Kameraposition (Welt), bestimmt V', en: 'Camera position (world), gives V' }, min: -20, max: 20, step: 0.05, get: (s) => s.camera.eye, set: (s, v) => { s.camera.eye = v; } },
 ];
 
+/**
+ * The control of a render setting: its values and labels, or on/off, from
+ * the declaration (render-settings.ts); the question it asks is given here.
+ */
+export function settingParam(key: string, id: string, symbol: string, label: Text, symbolTex?: { tex: string; colour: SymbolName }, table: RenderSettingTable = renderSettings): ChoiceParam | BoolParam {
+  const d = table[key];
+  const render = (s: AppState) => s.render as unknown as Record<string, string | boolean>;
+  const base = { id, tex: symbolTex?.tex ?? '', symbol, ...(symbolTex ? { colour: symbolTex.colour } : {}), label };
+  if ('choices' in d) return { ...base, kind: 'choice', choices: d.choices, get: (s) => String(render(s)[key]), set: (s, v) => { render(s)[key] = v; } };
+  return { ...base, kind: 'bool', get: (s) => render(s)[key] === true, set: (s, v) => { render(s)[key] = v; } };
+}
+/** settingParam for the app's own table: the key is checked against it. */
+const setting = (key: RenderSettingKey, id: string, symbol: string, label: Text) => settingParam(key, id, symbol, label);
+
 /** How the equation is read and drawn. */
 export const modeParams: readonly Param[] = [
-  { id: 'viewpoint', kind: 'choice', tex: '', symbol: 'view', label: { de: '3D-Ansicht von', en: '3D view from' },
-    choices: [{ value: 'observer', label: { de: 'Beobachter: Kamera, Punkt und Lichter von außen', en: 'observer: camera, point and lights from outside' } }, { value: 'camera', label: { de: 'der Kamera (das Bild, das die Gleichung beschreibt)', en: 'the camera (the image the equation describes)' } }],
-    get: (s) => s.render.viewpoint, set: (s, v) => { s.render.viewpoint = v as AppState['render']['viewpoint']; } },
+  setting('viewpoint', 'viewpoint', 'view', { de: '3D-Ansicht von', en: '3D view from' }),
   { id: 'specular', kind: 'choice', tex: '', symbol: 'specular mode', label: { de: 'Glanz hinter der Fläche', en: 'Specular behind the surface' },
     choices: [{ value: 'lecture', label: { de: 'wie in der Gleichung (zählt mit)', en: 'as in the equation (counts)' } }, { value: 'gated', label: { de: 'abgeschaltet, wenn N·L ≤ 0', en: 'off where N·L ≤ 0' } }],
     get: (s) => s.options.specular, set: (s, v) => { s.options.specular = v as AppState['options']['specular']; } },
   { id: 'reflect', kind: 'choice', tex: 'R', symbol: 'R', colour: 'R', label: { de: 'Berechnung von R', en: 'Computing R' },
     choices: [{ value: 'lecture', label: { de: 'R = 2N(N·L) − L (Vorlesung)', en: 'R = 2N(N·L) − L (lecture)' } }, { value: 'glsl', label: { de: 'R = reflect(−L, N) (GLSL)', en: 'R = reflect(−L, N) (GLSL)' } }],
     get: (s) => s.options.reflect, set: (s, v) => { s.options.reflect = v as AppState['options']['reflect']; } },
-  { id: 'shading', kind: 'choice', tex: '', symbol: 'shading', label: { de: 'Schattierung', en: 'Shading' },
-    choices: [{ value: 'auto', label: { de: 'automatisch: am schnellsten mit Fehler ≤ 1/255', en: 'auto: fastest with error ≤ 1/255' } }, { value: 'phong', label: { de: 'Phong (pro Fragment)', en: 'Phong (per fragment)' } }, { value: 'gouraud', label: { de: 'Gouraud (pro Vertex)', en: 'Gouraud (per vertex)' } }, { value: 'flat', label: { de: 'Flach (pro Dreieck)', en: 'Flat (per triangle)' } }],
-    get: (s) => s.render.shading, set: (s, v) => { s.render.shading = v as AppState['render']['shading']; } },
-  { id: 'model', kind: 'choice', tex: '', symbol: 'highlight', label: { de: 'Glanzmodell', en: 'Highlight model' },
-    choices: [{ value: 'phong', label: { de: 'Phong: R·V', en: 'Phong: R·V' } }, { value: 'blinn', label: { de: 'Blinn-Phong: N·H', en: 'Blinn-Phong: N·H' } }],
-    get: (s) => s.render.reflectionModel, set: (s, v) => { s.render.reflectionModel = v as AppState['render']['reflectionModel']; } },
-  { id: 'terms', kind: 'choice', tex: '', symbol: 'terms', label: { de: 'Angezeigte Terme', en: 'Terms shown' },
-    choices: [
-      { value: 'full', label: { de: 'alle (I)', en: 'all (I)' } }, { value: 'ambient', label: { de: 'nur ambient', en: 'ambient only' } },
-      { value: 'diffuse', label: { de: 'nur diffus', en: 'diffuse only' } }, { value: 'specular', label: { de: 'nur spekular', en: 'specular only' } },
-      { value: 'light', label: { de: 'nur gewähltes Licht', en: 'selected light only' } },
-    ],
-    get: (s) => s.render.terms, set: (s, v) => { s.render.terms = v as AppState['render']['terms']; } },
+  setting('shading', 'shading', 'shading', { de: 'Schattierung', en: 'Shading' }),
+  setting('reflectionModel', 'model', 'highlight', { de: 'Glanzmodell', en: 'Highlight model' }),
+  setting('terms', 'terms', 'terms', { de: 'Angezeigte Terme', en: 'Terms shown' }),
   { id: 'mesh', kind: 'choice', tex: '', symbol: 'mesh', label: { de: 'Objekt', en: 'Object' },
     choices: [
       { value: 'uvSphere', label: { de: 'Kugel (UV)', en: 'Sphere (UV)' } }, { value: 'icoSphere', label: { de: 'Ikosaederkugel', en: 'Icosphere' } },
@@ -119,18 +125,12 @@ export const modeParams: readonly Param[] = [
     ],
     get: (s) => s.mesh, set: (s, v) => { s.mesh = v as AppState['mesh']; } },
   { id: 'detail', kind: 'number', tex: '', symbol: 'detail', label: { de: 'Feinheit des Netzes', en: 'Mesh detail' }, min: 1, max: 4, step: 1, get: (s) => s.detail, set: (s, v) => { s.detail = v; } },
-  { id: 'compare', kind: 'choice', tex: '', symbol: 'compare', label: { de: 'Vergleich nebeneinander', en: 'Side-by-side comparison' },
-    choices: [{ value: 'none', label: { de: 'aus', en: 'off' } }, { value: 'gouraud', label: { de: 'links gewählt, rechts Gouraud', en: 'left as chosen, right Gouraud' } }, { value: 'blinn', label: { de: 'links gewählt, rechts Blinn-Phong', en: 'left as chosen, right Blinn-Phong' } }],
-    get: (s) => s.render.compare, set: (s, v) => { s.render.compare = v as AppState['render']['compare']; } },
-  { id: 'backFaces', kind: 'choice', tex: '', symbol: 'back faces', label: { de: 'Rückseiten', en: 'Back faces' },
-    choices: [{ value: 'flip', label: { de: 'mit umgedrehter Normale', en: 'lit with flipped normal' } }, { value: 'cull', label: { de: 'weglassen', en: 'culled' } }],
-    get: (s) => s.render.backFaces, set: (s, v) => { s.render.backFaces = v as AppState['render']['backFaces']; } },
-  { id: 'power', kind: 'choice', tex: '', symbol: 'power', label: { de: 'Potenz auf der GPU', en: 'Power on the GPU' },
-    choices: [{ value: 'stable', label: { de: 'stabil (|R−V|²/2)', en: 'stable (|R−V|²/2)' } }, { value: 'naive', label: { de: 'naiv: pow(R·V, n)', en: 'naive: pow(R·V, n)' } }],
-    get: (s) => s.render.specularPower, set: (s, v) => { s.render.specularPower = v as AppState['render']['specularPower']; } },
-  { id: 'overexposure', kind: 'bool', tex: '', symbol: 'overexposure', label: { de: 'Überbelichtung schraffieren (I > 1)', en: 'Hatch overexposure (I > 1)' }, get: (s) => s.render.overexposure, set: (s, v) => { s.render.overexposure = v; } },
-  { id: 'hedgehog', kind: 'bool', tex: '', symbol: 'normals', label: { de: 'Normalen zeigen', en: 'Show normals' }, get: (s) => s.render.hedgehog, set: (s, v) => { s.render.hedgehog = v; } },
-  { id: 'gizmos', kind: 'bool', tex: '', symbol: 'lights', label: { de: 'Lichtquellen zeigen', en: 'Show lights' }, get: (s) => s.render.gizmos, set: (s, v) => { s.render.gizmos = v; } },
+  setting('compare', 'compare', 'compare', { de: 'Vergleich nebeneinander', en: 'Side-by-side comparison' }),
+  setting('backFaces', 'backFaces', 'back faces', { de: 'Rückseiten', en: 'Back faces' }),
+  setting('specularPower', 'power', 'power', { de: 'Potenz auf der GPU', en: 'Power on the GPU' }),
+  setting('overexposure', 'overexposure', 'overexposure', { de: 'Überbelichtung schraffieren (I > 1)', en: 'Hatch overexposure (I > 1)' }),
+  setting('hedgehog', 'hedgehog', 'normals', { de: 'Normalen zeigen', en: 'Show normals' }),
+  setting('gizmos', 'gizmos', 'lights', { de: 'Lichtquellen zeigen', en: 'Show lights' }),
 ];
 
 /** Slider position (0..1) ↔ value for logarithmic parameters: 0 maps to 0, then log-spaced. */
@@ -160,10 +160,8 @@ export const modelParams: readonly Param[] = [
 ];
 
 export const normalModeParams: readonly Param[] = [
-  { id: 'normalMatrix', kind: 'choice', tex: '', symbol: 'normal matrix', label: { de: 'Normalen transformieren mit', en: 'Transform normals by' },
-    choices: [{ value: 'inverseTranspose', label: { de: '(Mᵀ)⁻¹ – richtig', en: '(Mᵀ)⁻¹ – right' } }, { value: 'model', label: { de: 'M – falsch', en: 'M – wrong' } }],
-    get: (s) => s.render.normalMatrix, set: (s, v) => { s.render.normalMatrix = v as AppState['render']['normalMatrix']; } },
-  { id: 'splitNormals', kind: 'bool', tex: '', symbol: 'side by side', label: { de: 'Nebeneinander: links × M, rechts × (Mᵀ)⁻¹', en: 'Side by side: left × M, right × (Mᵀ)⁻¹' }, get: (s) => s.render.splitNormals, set: (s, v) => { s.render.splitNormals = v; } },
-  { id: 'renormalize', kind: 'bool', tex: '', symbol: 'renormalize', label: { de: 'Normalen nach der Transformation normieren', en: 'Normalise normals after the transformation' }, get: (s) => s.render.renormalize, set: (s, v) => { s.render.renormalize = v; } },
-  { id: 'hedgehog2', kind: 'bool', tex: '', symbol: 'normals', label: { de: 'Normalen zeigen', en: 'Show normals' }, get: (s) => s.render.hedgehog, set: (s, v) => { s.render.hedgehog = v; } },
+  setting('normalMatrix', 'normalMatrix', 'normal matrix', { de: 'Normalen transformieren mit', en: 'Transform normals by' }),
+  setting('splitNormals', 'splitNormals', 'side by side', { de: 'Nebeneinander: links × M, rechts × (Mᵀ)⁻¹', en: 'Side by side: left × M, right × (Mᵀ)⁻¹' }),
+  setting('renormalize', 'renormalize', 'renormalize', { de: 'Normalen nach der Transformation normieren', en: 'Normalise normals after the transformation' }),
+  setting('hedgehog', 'hedgehog2', 'normals', { de: 'Normalen zeigen', en: 'Show normals' }),
 ];

@@ -12,6 +12,7 @@ import { validateScene, formatProblem, quoteText } from '../scene/validate';
 import type { TaskId } from '../scene/lecture-task';
 import { stateFromScene, type AppState, type MeshKind, type RenderSettings } from './state';
 import { t, type MessageKey } from './i18n';
+import { allowedValues, laterDefaults, renderSettings, type RenderSettingTable } from './render-settings';
 
 export const permalinkVersion = 1;
 export const maxPermalinkLength = 100_000;
@@ -67,17 +68,8 @@ function fail(key: MessageKey, vars: Record<string, string | number> = {}): Deco
 }
 
 const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', 'plane', 'teapot'];
-const renderChoices: Record<string, readonly (string | boolean)[]> = {
-  shading: ['flat', 'gouraud', 'phong', 'auto'], reflectionModel: ['phong', 'blinn'], terms: ['full', 'ambient', 'diffuse', 'specular', 'light'],
-  overexposure: [true, false], backFaces: ['flip', 'cull'], specularPower: ['stable', 'naive'], hedgehog: [true, false], gizmos: [true, false],
-  normalMatrix: ['inverseTranspose', 'model'], renormalize: [true, false], splitNormals: [true, false], axes: ['none', 'object', 'world', 'camera'],
-  viewpoint: ['observer', 'camera'], compare: ['none', 'gouraud', 'blinn'],
-};
-/** Render settings that links made before they existed leave out, with the value they then get. */
-const renderDefaults: Record<string, string | boolean> = { viewpoint: 'observer', compare: 'none' };
-
 /** Decodes a URL fragment; `null` when the fragment holds no state at all. */
-export function decodeState(hash: string, base: AppState | null): Decoded | null {
+export function decodeState(hash: string, base: AppState | null, settings: RenderSettingTable = renderSettings): Decoded | null {
   if (!hash || hash === '#') return null;
   if (hash.length > maxPermalinkLength) return fail('link.tooLong', { length: hash.length, max: maxPermalinkLength });
   const m = /^#v(\d+)\.(.*)$/s.exec(hash);
@@ -113,12 +105,14 @@ export function decodeState(hash: string, base: AppState | null): Decoded | null
   }
   const given = d.render as Record<string, unknown> | null;
   if (typeof given !== 'object' || given === null || Array.isArray(given)) return fail('link.renderMissing');
-  const render: Record<string, unknown> = { ...renderDefaults, ...given };
-  for (const [key, allowed] of Object.entries(renderChoices)) {
+  // the settings as declared (render-settings.ts): links made before one existed get its default
+  const render: Record<string, unknown> = { ...laterDefaults(settings), ...given };
+  for (const key of Object.keys(settings)) {
+    const allowed = allowedValues(key, settings);
     if (!allowed.includes(render[key] as string | boolean)) return fail('link.renderChoice', { key, allowed: allowed.join(', ') });
   }
   // own keys only: `in` would let constructor, toString or __proto__ through
-  if (Object.keys(render).some((k) => !Object.hasOwn(renderChoices, k))) return fail('link.renderUnknown');
+  if (Object.keys(render).some((k) => !Object.hasOwn(settings, k))) return fail('link.renderUnknown');
   if (!meshes.includes(d.mesh as MeshKind)) return fail('link.mesh', { meshes: meshes.join(', ') });
   if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return fail('link.detail');
   if (!Number.isInteger(d.selectedLight) || (d.selectedLight as number) < 0 || (d.selectedLight as number) >= Math.max(1, scene.lights.length)) {

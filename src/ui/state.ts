@@ -3,10 +3,12 @@
  * settings, the mesh, and the selected point and light. A tiny typed store
  * notifies subscribers; `subscribe` returns its own unsubscribe.
  */
-import { defaultRenderOptions, type RenderOptions } from '../gl/render-options';
+import { defaultRenderSettings, type RenderSettings } from './render-settings';
+
+export type { RenderSettings } from './render-settings';
 import { presets, type PresetName } from '../scene/presets';
 import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
-import type { Language } from './i18n';
+import { t, type Language } from './i18n';
 import { trsOfScaleTranslate, type TRS } from '../math/transform';
 import { defaultObserver, type ViewCamera } from '../scene/observer';
 
@@ -16,27 +18,6 @@ export interface AppLight extends SceneLight {
 }
 
 export type MeshKind = 'uvSphere' | 'icoSphere' | 'torus' | 'cube' | 'plane' | 'teapot' | 'obj';
-
-export interface RenderSettings {
-  /** 'auto': the cheapest method within the error budget, from the benchmark's table */
-  shading: RenderOptions['shading'] | 'auto';
-  reflectionModel: RenderOptions['reflectionModel'];
-  terms: RenderOptions['terms'];
-  overexposure: boolean;
-  backFaces: RenderOptions['backFaces'];
-  specularPower: RenderOptions['specularPower'];
-  hedgehog: boolean;
-  gizmos: boolean;
-  normalMatrix: RenderOptions['normalMatrix'];
-  renormalize: boolean;
-  splitNormals: boolean;
-  /** side by side: the chosen shading on the left, Gouraud or Blinn-Phong on the right */
-  compare: RenderOptions['compare'];
-  /** coordinate axes drawn in the 3D view */
-  axes: 'none' | 'object' | 'world' | 'camera';
-  /** the 3D view seen from the observer (the scene's camera drawn in it, its image inset) or through the scene's camera */
-  viewpoint: 'observer' | 'camera';
-}
 
 export interface AppState {
   ambient: RGB;
@@ -63,7 +44,7 @@ export interface AppState {
 
 /** Light colours for the swatches and gizmos: the light's own I_d, never the only cue (each light is numbered). */
 export function lightName(i: number, lang: Language): string {
-  return lang === 'de' ? `Licht ${i + 1}` : `Light ${i + 1}`;
+  return t(lang, 'light.name', { light: i + 1 });
 }
 
 export const presetMeshes: Record<PresetName, MeshKind> = {
@@ -75,22 +56,7 @@ export const presetMeshes: Record<PresetName, MeshKind> = {
 };
 
 export function stateFromScene(scene: Scene, base: AppState | null, lang: Language, mesh?: MeshKind): AppState {
-  const render: RenderSettings = base?.render ?? {
-    shading: defaultRenderOptions.shading,
-    reflectionModel: defaultRenderOptions.reflectionModel,
-    terms: defaultRenderOptions.terms,
-    overexposure: false,
-    backFaces: 'flip',
-    specularPower: 'stable',
-    hedgehog: false,
-    gizmos: true,
-    normalMatrix: 'inverseTranspose',
-    renormalize: true,
-    splitNormals: false,
-    compare: 'none',
-    axes: 'none',
-    viewpoint: 'observer',
-  };
+  const render: RenderSettings = base?.render ?? defaultRenderSettings();
   const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];
   return {
     ambient: copy3(scene.ambient),

@@ -3,10 +3,10 @@
  * positions (world), the vertex and its normal (object), Model and View,
  * find N, L, R and V in camera coordinates, one step at a time.
  */
-import { createPointShading, shade, type CameraLight } from '../math/lighting';
-import { lookAt, mat3TransformVec3, mat4Identity, mat4Multiply, normalMatrix, normalMatrixDirection, transformPoint } from '../math/mat4';
-import { reflectLecture } from '../math/reflect';
-import { normalize, type Vec3 } from '../math/vec3';
+import { createPointShading, defaultOptions } from '../math/lighting';
+import { mat4Identity, mat4Multiply, normalMatrix } from '../math/mat4';
+import { lightsToCamera, modelViewMatrix, normalTransform, toCameraSpace, viewMatrix } from '../scene/camera-space';
+import { shadePoint } from '../scene/solve';
 import { t, type Language, type MessageKey } from './i18n';
 import { num as liveNum, typesetLive } from './equation';
 import type { AppState, Store } from './state';
@@ -32,6 +32,10 @@ function mat(m: ArrayLike<number>, n: 3 | 4, lang: Language): string {
 }
 
 export interface StepperResult {
+  /** the pipeline's matrices (camera-space.ts): View, Model·View and the exact (T^T)^-1 shown in step 'N' */
+  view: number[];
+  modelView: number[];
+  normalMatrix: number[];
   P: number[];
   N: number[];
   V: number[];
@@ -40,51 +44,44 @@ export interface StepperResult {
   determinant: number;
 }
 
-/** The stepper's numbers, from src/math (the same as phong-lab solve). */
+/** The stepper's numbers: the camera-space pipeline and the equation of phong-lab solve, for the state's point. */
 export function stepperResult(s: AppState): StepperResult {
-  const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
-  const mv = mat4Multiply(mat4Identity(), view, s.model);
-  const P = transformPoint([0, 0, 0], mv, s.point.position);
-  const nmDir = new Array<number>(9).fill(0);
-  const detScaled = normalMatrixDirection(nmDir, mv);
-  const nm = new Array<number>(9).fill(0);
-  const determinant = normalMatrix(nm, mv);
-  const Nraw = mat3TransformVec3([0, 0, 0], nmDir, s.point.normal);
-  const lights: CameraLight[] = s.lights.filter((l) => l.enabled).map((l) => ({ ...l, position: transformPoint([0, 0, 0], view, l.position) }));
+  const lights = s.lights.filter((l) => l.enabled);
+  const cs = toCameraSpace({ camera: s.camera, model: s.model, lights });
   const sh = createPointShading(lights.length);
-  const singular = !(detScaled !== 0 && Number.isFinite(detScaled));
-  shade(sh, P, Nraw, s.ambient, s.material, lights, s.options, singular ? 1 : 0);
+  const P = [...shadePoint(sh, cs, s.point, s, s.options)];
+  // the lecture's (T^T)^-1 itself, with its length, for the step that shows it
+  const nm = new Array<number>(9).fill(0);
+  const determinant = normalMatrix(nm, cs.modelView);
   return {
-    P: [...P], N: [...sh.N], V: [...sh.V], singular, determinant,
-    lights: sh.lights.map((term, i) => ({ position: [...lights[i].position], L: [...term.L], R: [...term.R], d: term.d, NdotL: term.NdotL, RdotV: term.RdotV })),
+    view: [...cs.view], modelView: [...cs.modelView], normalMatrix: nm,
+    P, N: [...sh.N], V: [...sh.V], singular: cs.singular, determinant,
+    lights: sh.lights.map((term, i) => ({ position: [...cs.lights[i].position], L: [...term.L], R: [...term.R], d: term.d, NdotL: term.NdotL, RdotV: term.RdotV })),
   };
 }
 
-/** N·L and R·V computed in world coordinates instead (for the rigid-View check), or with a stretched View. */
+/**
+ * N·L and R·V computed in other coordinates (for the rigid-View check): in
+ * world coordinates, and in the camera coordinates of a View stretched along
+ * y. The same pipeline with View replaced; world coordinates are taken
+ * relative to the eye (a translation, which changes no dot product), so that
+ * the eye is at the origin there too.
+ */
 export function worldCheck(s: AppState, stretch: number): { world: number[][]; stretched: number[][] } {
-  const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
-  const compute = (A: number[] | null) => {
-    // A = null: world coordinates (eye at s.camera.eye); otherwise camera coordinates of View' = A
-    const toSpace = A ?? mat4Identity();
-    const m = mat4Multiply(mat4Identity(), toSpace, s.model);
-    const P = transformPoint([0, 0, 0], m, s.point.position);
-    const nm = new Array<number>(9).fill(0);
-    normalMatrixDirection(nm, m);
-    const N = mat3TransformVec3([0, 0, 0], nm, s.point.normal);
-    normalize(N, N);
-    const eye = A ? [0, 0, 0] : s.camera.eye;
-    const V: Vec3 = [eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]];
-    normalize(V, V);
-    return s.lights.filter((l) => l.enabled).map((l) => {
-      const lp = transformPoint([0, 0, 0], toSpace, l.position);
-      const L: Vec3 = [lp[0] - P[0], lp[1] - P[1], lp[2] - P[2]];
-      normalize(L, L);
-      const R = reflectLecture([0, 0, 0], N, L);
-      return [N[0] * L[0] + N[1] * L[1] + N[2] * L[2], R[0] * V[0] + R[1] * V[1] + R[2] * V[2]];
-    });
+  const lights = s.lights.filter((l) => l.enabled);
+  const sh = createPointShading(lights.length);
+  const compute = (A: number[]) => {
+    const modelView = modelViewMatrix(mat4Identity(), A, s.model);
+    const normalMatrix = new Array<number>(9).fill(0);
+    const singular = normalTransform(normalMatrix, modelView);
+    shadePoint(sh, { view: A, modelView, normalMatrix, singular, lights: lightsToCamera(A, lights) }, s.point, s, defaultOptions);
+    return sh.lights.map((term) => [term.NdotL, term.RdotV]);
   };
+  const e = s.camera.eye;
+  const relativeToEye = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -e[0], -e[1], -e[2], 1];
   const stretchMatrix = [1, 0, 0, 0, 0, stretch, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
-  return { world: compute(null), stretched: compute(mat4Multiply(mat4Identity(), stretchMatrix, view) as number[]) };
+  const view = viewMatrix(mat4Identity(), s.camera);
+  return { world: compute(relativeToEye), stretched: compute(mat4Multiply(mat4Identity(), stretchMatrix, view) as number[]) };
 }
 
 export class Stepper {
@@ -129,10 +126,6 @@ export class Stepper {
   render(s: AppState): void {
     const lang = s.lang;
     const r = stepperResult(s);
-    const view = lookAt(mat4Identity(), s.camera.eye, s.camera.target, s.camera.up);
-    const mv = mat4Multiply(mat4Identity(), view, s.model);
-    const nm = new Array<number>(9).fill(0);
-    normalMatrix(nm, mv);
     const lights = s.lights.filter((l) => l.enabled);
     // the same structure as drawn: the page keeps its elements and each line gets its new digits in place
     // (a drag elsewhere rebuilt the whole stepper in every frame before)
@@ -183,7 +176,7 @@ export class Stepper {
       p.textContent = t(lang, key, vars);
       div.append(p);
     };
-    this.renderSteps(s, r, view, mv, nm, lights, add, line, text);
+    this.renderSteps(s, r, lights, add, line, text);
   }
 
   private renderNav(button: (key: MessageKey, fn: () => void, disabled?: boolean) => HTMLButtonElement): void {
@@ -196,7 +189,7 @@ export class Stepper {
     this.nav.append(progress);
   }
 
-  private renderSteps(s: AppState, r: StepperResult, view: ArrayLike<number>, mv: ArrayLike<number>, nm: number[], lights: AppState['lights'],
+  private renderSteps(s: AppState, r: StepperResult, lights: AppState['lights'],
     add: (step: Step, build: (div: HTMLElement) => void) => void,
     line: (div: HTMLElement, src: string, data?: Record<string, string>) => void,
     text: (div: HTMLElement, key: MessageKey, vars?: Record<string, string>) => void): void {
@@ -206,12 +199,12 @@ export class Stepper {
       text(div, 'stepper.givenText');
       // two lines, side by side where they fit (presenter mode's large type)
       line(div, `M = ${mat(s.model, 4, lang)}`);
-      line(div, `\\text{View} = ${mat(view, 4, lang)}`);
+      line(div, `\\text{View} = ${mat(r.view, 4, lang)}`);
       line(div, `v_{\\text{obj}} = ${col([...s.point.position, 1], lang)},\\quad n_{\\text{obj}} = ${col([...s.point.normal, 0], lang)}` +
         lights.map((l, i) => `,\\quad p_{L_${i + 1}}^{\\text{${t(lang, 'stepper.worldSup')}}} = ${col([...l.position, 1], lang)}`).join(''));
     });
     if (shown.includes('vertex')) add('vertex', (div) => {
-      line(div, `P = \\text{View} \\cdot M \\cdot v_{\\text{obj}} = ${mat(mv, 4, lang)} \\cdot ${col([...s.point.position, 1], lang)} = ${col(r.P, lang)}`, { vector: 'P', value: JSON.stringify(r.P) });
+      line(div, `P = \\text{View} \\cdot M \\cdot v_{\\text{obj}} = ${mat(r.modelView, 4, lang)} \\cdot ${col([...s.point.position, 1], lang)} = ${col(r.P, lang)}`, { vector: 'P', value: JSON.stringify(r.P) });
     });
     if (shown.includes('light')) add('light', (div) => {
       r.lights.forEach((l, i) => line(div, `p_{L_${i + 1}} = \\text{View} \\cdot p_{L_${i + 1}}^{\\text{${t(lang, 'stepper.worldSup')}}} = ${col(l.position, lang)}`, { vector: `light${i}`, value: JSON.stringify(l.position) }));
@@ -227,7 +220,7 @@ export class Stepper {
         return;
       }
       // the lecture's notation: T is the 3×3 part of Model·View, normals go by (T^T)^-1
-      line(div, `T = (\\text{View} \\cdot M)_{3\\times3},\\quad (T^T)^{-1} = ${mat(nm, 3, lang)},\\quad \\det T = ${num(r.determinant, lang)}`);
+      line(div, `T = (\\text{View} \\cdot M)_{3\\times3},\\quad (T^T)^{-1} = ${mat(r.normalMatrix, 3, lang)},\\quad \\det T = ${num(r.determinant, lang)}`);
       line(div, `N = \\frac{(T^T)^{-1} \\cdot n_{\\text{obj}}}{\\lVert (T^T)^{-1} \\cdot n_{\\text{obj}} \\rVert} = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
       if (r.determinant < 0) text(div, 'stepper.mirror');
     });

@@ -1,6 +1,6 @@
 /** The per-light table at the selected point; every cell carries its full float64 value. */
 import type { SolvedPoint } from '../scene/solve';
-import { formatNumber, formatSmart, t, type Language, type MessageKey } from './i18n';
+import { formatSmart, formatVector, t, type Language, type MessageKey } from './i18n';
 import type { AppState } from './state';
 import { patchChildren } from './patch';
 import { argumentSeparator } from './equation';
@@ -13,7 +13,7 @@ function cell(tag: 'td' | 'th', value: number | readonly number[] | string, lang
     el.textContent = formatSmart(value, lang, 4);
     el.dataset.value = String(value);
   } else {
-    el.textContent = `(${value.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+    el.textContent = formatVector(value, lang);
     el.dataset.value = JSON.stringify(value);
   }
   return el;
@@ -65,7 +65,7 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   const sumName = cell('th', t(lang, 'table.sum'), lang);
   sumName.scope = 'row';
   sum.append(sumName);
-  const ambient = cell('td', `I_a·k_a = (${p.ambient.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`, lang, 'col-ambient');
+  const ambient = cell('td', `I_a·k_a = ${formatVector(p.ambient, lang)}`, lang, 'col-ambient');
   ambient.colSpan = 6;
   ambient.dataset.value = JSON.stringify(p.ambient);
   const I = cell('td', p.I, lang, 'col-I');
@@ -75,7 +75,7 @@ export function renderTable(el: HTMLElement, state: AppState, p: SolvedPoint): v
   table.append(thead, body);
   const vectors = document.createElement('p');
   vectors.className = 'vectors';
-  const fmt = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, lang, 3)).join(lang === 'de' ? '; ' : ', ')})`;
+  const fmt = (v: readonly number[]) => formatVector(v, lang);
   vectors.textContent = `${t(lang, 'table.point')} = ${fmt(p.position)}, N = ${fmt(p.N)}, V = ${fmt(p.V)}`;
   vectors.dataset.position = JSON.stringify(p.position);
   vectors.dataset.n = JSON.stringify(p.N);

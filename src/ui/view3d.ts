@@ -4,7 +4,8 @@
  * vectors N, L_i, R_i, V drawn as labelled arrows at the selected point.
  */
 import { Renderer, type RenderOptions, type RenderScene } from '../gl/renderer';
-import { lookAt, lookAtProblem, mat4Identity, mat4Invert, mat4Multiply, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
+import { lookAtProblem, mat4Identity, mat4Invert, objectNormalFromWorld, transformDirection, transformPoint } from '../math/mat4';
+import { cameraAxes, directionToWorld, modelViewMatrix, viewMatrix } from '../scene/camera-space';
 import { cross, normalize, type Vec3 } from '../math/vec3';
 import { pickMesh } from '../mesh/pick';
 import { cube, plane, torus } from '../mesh/shapes';
@@ -210,8 +211,7 @@ export class View3D {
     const yn = 1 - ((py - box.y) / box.height) * 2;
     const tan = Math.tan(this.renderer.options.fovY / 2);
     const aspect = box.width / box.height;
-    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
-    const mv = mat4Multiply(mat4Identity(), view, s.model);
+    const mv = modelViewMatrix(mat4Identity(), viewMatrix(mat4Identity(), cam), s.model);
     const inv = mat4Invert(mat4Identity(), mv);
     if (!inv) return null;
     const dirCam: Vec3 = [xn * tan * aspect, yn * tan, -1];
@@ -234,8 +234,7 @@ export class View3D {
   project(world: ArrayLike<number>, rect: { width: number; height: number } = this.canvas.getBoundingClientRect()): [number, number] | null {
     if (!this.renderer) return null;
     const cam = this.displayCamera();
-    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
-    const c = transformPoint([0, 0, 0], view, world as XYZ);
+    const c = transformPoint([0, 0, 0], viewMatrix(mat4Identity(), cam), world as XYZ);
     if (!(c[2] < 0)) return null;
     const tan = Math.tan(this.renderer.options.fovY / 2);
     const aspect = this.canvas.width / this.canvas.height;
@@ -432,10 +431,8 @@ export class View3D {
     const xn = ((clientX - r.left) / r.width) * 2 - 1, yn = 1 - ((clientY - r.top) / r.height) * 2;
     const tan = Math.tan(this.renderer.options.fovY / 2);
     const cam = this.displayCamera(s);
-    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
-    // camera-space direction to world: the transpose of View's rotation
-    const dc = [xn * tan * (this.canvas.width / this.canvas.height), yn * tan, -1];
-    const d: Vec3 = [view[0] * dc[0] + view[1] * dc[1] + view[2] * dc[2], view[4] * dc[0] + view[5] * dc[1] + view[6] * dc[2], view[8] * dc[0] + view[9] * dc[1] + view[10] * dc[2]];
+    // the eye ray through the pointer, from camera to world coordinates
+    const d = directionToWorld([0, 0, 0], viewMatrix(mat4Identity(), cam), [xn * tan * (this.canvas.width / this.canvas.height), yn * tan, -1]);
     normalize(d, d);
     const o = cam.eye;
     const oc = [o[0] - P[0], o[1] - P[1], o[2] - P[2]];
@@ -461,13 +458,12 @@ export class View3D {
   private moveLight(index: number | 'eye', start: XYZ, dx: number, dy: number, axisOnly: boolean): void {
     const s = this.store.state;
     const cam = this.displayCamera(s);
-    const view = lookAt(mat4Identity(), cam.eye, cam.target, cam.up);
+    const view = viewMatrix(mat4Identity(), cam);
     const cStart = transformPoint([0, 0, 0], view, start);
     const r = this.canvas.getBoundingClientRect();
     const tan = Math.tan((this.renderer?.options.fovY ?? 0.8) / 2);
     const perPixel = (2 * -cStart[2] * tan) / r.height;
-    // camera right and up axes in world coordinates (rows of the view matrix)
-    const right = [view[0], view[4], view[8]], upv = [view[1], view[5], view[9]];
+    const { right, up: upv } = cameraAxes(view);
     let move = [0, 1, 2].map((k) => (right[k] * dx - upv[k] * dy) * perPixel);
     if (axisOnly) {
       let k = 0;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { solveScene, toCameraSpace } from '../../../src/scene/solve';
+import { solveScene } from '../../../src/scene/solve';
+import { toCameraSpace } from '../../../src/scene/camera-space';
 import type { Scene } from '../../../src/scene/types';
 import { validateScene } from '../../../src/scene/validate';
 
