@@ -24,13 +24,35 @@ export interface BenchCase {
   height: number;
 }
 
+/** A ratio over the rounds of an interleaved run: the median of the per-round ratios and its 95 % bootstrap interval. */
+export interface RatioInterval {
+  median: number;
+  lo: number;
+  hi: number;
+}
+
 export interface BenchResult extends BenchCase {
   actualTriangles: number;
+  /** wall time per frame: the median over the rounds of each round's median (runCase: over the frames) */
   medianMs: number;
   p10Ms: number;
   p90Ms: number;
   maxError255: number | null;
   meanError255: number | null;
+  /** interleaved runs (bench/run.ts): each round's median wall time, in round order */
+  roundsMs?: number[];
+  /** GPU time per frame from EXT_disjoint_timer_query_webgl2: median over rounds (null where the timer is missing or disjoint) */
+  gpuMs?: number | null;
+  /** this method against the fill and against three.js in the same rounds, wall and GPU time */
+  fill?: RatioInterval;
+  three?: RatioInterval;
+  gpuFill?: RatioInterval | null;
+}
+
+/** One round of one method: its frames' median wall time and GPU time. */
+export interface RoundSample {
+  wallMs: number;
+  gpuMs: number | null;
 }
 
 const meshCache = new Map<string, Mesh>();
@@ -86,6 +108,38 @@ function sync(gl: WebGL2RenderingContext): void {
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
 }
 
+/**
+ * Times `frames` frames after `warmup` untimed ones: the wall time of each
+ * draw synchronised by a 1-pixel readPixels, and its GPU time from
+ * EXT_disjoint_timer_query_webgl2 where the context has it (query results
+ * arrive only after control returns to the event loop, so this awaits them).
+ */
+async function timeFrames(gl: WebGL2RenderingContext, draw: () => void, frames: number, warmup: number): Promise<{ wall: number[]; gpu: number[] | null }> {
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;
+  const wall: number[] = [];
+  const queries: WebGLQuery[] = [];
+  if (ext) gl.getParameter(ext.GPU_DISJOINT_EXT); // clears the flag
+  for (let i = 0; i < warmup + frames; i++) {
+    const q = ext && i >= warmup ? gl.createQuery() : null;
+    const t0 = performance.now();
+    if (q && ext) gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
+    draw();
+    if (q && ext) gl.endQuery(ext.TIME_ELAPSED_EXT);
+    sync(gl);
+    if (i >= warmup) wall.push(performance.now() - t0);
+    if (q) queries.push(q);
+  }
+  if (!ext || queries.length === 0) return { wall, gpu: null };
+  for (let tries = 0; tries < 200 && !gl.getQueryParameter(queries[queries.length - 1], gl.QUERY_RESULT_AVAILABLE); tries++) {
+    await new Promise((r) => setTimeout(r, 5));
+  }
+  const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
+  const ready = queries.every((q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE));
+  const gpu = ready && !disjoint ? queries.map((q) => (gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6) : null;
+  for (const q of queries) gl.deleteQuery(q);
+  return { wall, gpu };
+}
+
 function stats(times: number[]) {
   const s = [...times].sort((a, b) => a - b);
   const q = (p: number) => s[Math.min(s.length - 1, Math.floor(p * (s.length - 1)))];
@@ -136,7 +190,9 @@ precision highp float; out vec4 o; void main() { o = vec4(0.8, 0.4, 0.3, 1.0); }
 
 // --- three.js on its own canvas of the same size ----------------------------------
 let three: { renderer: THREE.WebGLRenderer; canvas: HTMLCanvasElement } | null = null;
-function threeTimes(c: BenchCase, mesh: Mesh, scene: RenderScene): number[] {
+let threeScene: { key: string; scene: THREE.Scene; camera: THREE.PerspectiveCamera; dispose(): void } | null = null;
+/** three.js MeshPhongMaterial of the same mesh, lights and camera, on its own canvas of the same size. */
+function threeFor(c: BenchCase, mesh: Mesh, scene: RenderScene): { gl: WebGL2RenderingContext; draw: () => void } {
   if (!three) {
     const cv = document.createElement('canvas');
     cv.width = c.width;
@@ -146,36 +202,33 @@ function threeTimes(c: BenchCase, mesh: Mesh, scene: RenderScene): number[] {
     three.renderer.setPixelRatio(1);
     three.renderer.setSize(c.width, c.height, false);
   }
-  const geo = new THREE.BufferGeometry();
-  geo.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
-  geo.setAttribute('normal', new THREE.BufferAttribute(mesh.normals, 3));
-  geo.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
-  const mat = new THREE.MeshPhongMaterial({ color: 0xcc6644, specular: 0xaaaaaa, shininess: scene.material.n });
-  const s = new THREE.Scene();
-  s.add(new THREE.Mesh(geo, mat));
-  s.add(new THREE.AmbientLight(0x262626));
-  for (const l of scene.lights) {
-    const pl = new THREE.PointLight(0xffffff, 1, 0, 0);
-    pl.position.set(...l.position);
-    s.add(pl);
+  const key = `${c.mesh}:${c.triangles}:${c.lights}:${c.variation ?? 'none'}`;
+  if (threeScene?.key !== key) {
+    threeScene?.dispose();
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
+    geo.setAttribute('normal', new THREE.BufferAttribute(mesh.normals, 3));
+    geo.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
+    const mat = new THREE.MeshPhongMaterial({ color: 0xcc6644, specular: 0xaaaaaa, shininess: scene.material.n });
+    const s = new THREE.Scene();
+    s.add(new THREE.Mesh(geo, mat));
+    s.add(new THREE.AmbientLight(0x262626));
+    for (const l of scene.lights) {
+      const pl = new THREE.PointLight(0xffffff, 1, 0, 0);
+      pl.position.set(...l.position);
+      s.add(pl);
+    }
+    const cam = new THREE.PerspectiveCamera(45, c.width / c.height, 0.1, 50);
+    cam.position.set(...scene.camera.eye);
+    cam.lookAt(0, 0, 0);
+    threeScene = { key, scene: s, camera: cam, dispose: () => { geo.dispose(); mat.dispose(); } };
   }
-  const cam = new THREE.PerspectiveCamera(45, c.width / c.height, 0.1, 50);
-  cam.position.set(...scene.camera.eye);
-  cam.lookAt(0, 0, 0);
-  const gl = three.renderer.getContext() as WebGL2RenderingContext;
-  const times: number[] = [];
-  for (let i = 0; i < c.warmup + c.frames; i++) {
-    const t0 = performance.now();
-    three.renderer.render(s, cam);
-    sync(gl);
-    if (i >= c.warmup) times.push(performance.now() - t0);
-  }
-  geo.dispose();
-  mat.dispose();
-  return times;
+  const t = three, ts = threeScene;
+  return { gl: t.renderer.getContext() as WebGL2RenderingContext, draw: () => t.renderer.render(ts.scene, ts.camera) };
 }
 
-export function runCase(c: BenchCase): BenchResult {
+/** Sets the renderer (or the fill, or three.js) up for a case; returns its context and one frame's draw call. */
+function prepare(c: BenchCase): { gl: WebGL2RenderingContext; draw: () => void; scene: RenderScene } {
   canvas.width = c.width;
   canvas.height = c.height;
   const mesh = meshFor(c.mesh, c.triangles);
@@ -192,13 +245,10 @@ export function runCase(c: BenchCase): BenchResult {
   renderer.setScene(scene);
   renderer.setOptions(options);
   renderer.setMesh(mesh);
-  const gl = renderer.gl;
-  let times: number[] = [];
-  let error: { max: number; mean: number } | null = null;
-  if (method === 'three-phong') {
-    times = threeTimes(c, mesh, scene);
-  } else if (method === 'fill') {
-    const f = renderer.frame(c.width / c.height);
+  const r = renderer;
+  if (method === 'three-phong') return { ...threeFor(c, mesh, scene), scene };
+  if (method === 'fill') {
+    const f = r.frame(c.width / c.height);
     const mvp = new Float32Array(16);
     // projection · modelView, column-major
     for (let col = 0; col < 4; col++) for (let row = 0; row < 4; row++) {
@@ -206,24 +256,39 @@ export function runCase(c: BenchCase): BenchResult {
       for (let k = 0; k < 4; k++) sum += f.projection[k * 4 + row] * f.modelView[col * 4 + k];
       mvp[col * 4 + row] = sum;
     }
-    for (let i = 0; i < c.warmup + c.frames; i++) {
-      const t0 = performance.now();
-      drawFill(gl, mesh, `${c.mesh}:${c.triangles}`, mvp);
-      sync(gl);
-      if (i >= c.warmup) times.push(performance.now() - t0);
-    }
-  } else {
-    for (let i = 0; i < c.warmup + c.frames; i++) {
-      const t0 = performance.now();
-      renderer.draw();
-      sync(gl);
-      if (i >= c.warmup) times.push(performance.now() - t0);
-    }
-    const g = renderer.renderGBuffer(320, 180, c.program);
-    const rep = compareWithReference(g, scene, renderer.options);
-    error = { max: rep.max255, mean: rep.mean255 };
+    return { gl: r.gl, draw: () => drawFill(r.gl, mesh, `${c.mesh}:${c.triangles}`, mvp), scene };
   }
-  return { ...c, actualTriangles: triangleCount(mesh), ...stats(times), maxError255: error?.max ?? null, meanError255: error?.mean ?? null };
+  return { gl: r.gl, draw: () => r.draw(), scene };
+}
+
+/** One round of a case in an interleaved run: `frames` timed frames after `warmup`, their median wall and GPU time. */
+export async function sampleCase(c: BenchCase): Promise<RoundSample> {
+  const p = prepare(c);
+  const t = await timeFrames(p.gl, p.draw, c.frames, c.warmup);
+  return { wallMs: stats(t.wall).medianMs, gpuMs: t.gpu ? stats(t.gpu).medianMs : null };
+}
+
+/** The case's error against the float64 reference (not timed), or null for the fill and three.js. */
+export function errorOfCase(c: BenchCase): { max: number; mean: number } | null {
+  if (c.method === 'fill' || c.method === 'three-phong') return null;
+  const p = prepare(c);
+  const r = renderer!;
+  const g = r.renderGBuffer(320, 180, c.program);
+  const rep = compareWithReference(g, p.scene, r.options);
+  return { max: rep.max255, mean: rep.mean255 };
+}
+
+/** A case measured on its own: its frames one after another (for a first look; bench/run.ts interleaves rounds). */
+export async function runCase(c: BenchCase): Promise<BenchResult> {
+  const p = prepare(c);
+  const t = await timeFrames(p.gl, p.draw, c.frames, c.warmup);
+  const error = errorOfCase(c);
+  return { ...c, actualTriangles: triangleCount(meshFor(c.mesh, c.triangles)), ...stats(t.wall), gpuMs: t.gpu ? stats(t.gpu).medianMs : null, maxError255: error?.max ?? null, meanError255: error?.mean ?? null };
+}
+
+/** The triangles a case's mesh really has. */
+export function trianglesOf(c: BenchCase): number {
+  return triangleCount(meshFor(c.mesh, c.triangles));
 }
 
 /** Frame times around a light-count change in 'auto' mode: the frame right after the change against the steady median. */
@@ -261,5 +326,5 @@ export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Pro
   return { steadyMs: steady, afterMs: after, worstRatio: Math.max(...after) / Math.max(steady, steadyAfter) };
 }
 
-(window as unknown as { bench: unknown }).bench = { runCase, lightChange };
+(window as unknown as { bench: unknown }).bench = { runCase, sampleCase, errorOfCase, trianglesOf, lightChange };
 document.title = 'bench ready';

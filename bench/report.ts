@@ -1,6 +1,7 @@
 /** Turns one benchmark run into docs/performance.md and bench/results/pareto.svg. */
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import type { BenchResult } from './bench';
+import type { BenchResult, RatioInterval } from './bench';
+import { ratioInterval, rng } from './stats';
 
 export interface Run {
   date: string;
@@ -9,12 +10,21 @@ export interface Run {
   height: number;
   userAgent: string;
   results: BenchResult[];
+  /** rounds per group and frames per round of the interleaved run */
+  rounds?: number;
+  frames?: number;
+  repeat?: number;
+  /** with --repeat: each method's median ratios, run by run */
+  spread?: Array<{ key: string; fill: Array<number | null>; three: Array<number | null> }> | null;
   lightChange: unknown;
-  bundle: { jsRaw: number; jsGzip: number };
+  /** the built site's JavaScript: all of it, and what the first screen loads (the entry chunk) */
+  bundle: { jsRaw: number; jsGzip: number; firstScreenGzip?: number };
 }
 
 const f = (x: number, d = 2) => x.toFixed(d);
 const e = (x: number | null) => (x === null ? '–' : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+/** A ratio with its 95 % interval over the rounds, "2.31 (2.20–2.45)". */
+const iv = (x: RatioInterval | null | undefined, fallback?: number) => (x ? `${f(x.median)} (${f(x.lo)}–${f(x.hi)})` : fallback !== undefined ? f(fallback) : '–');
 
 /** From \`npm run bench:memory\` (bench/results/memory.json), when it has been run. */
 function memorySection(): string {
@@ -66,17 +76,19 @@ export function writeReport(run: Run, quick: boolean): void {
     const three = rs.find((r) => r.method === 'three-phong');
     for (const r of rs) {
       const name = r.method === 'phong' && r.program === 'generic' ? 'phong (generic)' : r.method;
-      rows.push(`| ${mesh} | ${Number(tris).toLocaleString('en')} | ${lights} | ${name} | ${f(r.medianMs, 1)} | ${f(r.p10Ms, 1)}–${f(r.p90Ms, 1)} | ${f(r.medianMs / fill.medianMs)} | ${three ? f(r.medianMs / three.medianMs) : '–'} | ${e(r.maxError255)} | ${e(r.meanError255)} |`);
-      if (r.meanError255 !== null && r.mesh === 'sphere') points.push({ time: r.medianMs / fill.medianMs, error: Math.max(r.meanError255, 1e-6), label: `${name}, ${lights} L, ${Number(tris) / 1000}k`, method: name });
+      rows.push(`| ${mesh} | ${Number(tris).toLocaleString('en')} | ${lights} | ${name} | ${f(r.medianMs, 1)} | ${f(r.p10Ms, 1)}–${f(r.p90Ms, 1)} | ${iv(r.fill, r.medianMs / fill.medianMs)} | ${three ? iv(r.three, r.medianMs / three.medianMs) : '–'} | ${r.gpuMs != null ? f(r.gpuMs, 1) : '–'} | ${iv(r.gpuFill)} | ${e(r.maxError255)} | ${e(r.meanError255)} |`);
+      const toFill = r.fill?.median ?? r.medianMs / fill.medianMs;
+      if (r.meanError255 !== null && r.mesh === 'sphere') points.push({ time: toFill, error: Math.max(r.meanError255, 1e-6), label: `${name}, ${lights} L, ${Number(tris) / 1000}k`, method: name });
     }
+    // the targets of issue 16, on the 200k-triangle meshes, judged by the interval's upper bound
     const phong = rs.find((r) => r.method === 'phong' && r.program === 'specialised')!;
-    if (Number(tris) >= 190_000 && mesh === 'sphere') {
-      const limit = lights === '1' ? 1.3 : lights === '5' ? 1.6 : 4;
-      const ratio = phong.medianMs / fill.medianMs;
-      targets.push(`| Phong / fill, ${lights} light${lights === '1' ? '' : 's'} (${mesh}, ${Number(tris).toLocaleString('en')} triangles) | ≤ ${limit} | ${f(ratio)} | ${ratio <= limit ? 'met' : 'not met'} |`);
-      if (three && lights !== '1') {
-        const r3 = phong.medianMs / three.medianMs;
-        targets.push(`| Phong / three.js MeshPhongMaterial, ${lights} lights | < 1 | ${f(r3)} | ${r3 < 1 ? 'met' : 'not met'} |`);
+    if (Number(tris) >= 190_000) {
+      const limit = lights === '1' ? 1.8 : lights === '5' ? 2.6 : 4.5;
+      const toFill = phong.fill ?? { median: phong.medianMs / fill.medianMs, lo: NaN, hi: phong.medianMs / fill.medianMs };
+      targets.push(`| Phong / fill, ${lights} light${lights === '1' ? '' : 's'} (${mesh}, ${Number(tris).toLocaleString('en')} triangles) | ≤ ${limit} | ${iv(phong.fill, toFill.median)} | ${toFill.hi <= limit ? 'met' : 'not met'} |`);
+      if (three) {
+        const toThree = phong.three ?? { median: phong.medianMs / three.medianMs, lo: NaN, hi: phong.medianMs / three.medianMs };
+        targets.push(`| Phong / three.js MeshPhongMaterial, ${lights} light${lights === '1' ? '' : 's'} (${mesh}) | ≤ 0.85 | ${iv(phong.three, toThree.median)} | ${toThree.hi <= 0.85 ? 'met' : 'not met'} |`);
       }
     }
   }
@@ -89,14 +101,24 @@ export function writeReport(run: Run, quick: boolean): void {
     targets.push(`| … with no allocation per evaluation (garbage collections during 10^7 terms) | 0 | ${st.cpu.gcDuringLoop} | ${st.cpu.gcDuringLoop <= 1 ? 'met' : 'not met: see docs/accuracy.md'} |`);
   }
   const kb = run.bundle.jsGzip / 1024;
-  targets.push(`| built JavaScript, gzip (KaTeX included, fonts apart) | ≤ 250 KB | ${f(kb, 1)} KB | ${kb <= 250 ? 'met' : 'not met'} |`);
+  if (run.bundle.firstScreenGzip !== undefined) {
+    const first = run.bundle.firstScreenGzip / 1024;
+    targets.push(`| JavaScript the first screen loads, gzip (KaTeX included, fonts apart) | ≤ 150 KB | ${f(first, 1)} KB (all chunks, loaded on demand: ${f(kb, 1)} KB) | ${first <= 150 ? 'met' : 'not met'} |`);
+  } else {
+    targets.push(`| built JavaScript, gzip (KaTeX included, fonts apart) | ≤ 250 KB | ${f(kb, 1)} KB | ${kb <= 250 ? 'met' : 'not met'} |`);
+  }
 
   const skips: string[] = [];
+  const random = rng(1);
   for (const v of ['blackLight', 'noSpecular', 'noAmbient'] as const) {
-    const s = run.results.find((r) => r.variation === v && r.program === 'specialised');
-    const g = run.results.find((r) => r.variation === v && r.program === 'generic');
-    if (s && g) skips.push(`| ${v === 'blackLight' ? 'one of 5 lights black' : v === 'noSpecular' ? 'k_s = 0' : 'I_a = 0'} | ${f(s.medianMs, 1)} | ${f(g.medianMs, 1)} | ${f(s.medianMs / g.medianMs)} |`);
+    const s = run.results.find((r) => r.variation === v && r.method === 'phong' && r.program === 'specialised');
+    const g = run.results.find((r) => r.variation === v && r.method === 'phong' && r.program === 'generic');
+    // measured in the same rounds: the ratio of each round, with its interval
+    const ratio = s?.roundsMs && g?.roundsMs ? ratioInterval(s.roundsMs, g.roundsMs, random) : null;
+    if (s && g) skips.push(`| ${v === 'blackLight' ? 'one of 5 lights black' : v === 'noSpecular' ? 'k_s = 0' : 'I_a = 0'} | ${f(s.medianMs, 1)} | ${f(g.medianMs, 1)} | ${iv(ratio, s.medianMs / g.medianMs)} |`);
   }
+  const spread = run.spread ? run.spread.filter((x) => /\s(phong|three-phong)\/specialised$/.test(x.key)).map((x) =>
+    `| ${x.key.replace(/\/specialised$/, '')} | ${x.fill.map((v) => (v === null ? '–' : f(v))).join(', ')} | ${x.three.map((v) => (v === null ? '–' : f(v))).join(', ')} |`) : [];
 
   // the chart: error (log) against time relative to the fill
   const front = paretoFront(points);
@@ -144,7 +166,7 @@ ${legendMarkers}${legend}
     const methods = ['flat', 'gouraud', 'phong', 'blinn'] as const;
     const summary = methods.map((m) => {
       const rs = run.results.filter((r) => r.method === m && r.program === 'specialised' && !r.variation);
-      const ratios = rs.map((r) => r.medianMs / run.results.find((q) => q.method === 'fill' && q.mesh === r.mesh && q.triangles === r.triangles && q.lights === r.lights)!.medianMs);
+      const ratios = rs.map((r) => r.fill?.median ?? r.medianMs / run.results.find((q) => q.method === 'fill' && q.mesh === r.mesh && q.triangles === r.triangles && q.lights === r.lights)!.medianMs);
       return { method: m, timeToFill: ratios.reduce((a, b) => a + b, 0) / ratios.length, maxError255: Math.max(...rs.map((r) => r.maxError255 ?? Infinity)) };
     });
     writeFileSync('src/gl/quality-table.json', `${JSON.stringify({ date: run.date, rows: summary }, null, 1)}\n`);
@@ -154,11 +176,17 @@ ${legendMarkers}${legend}
 
 Measured by \`npm run bench\` on ${run.date.slice(0, 10)} in headless Chromium with SwiftShader
 (software WebGL2, no GPU), ${run.width}×${run.height}, in one run; every figure below is a ratio
-within that run. Frame times are the median (and the 10th–90th percentile) over the frames after a
-warm-up, each frame synchronised with a 1-pixel \`readPixels\`. Errors are against the float64
-reference on interior pixels, from the renderer's G-buffer at 320×180.${quick ? '\n\n**This is a quick run (`--quick`): fewer scenes and frames.**' : ''}
+within that run. The methods of one mesh and light count are interleaved: after a warm-up round,
+${run.rounds ?? '–'} rounds, in each of which every method draws ${run.frames ?? '–'} frames (after one untimed frame) in an order
+shuffled per round, each frame synchronised with a 1-pixel \`readPixels\`. A method's time is the median
+over the rounds of its round's median (p10–p90 over the rounds); a ratio is the median of the ratios
+taken within each round, with its 95 % bootstrap interval over the rounds in brackets, so that a
+slower or faster stretch of the machine falls on both sides of the ratio. GPU time comes from
+\`EXT_disjoint_timer_query_webgl2\`, which SwiftShader implements. A target counts as met when the
+interval's upper end meets it. Errors are against the float64 reference on interior pixels, from the
+renderer's G-buffer at 320×180.${quick ? '\n\n**This is a quick run (`--quick`): fewer scenes, rounds and frames.**' : ''}
 
-Rerun: \`npm run bench\` (about ten minutes here), or \`npm run bench -- --quick\`. Raw numbers:
+Rerun: \`npm run bench\` (add \`-- --repeat 3\` for the spread between whole runs), or \`npm run bench -- --quick\`. Raw numbers:
 \`bench/results/${quick ? 'quick' : 'latest'}.json\`.
 
 ![error against run time](../bench/results/${quick ? 'quick' : 'pareto'}.svg)
@@ -179,9 +207,18 @@ ${skips.join('\n')}
 
 ## All measurements
 
-| mesh | triangles | lights | method | median ms | p10–p90 | / fill | / three.js | max error (1/255) | mean error (1/255) |
-|---|---|---|---|---|---|---|---|---|---|
+| mesh | triangles | lights | method | median ms | p10–p90 | / fill | / three.js | GPU ms | GPU / fill | max error (1/255) | mean error (1/255) |
+|---|---|---|---|---|---|---|---|---|---|---|---|
 ${rows.join('\n')}
+${spread.length ? `
+### Between whole runs (\`--repeat ${run.repeat}\`)
+
+Per-fragment Phong and three.js, their median ratio in each run:
+
+| case | / fill, run by run | / three.js, run by run |
+|---|---|---|
+${spread.join('\n')}
+` : ''}
 
 ## Why some targets are out of reach here, and what would get there
 

@@ -1,7 +1,9 @@
 /**
  * `npm run bench`: runs the benchmark page in headless Chromium and writes
  * bench/results/latest.json, bench/results/pareto.svg and docs/performance.md.
- * `npm run bench -- --quick` runs a smaller set (for a first look).
+ * `npm run bench -- --quick` runs a smaller set (for a first look); `--repeat N`
+ * repeats the whole browser part N times and reports the spread between runs;
+ * `--no-cli` leaves out the command line's part (bench/cli.ts), `--no-large` its 10⁶-point run.
  * All figures are ratios measured in this one run on this machine.
  */
 import { chromium } from '@playwright/test';
@@ -12,7 +14,8 @@ import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 import { createServer } from 'vite';
 import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
-import type { BenchCase, BenchResult } from './bench';
+import type { BenchCase, BenchResult, RoundSample } from './bench';
+import { median, quantile, ratioInterval, rng, shuffle } from './stats';
 import { replaceSection, writeReport } from './report';
 
 const quick = process.argv.includes('--quick');
@@ -29,32 +32,88 @@ page.on('pageerror', (e) => console.error('page error:', e.message));
 await page.goto(`http://127.0.0.1:${address.port}/bench/bench.html`);
 await page.waitForFunction(() => document.title === 'bench ready');
 
-const frames = quick ? 6 : 15, warmup = quick ? 2 : 4;
-const cases: BenchCase[] = [];
+// interleaved: in every round each method of a group (one mesh, one light count) draws its frames once, in an
+// order shuffled per round; ratios are taken within a round and summarised over the rounds
+// (7 rounds: the issue's minimum; 3 frames a round: a round's median is robust to one slow frame)
+const frames = 3, warmup = 1;
+const rounds = 7, warmupRounds = 1;
+const repeat = Math.max(1, Number(process.argv[process.argv.indexOf('--repeat') + 1]) || 1);
+const groups: BenchCase[][] = [];
 const meshes: Array<[BenchCase['mesh'], number]> = quick ? [['sphere', 200_000]] : [['sphere', 20_000], ['sphere', 200_000], ['torus', 200_000], ['teapot', 200_000]];
 const lightCounts = tiny ? [5] : quick ? [1, 5] : [1, 5, 16];
 for (const [mesh, triangles] of meshes) {
   for (const lights of lightCounts) {
+    const group: BenchCase[] = [];
     for (const method of tiny ? ['fill', 'phong', 'phong-naive', 'phong-cull', 'three-phong'] as const : ['fill', 'flat', 'gouraud', 'phong', 'phong-naive', 'phong-cull', 'blinn', 'three-phong'] as const) {
-      cases.push({ mesh, triangles, lights, method, program: 'specialised', frames, warmup, width, height });
+      group.push({ mesh, triangles, lights, method, program: 'specialised', frames, warmup, width, height });
     }
-    cases.push({ mesh, triangles, lights, method: 'phong', program: 'generic', frames, warmup, width, height });
+    group.push({ mesh, triangles, lights, method: 'phong', program: 'generic', frames, warmup, width, height });
+    groups.push(group);
   }
 }
-// what the specialised variant skips: a black light, k_s = 0, I_a = 0 (5 lights, 200k sphere)
-for (const variation of tiny ? [] : ['blackLight', 'noSpecular', 'noAmbient'] as const) {
-  for (const program of ['specialised', 'generic'] as const) {
-    cases.push({ mesh: 'sphere', triangles: 200_000, lights: 5, method: 'phong', program, variation, frames, warmup, width, height });
+// what the specialised variant skips: a black light, k_s = 0, I_a = 0 (5 lights, 200k sphere), specialised and generic in the same rounds
+if (!tiny) {
+  const group: BenchCase[] = [];
+  for (const variation of ['blackLight', 'noSpecular', 'noAmbient'] as const) {
+    for (const program of ['specialised', 'generic'] as const) {
+      group.push({ mesh: 'sphere', triangles: 200_000, lights: 5, method: 'phong', program, variation, frames, warmup, width, height });
+    }
   }
+  groups.push(group);
 }
 
-const results: BenchResult[] = [];
-for (const [i, c] of cases.entries()) {
-  const r = await page.evaluate((cc) => (window as unknown as { bench: { runCase(c: BenchCase): BenchResult } }).bench.runCase(cc), c);
-  results.push(r);
-  console.log(`${i + 1}/${cases.length} ${c.mesh} ${r.actualTriangles} tris, ${c.lights} lights, ${c.method}/${c.program}${c.variation ? `/${c.variation}` : ''}: ${r.medianMs.toFixed(1)} ms` +
-    (r.maxError255 !== null ? `, error max ${r.maxError255.toExponential(2)}/255` : ''));
+type Bench = {
+  sampleCase(c: BenchCase): Promise<RoundSample>;
+  errorOfCase(c: BenchCase): { max: number; mean: number } | null;
+  trianglesOf(c: BenchCase): number;
+};
+const label = (c: BenchCase) => `${c.mesh} ${c.triangles / 1000}k ${c.lights} L ${c.method}/${c.program}${c.variation ? `/${c.variation}` : ''}`;
+
+/** One whole run: every group's rounds, then each method's error once (not timed). */
+async function measure(run: number): Promise<BenchResult[]> {
+  const random = rng(20261216 + run);
+  const results: BenchResult[] = [];
+  for (const [g, group] of groups.entries()) {
+    const wall = group.map(() => [] as number[]);
+    const gpu = group.map(() => [] as Array<number | null>);
+    for (let r = 0; r < warmupRounds + rounds; r++) {
+      for (const i of shuffle(group.map((_, k) => k), random)) {
+        const sample = await page.evaluate((cc) => (window as unknown as { bench: Bench }).bench.sampleCase(cc), group[i]);
+        if (r >= warmupRounds) {
+          wall[i].push(sample.wallMs);
+          gpu[i].push(sample.gpuMs);
+        }
+      }
+    }
+    const fillIndex = group.findIndex((c) => c.method === 'fill');
+    const threeIndex = group.findIndex((c) => c.method === 'three-phong');
+    const gpuOf = (i: number) => (gpu[i].every((x) => x !== null) ? (gpu[i] as number[]) : null);
+    for (const [i, c] of group.entries()) {
+      const error = await page.evaluate((cc) => (window as unknown as { bench: Bench }).bench.errorOfCase(cc), c);
+      const actualTriangles = await page.evaluate((cc) => (window as unknown as { bench: Bench }).bench.trianglesOf(cc), c);
+      const gi = gpuOf(i), gf = fillIndex >= 0 ? gpuOf(fillIndex) : null;
+      const res: BenchResult = {
+        ...c, actualTriangles, medianMs: median(wall[i]), p10Ms: quantile(wall[i], 0.1), p90Ms: quantile(wall[i], 0.9),
+        maxError255: error?.max ?? null, meanError255: error?.mean ?? null, roundsMs: wall[i],
+        gpuMs: gi ? median(gi) : null,
+        fill: fillIndex >= 0 ? ratioInterval(wall[i], wall[fillIndex], random) : undefined,
+        three: threeIndex >= 0 ? ratioInterval(wall[i], wall[threeIndex], random) : undefined,
+        gpuFill: gi && gf ? ratioInterval(gi, gf, random) : null,
+      };
+      results.push(res);
+      const iv = (x?: { median: number; lo: number; hi: number } | null) => (x ? `${x.median.toFixed(2)} [${x.lo.toFixed(2)}, ${x.hi.toFixed(2)}]` : '–');
+      console.log(`run ${run + 1}/${repeat}, group ${g + 1}/${groups.length}: ${label(c)}: ${res.medianMs.toFixed(1)} ms (GPU ${res.gpuMs?.toFixed(1) ?? '–'}), / fill ${iv(res.fill)}, / three.js ${iv(res.three)}` +
+        (res.maxError255 !== null ? `, error max ${res.maxError255.toExponential(2)}/255` : ''));
+    }
+  }
+  return results;
 }
+
+const runs: BenchResult[][] = [];
+for (let k = 0; k < repeat; k++) runs.push(await measure(k));
+const results = runs[runs.length - 1];
+/** Across whole runs (--repeat): each method's ratio to the fill and to three.js, run by run. */
+const spread = repeat > 1 ? results.map((r, i) => ({ key: label(r), fill: runs.map((rs) => rs[i].fill?.median ?? null), three: runs.map((rs) => rs[i].three?.median ?? null) })) : null;
 const lightChange = await page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<unknown> } }).bench.lightChange(c),
   { mesh: 'sphere', triangles: 200_000, lights: 5, frames, warmup, width, height });
 console.log('light-count change:', lightChange);
@@ -71,14 +130,18 @@ for (const f of readdirSync(join(dist, 'assets'))) {
   jsRaw += statSync(join(dist, 'assets', f)).size;
   jsGzip += gzipSync(data, { level: 9 }).length;
 }
+// what the first screen loads: the entry script of index.html (the shader lab, the panels and the import worker come later)
+const entry = /<script type="module"[^>]*src="\.\/(assets\/[^"]+\.js)"/.exec(readFileSync(join(dist, 'index.html'), 'utf8'))?.[1];
+const firstScreenGzip = entry ? gzipSync(readFileSync(join(dist, entry)), { level: 9 }).length : NaN;
 
-const run = { date: new Date().toISOString(), quick, width, height, userAgent: await (async () => 'headless Chromium, SwiftShader')(), results, lightChange, bundle: { jsRaw, jsGzip } };
+const run = { date: new Date().toISOString(), quick, width, height, userAgent: 'headless Chromium, SwiftShader', rounds, frames, repeat, results, spread, lightChange, bundle: { jsRaw, jsGzip, firstScreenGzip } };
 mkdirSync('bench/results', { recursive: true });
 writeFileSync(`bench/results/${quick ? 'quick' : 'latest'}.json`, `${JSON.stringify(run, null, 1)}\n`);
 writeReport(run, quick);
-console.log('wrote bench/results and docs/performance.md');
+console.log(quick ? 'wrote bench/results (quick.json, quick.md, quick.svg)' : 'wrote bench/results and docs/performance.md');
 
-// the command line's scaling with points and lights (bench/cli.ts)
+// the command line's scaling with points and lights (bench/cli.ts); --no-cli keeps the last measurement
+if (process.argv.includes('--no-cli')) process.exit(0);
 const { cliBench, cliSection } = await import('./cli');
 const cli = { date: new Date().toISOString(), ...(await cliBench(quick)) };
 if (!quick) {

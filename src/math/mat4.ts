@@ -55,16 +55,21 @@ export function transformDirection(out: Vec3, m: ReadonlyMat4, v: ReadonlyVec3):
 }
 
 /**
- * out = M^T · v for the upper 3×3 of M: the object-space normal that M's
- * normal matrix (M^T)^-1 turns back into a multiple of the world normal v.
+ * out = M^T · v for the upper 3×3 of M. Two readings: the object-space
+ * normal that M's normal matrix (M^T)^-1 turns back into a multiple of the
+ * world normal v (objectNormalFromWorld), and for a rigid M (View) the
+ * inverse of M on directions.
  */
-export function objectNormalFromWorld(out: Vec3, m: ReadonlyMat4, v: ReadonlyVec3): Vec3 {
+export function transformDirectionTransposed(out: Vec3, m: ReadonlyMat4, v: ReadonlyVec3): Vec3 {
   const x = v[0], y = v[1], z = v[2];
   out[0] = m[0] * x + m[1] * y + m[2] * z;
   out[1] = m[4] * x + m[5] * y + m[6] * z;
   out[2] = m[8] * x + m[9] * y + m[10] * z;
   return out;
 }
+
+/** The object-space normal that M's normal matrix (M^T)^-1 turns back into a multiple of the world normal v: M^T · v. */
+export const objectNormalFromWorld = transformDirectionTransposed;
 
 /** out = m · v for a column-major 3×3 matrix. */
 export function mat3TransformVec3(out: Vec3, m: ReadonlyMat3, v: ReadonlyVec3): Vec3 {

@@ -12,7 +12,7 @@
  * so there is one copy of the pipeline to read and to change.
  */
 import type { CameraLight } from '../math/lighting';
-import { lookAt, mat4Identity, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformPoint, type Mat3, type Mat4, type ReadonlyMat4 } from '../math/mat4';
+import { lookAt, mat4Identity, mat4Multiply, normalMatrixDirection, normalMatrixWithLength, transformDirectionTransposed, transformPoint, type Mat3, type Mat4, type ReadonlyMat4 } from '../math/mat4';
 import type { ReadonlyVec3, Vec3 } from '../math/vec3';
 
 /** Where a camera is and where it looks: the scene's camera, the observer, the shader lab's eye. */
@@ -76,11 +76,7 @@ export function lightsToCamera(view: ReadonlyMat4, lights: readonly WorldLight[]
  * transpose of View's rotation (View is rigid, so that is its inverse).
  */
 export function directionToWorld(out: Vec3, view: ReadonlyMat4, d: ReadonlyVec3): Vec3 {
-  const x = d[0], y = d[1], z = d[2];
-  out[0] = view[0] * x + view[1] * y + view[2] * z;
-  out[1] = view[4] * x + view[5] * y + view[6] * z;
-  out[2] = view[8] * x + view[9] * y + view[10] * z;
-  return out;
+  return transformDirectionTransposed(out, view, d);
 }
 
 /** The camera's axes in world coordinates (the rows of View's rotation): x right, y up, z back (it looks down −z). */
