@@ -108,3 +108,34 @@ export function drawGeometry(gl: WebGL2RenderingContext, g: Geometry): void {
   else gl.drawArrays(g.mode, 0, g.count);
   gl.bindVertexArray(null);
 }
+
+/**
+ * The vertex arrays of the mesh on screen, made when first drawn: smooth
+ * (Gouraud and Phong), flat, and the hedgehog's lines. Replacing the mesh
+ * releases them; a lost context forgets them (they went with it).
+ */
+export class MeshBuffers {
+  private smooth: Geometry | null = null;
+  private flat: Geometry | null = null;
+  private hedgehog: Geometry | null = null;
+
+  constructor(readonly mesh: Mesh) {}
+
+  forShading(gl: WebGL2RenderingContext, shading: 'flat' | 'gouraud' | 'phong'): Geometry {
+    if (shading === 'flat') return (this.flat ??= flatGeometry(gl, this.mesh));
+    return (this.smooth ??= smoothGeometry(gl, this.mesh));
+  }
+
+  lines(gl: WebGL2RenderingContext): Geometry {
+    return (this.hedgehog ??= hedgehogGeometry(gl, this.mesh));
+  }
+
+  release(gl: WebGL2RenderingContext): void {
+    for (const g of [this.smooth, this.flat, this.hedgehog]) deleteGeometry(gl, g);
+    this.forget();
+  }
+
+  forget(): void {
+    this.smooth = this.flat = this.hedgehog = null;
+  }
+}

@@ -2,9 +2,15 @@
  * The shader lab's own WebGL2 context: it compiles the student's functions
  * inside the fixed template and renders them into float targets. Being a
  * separate context, a broken or lost one never touches the main view.
+ * Its vertex array and float targets are made by the renderer's code
+ * (geometry.ts, float-targets.ts); its compile is its own, because it maps
+ * the driver's messages to the student's lines and must not wait for the
+ * renderer's parallel compile.
  */
 import { mat4 as glMat4 } from 'gl-matrix';
 import { uvSphere } from '../mesh/sphere';
+import { bindAndClear, createFloatTargets, floatTargetsAvailable, readFloatTarget, type FloatTargets } from './float-targets';
+import { drawGeometry, smoothGeometry, type Geometry } from './geometry';
 import labVert from '../../shaders/lab.vert.glsl?raw';
 import labFrag from '../../shaders/lab.frag.glsl?raw';
 
@@ -55,9 +61,8 @@ export interface LabImages {
 export class ShaderLabGL {
   readonly canvas: HTMLCanvasElement;
   gl: WebGL2RenderingContext;
-  private vao: WebGLVertexArrayObject | null = null;
-  private count = 0;
-  private targets: { fbo: WebGLFramebuffer; textures: WebGLTexture[]; depth: WebGLRenderbuffer } | null = null;
+  private sphere: Geometry | null = null;
+  private targets: FloatTargets | null = null;
   lost = false;
   /** float render targets (EXT_color_buffer_float): without them a shader compiles but cannot be graded */
   floatTargets = true;
@@ -69,18 +74,18 @@ export class ShaderLabGL {
     const gl = this.canvas.getContext('webgl2');
     if (!gl) throw new Error('WebGL2 is not available');
     this.gl = gl;
-    this.floatTargets = gl.getExtension('EXT_color_buffer_float') !== null;
+    this.floatTargets = floatTargetsAvailable(gl);
     this.canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
       this.lost = true;
     });
     this.canvas.addEventListener('webglcontextrestored', () => {
       this.lost = false;
-      this.vao = null;
+      this.sphere = null;
       this.targets = null;
       // extensions belong to the context: a restored one has none enabled, and its float targets
       // would be incomplete (a correct shader graded as wrong with a maximum error of 0)
-      this.floatTargets = gl.getExtension('EXT_color_buffer_float') !== null;
+      this.floatTargets = floatTargetsAvailable(gl);
     });
   }
 
@@ -131,46 +136,11 @@ export class ShaderLabGL {
   render(program: WebGLProgram, frame: LabFrame): LabImages {
     const gl = this.gl;
     const n = this.size;
-    if (!this.vao) {
-      // coarse on purpose: interpolated normals then fall visibly short of unit length,
-      // so forgetting to normalise them shows
-      const mesh = uvSphere(20, 10);
-      this.vao = gl.createVertexArray()!;
-      gl.bindVertexArray(this.vao);
-      for (const [slot, data] of [[0, mesh.positions], [1, mesh.normals]] as const) {
-        const b = gl.createBuffer()!;
-        gl.bindBuffer(gl.ARRAY_BUFFER, b);
-        gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-        gl.enableVertexAttribArray(slot);
-        gl.vertexAttribPointer(slot, 3, gl.FLOAT, false, 0, 0);
-      }
-      const ib = gl.createBuffer()!;
-      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
-      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
-      gl.bindVertexArray(null);
-      this.count = mesh.indices.length;
-    }
-    if (!this.targets) {
-      const fbo = gl.createFramebuffer()!;
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      const textures = [0, 1, 2, 3].map((i) => {
-        const t = gl.createTexture()!;
-        gl.bindTexture(gl.TEXTURE_2D, t);
-        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, n, n);
-        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, t, 0);
-        return t;
-      });
-      const depth = gl.createRenderbuffer()!;
-      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, n, n);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-      this.targets = { fbo, textures, depth };
-    }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.targets.fbo);
-    gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1, gl.COLOR_ATTACHMENT2, gl.COLOR_ATTACHMENT3]);
-    gl.viewport(0, 0, n, n);
-    for (let i = 0; i < 4; i++) gl.clearBufferfv(gl.COLOR, i, [0, 0, 0, 0]);
-    gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
+    // coarse on purpose: interpolated normals then fall visibly short of unit length,
+    // so forgetting to normalise them shows
+    this.sphere ??= smoothGeometry(gl, uvSphere(20, 10));
+    this.targets ??= createFloatTargets(gl, n, n, 4);
+    bindAndClear(gl, this.targets);
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
     gl.useProgram(program);
@@ -193,16 +163,9 @@ export class ShaderLabGL {
     gl.uniform3fv(u('u_Id[0]'), pad(lights.map((l) => l.Id)));
     gl.uniform3fv(u('u_Is[0]'), pad(lights.map((l) => l.Is)));
     gl.uniform3fv(u('u_attenuation[0]'), pad(lights.map((l) => l.attenuation)));
-    gl.bindVertexArray(this.vao);
-    gl.drawElements(gl.TRIANGLES, this.count, gl.UNSIGNED_INT, 0);
-    gl.bindVertexArray(null);
-    const read = (i: number) => {
-      const out = new Float32Array(n * n * 4);
-      gl.readBuffer(gl.COLOR_ATTACHMENT0 + i);
-      gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, out);
-      return out;
-    };
-    const images = { width: n, height: n, color: read(0), position: read(1), normal: read(2), object: read(3) };
+    drawGeometry(gl, this.sphere);
+    const [color, position, normal, object] = [0, 1, 2, 3].map((i) => readFloatTarget(gl, this.targets!, i));
+    const images = { width: n, height: n, color, position, normal, object };
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     return images;
   }

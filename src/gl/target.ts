@@ -1,7 +1,7 @@
 /**
  * An 8-bit RGBA render target, with a depth buffer when something is drawn
  * into it (not when it only keeps a copy): the reduced-resolution frames, the
- * kept camera inset and the side-by-side comparison use it.
+ * kept camera inset (KeptImage) and the side-by-side comparison use it.
  */
 export interface Target {
   fbo: WebGLFramebuffer;
@@ -31,4 +31,55 @@ export function deleteTarget(gl: WebGL2RenderingContext, t: Target): void {
   gl.deleteFramebuffer(t.fbo);
   gl.deleteRenderbuffer(t.color);
   if (t.depth) gl.deleteRenderbuffer(t.depth);
+}
+
+/**
+ * A rectangle of the drawn image kept under a key, to be copied back
+ * instead of drawn again while the key stays the same (the camera inset
+ * during an orbit drag: only the observer moves, the camera's image does not).
+ */
+export class KeptImage {
+  private kept: (Target & { key: string }) | null = null;
+  /** frames whose rectangle came from the copy (tests) */
+  reuses = 0;
+
+  /** Copies the kept rectangle into `into` at `rect` when it was kept under `key`; false when it was not. */
+  restore(gl: WebGL2RenderingContext, key: string, rect: Rect, into: WebGLFramebuffer | null): boolean {
+    const k = this.kept;
+    if (!key || !k || k.key !== key) return false;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, k.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, into);
+    gl.blitFramebuffer(0, 0, rect.width, rect.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, into);
+    this.reuses++;
+    return true;
+  }
+
+  /** Keeps `rect` of the canvas under `key`. */
+  keep(gl: WebGL2RenderingContext, key: string, rect: Rect): void {
+    if (this.kept && (this.kept.width !== rect.width || this.kept.height !== rect.height)) this.release(gl);
+    this.kept ??= { ...createTarget(gl, rect.width, rect.height, false), key: '' };
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, this.kept.fbo);
+    gl.blitFramebuffer(rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, 0, 0, rect.width, rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.kept.key = key;
+  }
+
+  release(gl: WebGL2RenderingContext): void {
+    if (this.kept) deleteTarget(gl, this.kept);
+    this.kept = null;
+  }
+
+  /** After a context loss: the copy went with the context. */
+  forget(): void {
+    this.kept = null;
+  }
+}
+
+export interface Rect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
 }

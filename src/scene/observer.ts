@@ -126,3 +126,27 @@ export function zoomDistance(distance: number, factor: number, target: readonly 
   // beside the mesh, the eye may come near the target, but not onto it
   return Math.max(wanted, Math.min(distance, Math.max(nearest, radius * zoomMargin)));
 }
+
+/**
+ * Turns an eye around its target: yaw about the up vector, pitch towards it
+ * (kept within ±89°), at the same distance. Writes the new eye into `out`.
+ */
+export function orbitEye(out: XYZ, camera: ViewCamera, yaw: number, pitch: number): XYZ {
+  const { eye, target, up } = camera;
+  const u: Vec3 = [0, 0, 0];
+  normalize(u, up);
+  const off = [eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]];
+  const r = Math.hypot(off[0], off[1], off[2]);
+  // basis: u up, a and b spanning the horizontal plane
+  const ref: Vec3 = Math.abs(u[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+  const a: Vec3 = [0, 0, 0], b: Vec3 = [0, 0, 0];
+  normalize(a, cross(a, u, ref));
+  cross(b, a, u);
+  const h = dot(off as Vec3, u), x = dot(off as Vec3, a), y = dot(off as Vec3, b);
+  let theta = Math.atan2(y, x) + yaw;
+  const phi = Math.max(-1.553, Math.min(1.553, Math.asin(Math.max(-1, Math.min(1, h / r))) + pitch));
+  if (!Number.isFinite(theta)) theta = 0;
+  const ch = Math.cos(phi), sh = Math.sin(phi);
+  for (let k = 0; k < 3; k++) out[k] = target[k] + r * (ch * (Math.cos(theta) * a[k] + Math.sin(theta) * b[k]) + sh * u[k]);
+  return out;
+}

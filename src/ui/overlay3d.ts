@@ -14,6 +14,17 @@ import { enabledIndex, type AppState, type Store } from './state';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
+/** A vector drawn at the point: its direction (unit, world), label, colour class and drawn length. */
+interface Arrow {
+  dir: Vec3;
+  label: string;
+  cls: string;
+  dash?: string;
+  /** the tip can be dragged */
+  handle?: 'N' | 'L';
+  length: number;
+}
+
 /** What the overlay needs of its view. */
 export interface OverlayHost {
   readonly canvas: HTMLCanvasElement;
@@ -63,9 +74,50 @@ export class Overlay3D {
     const w = worldVectors({ camera: s.camera, model: s.model, lights: enabled.map(({ l }) => l) }, s.point);
     const P = w.P;
     const len = this.arrowLength(s, P);
+    const arrows = this.arrows(s, w, enabled, len);
+    const p0 = proj(P);
+    // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
+    const eyeAt = observer ? this.drawEye(s, proj, len, P) : null;
+    if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
+    const gizmoAt = s.lights.map((l) => (s.render.gizmos && l.enabled ? proj(l.position) : null));
+    for (const q of gizmoAt) if (q) labels.block(q[0], q[1], 8);
+    if (p0) {
+      labels.block(p0[0], p0[1], 9);
+      const tips = arrows.map((a) => (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0 ? null : proj([P[0] + a.dir[0] * a.length, P[1] + a.dir[1] * a.length, P[2] + a.dir[2] * a.length])));
+      for (const tip of tips) {
+        if (!tip) continue;
+        labels.block(tip[0], tip[1], 9);
+        labels.blockLine(p0, tip);
+      }
+      arrows.forEach((a, idx) => this.drawArrow(a, p0, tips[idx], labels));
+      const dot = document.createElementNS(SVG, 'circle');
+      dot.setAttribute('cx', String(p0[0]));
+      dot.setAttribute('cy', String(p0[1]));
+      dot.setAttribute('r', '5');
+      dot.classList.add('picked-point');
+      svg.append(dot);
+    }
+    this.drawAxes(s, proj, labels, len);
+    this.drawCaptions(s, r);
+    // light labels beside the gizmos (numbers, so colour is not the only cue)
+    if (s.render.gizmos) {
+      gizmoAt.forEach((q, i) => {
+        if (!q) return;
+        const text = labels.place(svg, String(i + 1), `light-label${i === s.selectedLight ? ' selected' : ''}`, null, q);
+        text?.setAttribute('data-light', String(i));
+      });
+    }
+    if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
+    this.drawInsetFrame(s);
+    return len;
+  }
+
+  /** N, V, then L_i and R_i of every enabled light (and H of the selected one in Blinn-Phong), with their drawn lengths. */
+  private arrows(s: AppState, w: ReturnType<typeof worldVectors>, enabled: ReadonlyArray<{ l: AppState['lights'][number]; i: number }>, len: number): Arrow[] {
+    const P = w.P;
     const eye = s.camera.eye;
     const eyeDistance = Math.hypot(eye[0] - P[0], eye[1] - P[1], eye[2] - P[2]);
-    const arrows: Array<{ dir: Vec3; label: string; cls: string; dash?: string; handle?: 'N' | 'L'; length: number }> = [
+    const arrows: Arrow[] = [
       { dir: w.N, label: 'N', cls: 'sym-N', handle: 'N', length: len },
       // V and L_i end before the eye and the light they point at
       { dir: w.V, label: 'V', cls: 'sym-V', dash: '2 3', length: Math.min(len, eyeDistance * 0.85) },
@@ -86,60 +138,45 @@ export class Overlay3D {
         if (normalize(H, H) > 0) arrows.push({ dir: H, label: many ? `H${s.selectedLight + 1}` : 'H', cls: 'sym-H', dash: '1 3', length: len });
       }
     }
-    const p0 = proj(P);
-    // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
-    const eyeAt = observer ? this.drawEye(s, proj, len, P) : null;
-    if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
-    const gizmoAt = s.lights.map((l) => (s.render.gizmos && l.enabled ? proj(l.position) : null));
-    for (const q of gizmoAt) if (q) labels.block(q[0], q[1], 8);
-    if (p0) {
-      labels.block(p0[0], p0[1], 9);
-      const tips = arrows.map((a) => (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0 ? null : proj([P[0] + a.dir[0] * a.length, P[1] + a.dir[1] * a.length, P[2] + a.dir[2] * a.length])));
-      for (const tip of tips) {
-        if (!tip) continue;
-        labels.block(tip[0], tip[1], 9);
-        labels.blockLine(p0, tip);
-      }
-      arrows.forEach((a, idx) => {
-        const tip = tips[idx];
-        if (!tip) return;
-        // a dark halo under each arrow keeps it readable on the highlight without hiding it
-        for (const cls of ['arrow-halo', 'arrow']) {
-          const line = document.createElementNS(SVG, 'line');
-          line.setAttribute('x1', String(p0[0]));
-          line.setAttribute('y1', String(p0[1]));
-          line.setAttribute('x2', String(tip[0]));
-          line.setAttribute('y2', String(tip[1]));
-          if (cls === 'arrow') {
-            line.setAttribute('marker-end', 'url(#arrowhead)');
-            line.classList.add('arrow', a.cls);
-            line.dataset.vector = a.label;
-            if (a.dash) line.setAttribute('stroke-dasharray', a.dash);
-          } else line.classList.add('arrow-halo');
-          svg.append(line);
-        }
-        labels.place(svg, a.label, `arrow-label ${a.cls}`, p0, tip);
-        if (a.handle) {
-          // the tip is a handle: drag it over the sphere of directions around the point
-          const h = document.createElementNS(SVG, 'circle');
-          h.setAttribute('cx', String(tip[0]));
-          h.setAttribute('cy', String(tip[1]));
-          h.setAttribute('r', '9');
-          h.classList.add('tip-handle', a.cls);
-          h.dataset.vector = a.handle;
-          h.addEventListener('pointerdown', (e) => this.host.beginHandleDrag(e, a.handle!, tip));
-          svg.append(h);
-        }
-      });
-      const dot = document.createElementNS(SVG, 'circle');
-      dot.setAttribute('cx', String(p0[0]));
-      dot.setAttribute('cy', String(p0[1]));
-      dot.setAttribute('r', '5');
-      dot.classList.add('picked-point');
-      svg.append(dot);
+    return arrows;
+  }
+
+  /** One arrow from the point to its tip: a halo, the arrow, its label, and a handle at the tip of N and the selected L. */
+  private drawArrow(a: Arrow, p0: [number, number], tip: [number, number] | null, labels: LabelPlacer): void {
+    const svg = this.svg;
+    if (!tip) return;
+    // a dark halo under each arrow keeps it readable on the highlight without hiding it
+    for (const cls of ['arrow-halo', 'arrow']) {
+      const line = document.createElementNS(SVG, 'line');
+      line.setAttribute('x1', String(p0[0]));
+      line.setAttribute('y1', String(p0[1]));
+      line.setAttribute('x2', String(tip[0]));
+      line.setAttribute('y2', String(tip[1]));
+      if (cls === 'arrow') {
+        line.setAttribute('marker-end', 'url(#arrowhead)');
+        line.classList.add('arrow', a.cls);
+        line.dataset.vector = a.label;
+        if (a.dash) line.setAttribute('stroke-dasharray', a.dash);
+      } else line.classList.add('arrow-halo');
+      svg.append(line);
     }
-    this.drawAxes(s, proj, labels, len);
-    // the side-by-side views: what each half shows, in words (not colour alone), and a divider
+    labels.place(svg, a.label, `arrow-label ${a.cls}`, p0, tip);
+    if (a.handle) {
+      // the tip is a handle: drag it over the sphere of directions around the point
+      const h = document.createElementNS(SVG, 'circle');
+      h.setAttribute('cx', String(tip[0]));
+      h.setAttribute('cy', String(tip[1]));
+      h.setAttribute('r', '9');
+      h.classList.add('tip-handle', a.cls);
+      h.dataset.vector = a.handle;
+      h.addEventListener('pointerdown', (e) => this.host.beginHandleDrag(e, a.handle!, tip));
+      svg.append(h);
+    }
+  }
+
+  /** The side-by-side views: what each half shows, in words (not colour alone), a divider, and the largest difference. */
+  private drawCaptions(s: AppState, r: { width: number; height: number }): void {
+    const svg = this.svg;
     if (s.render.compare !== 'none' && !s.render.splitNormals) {
       const left = s.render.shading === 'flat' ? 'Flat' : s.render.shading === 'gouraud' ? 'Gouraud' : 'Phong';
       const leftName = s.render.compare === 'blinn' ? (s.render.reflectionModel === 'blinn' ? 'Blinn-Phong' : 'Phong (R·V)') : left;
@@ -159,15 +196,11 @@ export class Overlay3D {
     if (s.render.splitNormals) {
       this.drawSplit(t(s.lang, 'view3d.splitWrong'), t(s.lang, 'view3d.splitRight'), r);
     }
-    // light labels beside the gizmos (numbers, so colour is not the only cue)
-    if (s.render.gizmos) {
-      gizmoAt.forEach((q, i) => {
-        if (!q) return;
-        const text = labels.place(svg, String(i + 1), `light-label${i === s.selectedLight ? ' selected' : ''}`, null, q);
-        text?.setAttribute('data-light', String(i));
-      });
-    }
-    if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
+  }
+
+  /** The frame and caption of the camera's own image, inset in the lower right. */
+  private drawInsetFrame(s: AppState): void {
+    const svg = this.svg;
     const inset = this.host.insetRect();
     if (inset) {
       const frame = document.createElementNS(SVG, 'rect');
@@ -183,7 +216,6 @@ export class Overlay3D {
       caption.textContent = t(s.lang, 'view3d.insetLabel');
       svg.append(frame, caption);
     }
-    return len;
   }
 
   /** The two captions of a side-by-side view and the line between its halves. */

@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { canvasDigest, settle } from './helpers';
 
-type Win = { phongLab: { view: { renderer: { frameBudgetMs: number; adaptiveReduction: boolean; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; interacting: (() => boolean) | null; draw(): void } } } };
+type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
 
 test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
@@ -16,8 +16,8 @@ test('a drag draws reduced frames when full ones are too slow, then one full fra
   // SwiftShader here may or may not be over the budget: every full frame counts as too slow for this test
   await page.evaluate(() => {
     const r = (window as unknown as Win).phongLab.view.renderer;
-    r.frameBudgetMs = -1;
-    r.adaptiveReduction = false;
+    r.refinement.frameBudgetMs = -1;
+    r.refinement.adaptiveReduction = false;
   });
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   const x = box.x + 20, y = box.y + box.height - 30;
@@ -46,7 +46,7 @@ test('a drag draws reduced frames when full ones are too slow, then one full fra
   // the same frame drawn without any interaction, on this page and on a fresh one opened with the same state
   await page.evaluate(() => {
     const r = (window as unknown as Win).phongLab.view.renderer;
-    r.interacting = null;
+    r.refinement.interacting = null;
     r.draw();
   });
   expect(await canvasDigest(page)).toBe(after);
@@ -68,8 +68,8 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   const drag = async (budget: number) => {
     await page.evaluate((b) => {
       const r = (window as unknown as Win).phongLab.view.renderer;
-      r.frameBudgetMs = b;
-      r.adaptiveReduction = false;
+      r.refinement.frameBudgetMs = b;
+      r.refinement.adaptiveReduction = false;
     }, budget);
     const before = (await stats(page)).reducedFrames;
     await page.mouse.move(box.x + 20, box.y + box.height - 30);
@@ -116,8 +116,8 @@ test('an orbit drag reuses the camera inset instead of drawing the mesh again, a
   const reused = await canvasDigest(page);
   // the same frame with the inset drawn anew: identical
   await page.evaluate(() => {
-    const r = (window as unknown as { phongLab: { view: { renderer: { insetCache: unknown; draw(): void } } } }).phongLab.view.renderer;
-    (r as unknown as { releaseInsetCache(): void }).releaseInsetCache();
+    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; insetImage: { release(gl: WebGL2RenderingContext): void }; draw(): void } } } }).phongLab.view.renderer;
+    r.insetImage.release(r.gl);
     r.draw();
   });
   expect(await canvasDigest(page)).toBe(reused);

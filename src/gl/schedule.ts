@@ -1,0 +1,188 @@
+/**
+ * When the 3D view draws. Nothing is drawn unless something changed: a
+ * change requests a frame, and requests before the next animation frame
+ * collapse into one. Off screen, a change is drawn once the changes pause,
+ * not in every frame of a drag elsewhere on the page.
+ *
+ * Progressive refinement: while the student drags or types and the last
+ * full-quality frame took longer than the budget, frames are drawn at a
+ * reduced resolution and scaled up; a pause in the input brings one
+ * full-quality frame, the same pixels as a frame drawn without interaction.
+ */
+import { createTarget, deleteTarget, type Target } from './target';
+
+export interface RenderStats {
+  /** time from the last draw() to the next animation frame, ms (how long a frame really took) */
+  lastFrameMs: number;
+  /** frames drawn to the canvas */
+  frames: number;
+  /** frames drawn with the generic program */
+  genericFrames: number;
+  /** off-screen warm-up draws of upcoming variants */
+  warmups: number;
+  /** frames drawn at reduced resolution during an interaction (progressive refinement) */
+  reducedFrames: number;
+  /** lastFrameMs of the last full-quality frame: what decides whether the next interaction frame is reduced */
+  fullFrameMs: number;
+}
+
+export class DrawSchedule {
+  /** Whether the canvas is on screen (the view sets it through setVisible). */
+  visible = true;
+  /** off screen, a change is drawn this long after the last one */
+  hiddenDelayMs = 150;
+  /**
+   * Set by the app: calls its argument once the student's interaction is
+   * over (a pointer still held counts as going on). Off screen, a frame waits
+   * for it, so a drag elsewhere on the page draws nothing here until it ends.
+   */
+  whenQuiet: ((fn: () => void) => void) | null = null;
+  private frameRequest = 0;
+  private hiddenTimer: ReturnType<typeof setTimeout> | null = null;
+  private hiddenWaiting = false;
+
+  /** `draw` draws one frame; nothing is scheduled while `blocked` (a lost context). */
+  constructor(private readonly draw: () => void, private readonly blocked: () => boolean) {}
+
+  /** Schedules one frame; several requests before it collapse into one. */
+  request(): void {
+    if (this.blocked()) return;
+    if (this.visible) {
+      this.now();
+      return;
+    }
+    if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+    this.hiddenWaiting = true;
+    this.hiddenTimer = setTimeout(() => {
+      this.hiddenTimer = null;
+      const go = () => {
+        if (!this.hiddenWaiting) return;
+        this.hiddenWaiting = false;
+        this.now();
+      };
+      if (this.whenQuiet) this.whenQuiet(go);
+      else go();
+    }, this.hiddenDelayMs);
+  }
+
+  private now(): void {
+    if (this.frameRequest || this.blocked()) return;
+    this.frameRequest = requestAnimationFrame(() => {
+      this.frameRequest = 0;
+      this.draw();
+    });
+  }
+
+  /** The canvas came on screen or left it: a change that waited is drawn now. */
+  setVisible(visible: boolean): void {
+    this.visible = visible;
+    if (visible && this.hiddenWaiting) {
+      if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+      this.hiddenTimer = null;
+      this.hiddenWaiting = false;
+      this.now();
+    }
+  }
+
+  /** Whether a frame is scheduled or waiting. */
+  get pending(): boolean {
+    return this.frameRequest !== 0 || this.hiddenWaiting;
+  }
+
+  /** Drops the scheduled frame (the context is lost; the restore requests a new one). */
+  cancel(): void {
+    cancelAnimationFrame(this.frameRequest);
+    this.frameRequest = 0;
+  }
+
+  dispose(): void {
+    this.cancel();
+    if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+  }
+}
+
+export class Refinement {
+  /** Set by the app: whether the student is dragging or typing right now. */
+  interacting: (() => boolean) | null = null;
+  frameBudgetMs = 34;
+  /** a reduced frame has 1/reduction of the width and of the height */
+  reduction = 2;
+  /** the full-quality frame comes this long after the last reduced one, once the input pauses */
+  refineDelayMs = 120;
+  /**
+   * Whether reduced frames are worth it here, measured: where a frame's cost
+   * is not in its pixels (SwiftShader: per draw and per vertex), a reduced
+   * frame plus its upscale costs as much as a full one, and reducing stops.
+   * Decided anew when the canvas size or the mesh changes. Tests switch the
+   * measuring off to force reduced frames.
+   */
+  adaptiveReduction = true;
+  private reducedCost = { sum: 0, count: 0, key: '' };
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private lowRes: Target | null = null;
+
+  /** `drawFull` draws one frame as if nobody interacted. */
+  constructor(private readonly drawFull: () => void) {}
+
+  /** Whether the next frame of a canvas this size, for this mesh, is drawn reduced. */
+  shouldReduce(width: number, height: number, meshGeneration: number, fullFrameMs: number): boolean {
+    if (!(this.reduction > 1 && !!this.interacting?.() && fullFrameMs > this.frameBudgetMs && width >= 2 * this.reduction)) return false;
+    if (!this.adaptiveReduction) return true;
+    const key = `${width}x${height}|${meshGeneration}`;
+    if (this.reducedCost.key !== key) this.reducedCost = { sum: 0, count: 0, key };
+    // after three reduced frames: keep reducing only if they took clearly less than a full one
+    return this.reducedCost.count < 3 || this.reducedCost.sum / this.reducedCost.count < 0.8 * fullFrameMs;
+  }
+
+  /** The reduced-resolution target of this size (made on first use, remade when the size changes). */
+  target(gl: WebGL2RenderingContext, width: number, height: number): Target {
+    if (this.lowRes && (this.lowRes.width !== width || this.lowRes.height !== height)) this.release(gl);
+    return (this.lowRes ??= createTarget(gl, width, height, true));
+  }
+
+  /** A reduced frame took `ms`. */
+  measured(ms: number): void {
+    this.reducedCost.sum += ms;
+    this.reducedCost.count++;
+  }
+
+  /** After a reduced frame: the full-quality frame once the input pauses (the next input's frame re-arms this). */
+  scheduleFull(): void {
+    this.cancelFull();
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      if (this.interacting?.()) this.timer = setTimeout(() => this.full(), this.refineDelayMs);
+      else this.full();
+    }, this.refineDelayMs);
+  }
+
+  cancelFull(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+  }
+
+  private full(): void {
+    this.timer = null;
+    const saved = this.interacting;
+    this.interacting = null;
+    try {
+      this.drawFull();
+    } finally {
+      this.interacting = saved;
+    }
+  }
+
+  get pending(): boolean {
+    return this.timer !== null;
+  }
+
+  release(gl: WebGL2RenderingContext): void {
+    if (this.lowRes) deleteTarget(gl, this.lowRes);
+    this.lowRes = null;
+  }
+
+  /** After a context loss: the target went with the context. */
+  forget(): void {
+    this.lowRes = null;
+  }
+}

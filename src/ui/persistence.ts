@@ -1,0 +1,85 @@
+/**
+ * Where the scene lives between visits: in the link (the URL's fragment)
+ * and in localStorage, both written shortly after every change, so that a
+ * crash or a reload loses nothing. A damaged link never costs the scene
+ * kept from the last visit.
+ */
+import { t } from './i18n';
+import type { MessageAction, MessageKind } from './messages';
+import type { MessageText } from './i18n';
+import { decodeState, encodeState, type Decoded } from './permalink';
+import type { Store } from './state';
+
+const sceneKey = 'phong-lab.scene.v1';
+
+export interface Opening {
+  /** what the link (or, without one, the kept scene) decoded to; null when there was neither */
+  fromLink: Decoded | null;
+  /** after a damaged link: the scene kept from the last visit, which stays kept */
+  kept: Decoded | null;
+  /**
+   * After a damaged link, the default scene is shown, and edits of it are not
+   * stored over the kept scene until the user chooses a whole scene (a preset,
+   * a file, the exercise's scene, the kept one): a replacement of the state.
+   * The store's replacement count while that protection holds, or −1.
+   */
+  protectKept: number;
+}
+
+/**
+ * The state the page opens with: a permalink restores the whole state; no
+ * link, the scene from the last visit. A fragment naming a part of the page
+ * (#shader-lab, #exercise) is navigation, not a scene: the kept scene stays.
+ */
+export function openScene(doc: Document, store: Store): Opening {
+  let saved: string | null = null;
+  try {
+    saved = localStorage.getItem(sceneKey);
+  } catch {
+    saved = null;
+  }
+  const navigation = /^#[A-Za-z][\w-]*$/.test(location.hash) && doc.getElementById(location.hash.slice(1)) !== null;
+  const fromLink = (navigation ? null : decodeState(location.hash, null)) ?? (saved ? decodeState(saved, null) : null);
+  if (fromLink?.ok) store.replace(fromLink.state);
+  const kept = fromLink && !fromLink.ok && saved ? decodeState(saved, null) : null;
+  return { fromLink, kept, protectKept: kept?.ok ? store.replacements : -1 };
+}
+
+/** A damaged link: say what is wrong with it, and offer the kept scene when there is one. */
+export function reportDamagedLink(opening: Opening, store: Store, show: (text: MessageText, kind: MessageKind, action?: MessageAction) => void): void {
+  const { fromLink, kept } = opening;
+  if (!fromLink || fromLink.ok) return;
+  const problem = fromLink.problem;
+  const bad = (l: Parameters<typeof t>[0]) => t(l, 'permalink.bad', { reason: t(l, problem.key, problem.vars) });
+  if (kept?.ok) {
+    const state = kept.state;
+    show((l) => `${bad(l)}\n${t(l, 'permalink.keptStays')}`, 'error', { label: (l) => t(l, 'permalink.openKept'), name: 'open-kept', run: () => store.replace(state) });
+  } else show(bad, 'error');
+}
+
+/** Keeps the state in the URL and in localStorage, 300 ms after the last change (replaceState adds no history entries). */
+export class Persistence {
+  private timer = 0;
+  private readonly protectKept: number;
+
+  constructor(private readonly store: Store, opening: Opening) {
+    this.protectKept = opening.protectKept;
+    store.subscribe(() => {
+      clearTimeout(this.timer);
+      this.timer = window.setTimeout(() => this.keep(), 300);
+    });
+  }
+
+  /** Writes the state now (the error boundary does, before anything else can fail). */
+  keep(): void {
+    clearTimeout(this.timer);
+    const hash = encodeState(this.store.state);
+    history.replaceState(null, '', hash);
+    if (this.store.replacements === this.protectKept) return;
+    try {
+      localStorage.setItem(sceneKey, hash);
+    } catch {
+      // private mode: the URL still holds the scene
+    }
+  }
+}
