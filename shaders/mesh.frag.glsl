@@ -14,9 +14,16 @@ flat in vec3 v_color;
 in vec3 v_color;
 #endif
 
+// the switches outside the light loop: uniforms of the generic program; a specialised
+// program gets them as constants (#define true/false), so the compiler drops what is off
+#ifdef GENERIC
 uniform bool u_flipBackFaces;
 uniform bool u_renormalize;
 uniform bool u_overexposure;
+#define FLIP_BACK_FACES u_flipBackFaces
+#define RENORMALIZE u_renormalize
+#define OVEREXPOSURE u_overexposure
+#endif
 
 layout(location = 0) out vec4 o_color;
 #ifdef GBUFFER
@@ -27,14 +34,14 @@ layout(location = 2) out vec4 o_normal;
 void main() {
   vec3 N = v_normal;
   float len = length(N);
-  if (u_renormalize) N = len > 0.0 ? N / len : vec3(0.0);
-  if (u_flipBackFaces && !gl_FrontFacing) N = -N;
+  if (RENORMALIZE) N = len > 0.0 ? N / len : vec3(0.0);
+  if (FLIP_BACK_FACES && !gl_FrontFacing) N = -N;
 #if SHADING == 2
-  vec3 I = lighting(v_position, N, u_renormalize);
+  vec3 I = lighting(v_position, N, RENORMALIZE);
 #else
   vec3 I = v_color;
 #endif
-  if (u_overexposure && max(I.r, max(I.g, I.b)) > 1.0) {
+  if (OVEREXPOSURE && max(I.r, max(I.g, I.b)) > 1.0) {
     // diagonal stripes, so overexposure is not shown by colour alone
     float stripe = mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 6.0), 2.0);
     I = mix(vec3(0.05), vec3(1.0, 0.2, 0.8), stripe);

@@ -13,8 +13,9 @@ in vec3 a_center;   // flat: the face is lit once, at its centre, with its face 
 uniform mat4 u_modelView;
 uniform mat4 u_projection;
 uniform mat3 u_normalMatrix;
-#if SHADING != 2
+#if SHADING != 2 && defined(GENERIC)
 uniform bool u_renormalize;
+#define RENORMALIZE u_renormalize
 #endif
 
 #if SHADING == 2
@@ -42,8 +43,8 @@ void main() {
 #else
   vec3 Plit = P.xyz;
 #endif
-  vec3 Nlit = u_renormalize ? (len > 0.0 ? v_normal / len : vec3(0.0)) : v_normal;
-  v_color = lighting(Plit, Nlit, u_renormalize);
+  vec3 Nlit = RENORMALIZE ? (len > 0.0 ? v_normal / len : vec3(0.0)) : v_normal;
+  v_color = lighting(Plit, Nlit, RENORMALIZE);
 #endif
   gl_Position = u_projection * P;
 }

@@ -43,7 +43,7 @@ const perLight: ReadonlyArray<[string, (g: GpuLight, l: SceneLight) => readonly 
   ['u_attenuation', (g) => g.attenuation],
 ];
 
-/** Switches outside the light loop, in every variant. */
+/** Switches outside the light loop: the generic program's (a specialised one has them as #define). */
 const switches: ReadonlyArray<[string, (o: RenderOptions) => boolean]> = [
   ['u_flipBackFaces', (o) => o.backFaces === 'flip'],
   ['u_renormalize', (o) => o.renormalize],

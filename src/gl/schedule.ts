@@ -26,6 +26,45 @@ export interface RenderStats {
   fullFrameMs: number;
 }
 
+/**
+ * Runs a function once changes have paused for a delay and the student's
+ * interaction is over (`whenQuiet`, where there is one); arming it again
+ * before then starts the wait anew. What is off screen waits like this.
+ */
+export class QuietWait {
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private armed = false;
+
+  constructor(private readonly delayMs: () => number, private readonly whenQuiet: () => ((fn: () => void) => void) | null) {}
+
+  arm(run: () => void): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.armed = true;
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      const go = () => {
+        if (!this.armed) return;
+        this.armed = false;
+        run();
+      };
+      const quiet = this.whenQuiet();
+      if (quiet) quiet(go);
+      else go();
+    }, this.delayMs());
+  }
+
+  /** Whether a run is waiting. */
+  get waiting(): boolean {
+    return this.armed;
+  }
+
+  cancel(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    this.armed = false;
+  }
+}
+
 export class DrawSchedule {
   /** Whether the canvas is on screen (the view sets it through setVisible). */
   visible = true;
@@ -38,8 +77,7 @@ export class DrawSchedule {
    */
   whenQuiet: ((fn: () => void) => void) | null = null;
   private frameRequest = 0;
-  private hiddenTimer: ReturnType<typeof setTimeout> | null = null;
-  private hiddenWaiting = false;
+  private readonly hidden = new QuietWait(() => this.hiddenDelayMs, () => this.whenQuiet);
 
   /** `draw` draws one frame; nothing is scheduled while `blocked` (a lost context). */
   constructor(private readonly draw: () => void, private readonly blocked: () => boolean) {}
@@ -51,18 +89,7 @@ export class DrawSchedule {
       this.now();
       return;
     }
-    if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
-    this.hiddenWaiting = true;
-    this.hiddenTimer = setTimeout(() => {
-      this.hiddenTimer = null;
-      const go = () => {
-        if (!this.hiddenWaiting) return;
-        this.hiddenWaiting = false;
-        this.now();
-      };
-      if (this.whenQuiet) this.whenQuiet(go);
-      else go();
-    }, this.hiddenDelayMs);
+    this.hidden.arm(() => this.now());
   }
 
   private now(): void {
@@ -76,17 +103,15 @@ export class DrawSchedule {
   /** The canvas came on screen or left it: a change that waited is drawn now. */
   setVisible(visible: boolean): void {
     this.visible = visible;
-    if (visible && this.hiddenWaiting) {
-      if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
-      this.hiddenTimer = null;
-      this.hiddenWaiting = false;
+    if (visible && this.hidden.waiting) {
+      this.hidden.cancel();
       this.now();
     }
   }
 
   /** Whether a frame is scheduled or waiting. */
   get pending(): boolean {
-    return this.frameRequest !== 0 || this.hiddenWaiting;
+    return this.frameRequest !== 0 || this.hidden.waiting;
   }
 
   /** Drops the scheduled frame (the context is lost; the restore requests a new one). */
@@ -97,7 +122,7 @@ export class DrawSchedule {
 
   dispose(): void {
     this.cancel();
-    if (this.hiddenTimer !== null) clearTimeout(this.hiddenTimer);
+    this.hidden.cancel();
   }
 }
 

@@ -67,6 +67,10 @@ export function specialisedVariant(scene: RenderScene, options: RenderOptions, g
     USE_GATED: scene.options.specular === 'gated',
     USE_REFLECT_GLSL: scene.options.reflect === 'glsl',
     USE_NAIVE_POW: options.specularPower === 'naive',
+    // outside the light loop: constants here, uniforms in the generic program
+    FLIP_BACK_FACES: options.backFaces === 'flip',
+    RENORMALIZE: options.renormalize,
+    OVEREXPOSURE: options.overexposure,
   };
   if (gbuffer) defines.GBUFFER = 1;
   return { defines, lights };

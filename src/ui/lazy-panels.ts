@@ -5,6 +5,7 @@
  * or once the interaction has been quiet for `quietMs` (so the page is never
  * left stale, and a link, a print or a test reads current numbers).
  */
+import { QuietWait } from '../gl/schedule';
 export interface LazyPanel {
   /** what the panel shows; observed for visibility */
   element: Element;
@@ -23,8 +24,7 @@ interface Entry extends LazyPanel {
 export class LazyPanels {
   private entries: Entry[] = [];
   private observer: IntersectionObserver | null = null;
-  private quietTimer: ReturnType<typeof setTimeout> | null = null;
-  private waiting = false;
+  private readonly quiet: QuietWait;
   /** how many panel draws were done, and how many were deferred (for tests and the benchmark) */
   readonly stats = { drawn: 0, deferred: 0 };
 
@@ -32,7 +32,8 @@ export class LazyPanels {
    * @param quietMs how long after the last change a panel off screen is drawn
    * @param whenQuiet calls its argument once the student's interaction is over (a held pointer defers the off-screen panels further)
    */
-  constructor(private quietMs = 150, private whenQuiet: ((fn: () => void) => void) | null = null) {
+  constructor(quietMs = 150, whenQuiet: ((fn: () => void) => void) | null = null) {
+    this.quiet = new QuietWait(() => quietMs, () => whenQuiet);
     if (typeof IntersectionObserver === 'function') {
       // a margin so that a panel scrolled just into view is already current
       this.observer = new IntersectionObserver((records) => {
@@ -64,35 +65,18 @@ export class LazyPanels {
         this.stats.deferred++;
       }
     }
-    if (deferred) this.scheduleQuiet();
+    if (deferred) this.quiet.arm(() => this.flush());
   }
 
   /** Draws every stale panel now, visible or not. */
   flush(): void {
-    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
-    this.quietTimer = null;
-    this.waiting = false;
+    this.quiet.cancel();
     for (const e of this.entries) if (e.stale) this.draw(e);
   }
 
   /** Whether some panel still shows older numbers than the state. */
   get pending(): boolean {
     return this.entries.some((e) => e.stale);
-  }
-
-  private scheduleQuiet(): void {
-    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
-    this.waiting = true;
-    this.quietTimer = setTimeout(() => {
-      this.quietTimer = null;
-      const go = () => {
-        if (!this.waiting) return;
-        this.waiting = false;
-        this.flush();
-      };
-      if (this.whenQuiet) this.whenQuiet(go);
-      else go();
-    }, this.quietMs);
   }
 
   private draw(e: Entry): void {
@@ -106,6 +90,6 @@ export class LazyPanels {
 
   dispose(): void {
     this.observer?.disconnect();
-    if (this.quietTimer !== null) clearTimeout(this.quietTimer);
+    this.quiet.cancel();
   }
 }

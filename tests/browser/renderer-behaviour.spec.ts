@@ -62,21 +62,30 @@ test.describe('renderer behaviour', () => {
 
   test('the generic and the specialised programs give the same pixels', async ({ page }) => {
     const r = await page.evaluate(() => {
-      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => { setMesh(m: unknown): void; setOptions(o: object): void; draw(): void; readCanvas(): Uint8Array; renderGBuffer(w: number, h: number, p: string): { color: Float32Array }; lastVariant: { generic: boolean } }; meshes: { torus: (...a: number[]) => unknown } } }).harness;
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => { setMesh(m: unknown): void; setOptions(o: object): void; draw(): void; readCanvas(): Uint8Array; renderGBuffer(w: number, h: number, p: string): { color: Float32Array }; lastVariant: { generic: boolean; activeUniforms: string[] } }; meshes: { torus: (...a: number[]) => unknown } } }).harness;
       const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
       const canvas = document.getElementById('view') as HTMLCanvasElement;
       const results = [];
-      for (const cfg of [{ lights: 3, n: 40 }, { lights: 1, ks: 0 }, { lights: 5, n: 500, specular: 'gated', reflect: 'glsl' }]) {
-        const renderer = new h.Renderer(canvas, makeScene(cfg), { gizmos: false });
+      // the switches outside the light loop too: constants in the specialised program, uniforms in the generic one
+      const cases: Array<[object, object]> = [
+        [{ lights: 3, n: 40 }, {}], [{ lights: 1, ks: 0 }, {}], [{ lights: 5, n: 500, specular: 'gated', reflect: 'glsl' }, {}],
+        [{ lights: 2, n: 40 }, { renormalize: false }], [{ lights: 2, n: 20, Is: 3 }, { overexposure: true }],
+        [{ lights: 2, n: 40 }, { backFaces: 'cull' }], [{ lights: 2, n: 40 }, { shading: 'gouraud', renormalize: false }],
+      ];
+      const switches = ['u_renormalize', 'u_overexposure', 'u_flipBackFaces'];
+      for (const [cfg, options] of cases) {
+        const renderer = new h.Renderer(canvas, makeScene(cfg), { gizmos: false, ...options });
         renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
         renderer.setOptions({ program: 'specialised' });
         renderer.draw();
         const a = renderer.readCanvas();
         const specialisedUsed = !renderer.lastVariant.generic;
+        const specialisedSwitches = renderer.lastVariant.activeUniforms.filter((u) => switches.includes(u));
         renderer.setOptions({ program: 'generic' });
         renderer.draw();
         const b = renderer.readCanvas();
         const genericUsed = renderer.lastVariant.generic;
+        const genericSwitches = renderer.lastVariant.activeUniforms.filter((u) => switches.includes(u));
         let diff8 = 0;
         for (let i = 0; i < a.length; i++) diff8 = Math.max(diff8, Math.abs(a[i] - b[i]));
         const fa = renderer.renderGBuffer(96, 96, 'specialised').color;
@@ -85,7 +94,7 @@ test.describe('renderer behaviour', () => {
         for (let i = 0; i < fa.length; i++) diffF = Math.max(diffF, Math.abs(fa[i] - fb[i]));
         let lit = 0;
         for (let i = 0; i < a.length; i += 4) if (a[i] > 60) lit++;
-        results.push({ diff8, diffF, specialisedUsed, genericUsed, lit });
+        results.push({ diff8, diffF, specialisedUsed, genericUsed, lit, specialisedSwitches, genericSwitches });
       }
       return results;
     });
@@ -95,6 +104,8 @@ test.describe('renderer behaviour', () => {
       expect(x.lit).toBeGreaterThan(500);
       expect(x.diff8).toBe(0);
       expect(x.diffF).toBeLessThan(1e-6);
+      expect(x.specialisedSwitches).toEqual([]);
+      expect(x.genericSwitches).toContain('u_renormalize');
     }
   });
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { broadsideDirection, defaultObserver, worldVectors, zoomDistance, zoomFar, zoomMargin } from '../../../src/scene/observer';
+import { broadsideDirection, defaultObserver, orbitEye, worldVectors, zoomDistance, zoomFar, zoomMargin } from '../../../src/scene/observer';
 import { presets, type PresetName } from '../../../src/scene/presets';
 import { lookAt, mat4Identity, transformPoint } from '../../../src/math/mat4';
 import type { Vec3 } from '../../../src/math/vec3';
@@ -97,5 +97,36 @@ describe('zoomDistance: the eye never enters the mesh', () => {
     expect(zoomDistance(3, 0.5, [0, 0, 0], z, [0, 0, 0], NaN)).toBe(1.5);
     expect(zoomDistance(3, 0.5, [NaN, 0, 0], z, [0, 0, 0], 1)).toBe(1.5);
     expect(zoomDistance(3, 0.5, [0, 0, 0], z, [0, 0, 0], Infinity)).toBe(1.5);
+  });
+});
+
+describe('orbitEye', () => {
+  const camera = { eye: [0, 0, 5] as [number, number, number], target: [1, 2, 3] as [number, number, number], up: [0, 1, 0] as [number, number, number] };
+  const dist = (e: readonly number[]) => Math.hypot(e[0] - 1, e[1] - 2, e[2] - 3);
+
+  it('keeps the distance to the target, and a yaw turns about the up vector (the height stays)', () => {
+    const out: [number, number, number] = [0, 0, 0];
+    orbitEye(out, camera, 0.7, 0);
+    expect(dist(out)).toBeCloseTo(dist(camera.eye), 12);
+    expect(out[1]).toBeCloseTo(camera.eye[1], 12);
+    expect(out[0]).not.toBeCloseTo(camera.eye[0], 3);
+  });
+
+  it('a full turn of yaw comes back; pitch stops short of the up vector', () => {
+    const out: [number, number, number] = [0, 0, 0];
+    orbitEye(out, camera, 2 * Math.PI, 0);
+    for (let k = 0; k < 3; k++) expect(out[k]).toBeCloseTo(camera.eye[k], 10);
+    orbitEye(out, camera, 0, 10);
+    const up = (out[1] - 2) / dist(out);
+    expect(up).toBeLessThan(Math.sin((89 * Math.PI) / 180) + 1e-9);
+    expect(up).toBeGreaterThan(0.99);
+  });
+
+  it('writes into its out argument, which may be the eye itself', () => {
+    const eye: [number, number, number] = [...camera.eye];
+    const expected = orbitEye([0, 0, 0], camera, 0.3, -0.2);
+    const same = orbitEye(eye, { ...camera, eye }, 0.3, -0.2);
+    expect(same).toBe(eye);
+    for (let k = 0; k < 3; k++) expect(eye[k]).toBeCloseTo(expected[k], 12);
   });
 });

@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { genericVariant, mirrors, specialisedVariant } from '../../../src/gl/renderer';
+import { mirrors } from '../../../src/gl/frame';
+import { genericVariant, neighbourVariants, specialisedVariant } from '../../../src/gl/variants';
+import { definesKey } from '../../../src/gl/shader-source';
 import { defaultRenderOptions } from '../../../src/gl/render-options';
 import { validateScene } from '../../../src/scene/validate';
 
@@ -66,5 +68,26 @@ describe('specialisedVariant: the program holds only what the scene needs', () =
     const pitfalls = specialisedVariant(sceneOf({ options: { specular: 'gated', reflect: 'glsl' } }), { ...options, reflectionModel: 'blinn', specularPower: 'naive' });
     expect(pitfalls.defines).toMatchObject({ USE_BLINN: true, USE_GATED: true, USE_REFLECT_GLSL: true, USE_NAIVE_POW: true });
     expect(genericVariant(options)).toEqual({ GENERIC: 1, SHADING: specialisedVariant(sceneOf(), options).defines.SHADING });
+  });
+
+  it('the switches outside the light loop are constants of the variant', () => {
+    const d = specialisedVariant(sceneOf(), { ...options, renormalize: false, overexposure: true, backFaces: 'cull' }).defines;
+    expect(d).toMatchObject({ RENORMALIZE: false, OVEREXPOSURE: true, FLIP_BACK_FACES: false });
+    // the defaults: re-normalised, no hatching, back faces lit from their side
+    expect(specialisedVariant(sceneOf(), options).defines).toMatchObject({ RENORMALIZE: true, OVEREXPOSURE: false, FLIP_BACK_FACES: true });
+  });
+
+  it('warms the variants asked for next: one light fewer, one more, k_s and k_d switched', () => {
+    const next = neighbourVariants(sceneOf(), options);
+    const counts = next.map((d) => d.NUM_LIGHTS);
+    // three lights of which two contribute: one fewer drops the diffuse-only light, one more repeats it
+    expect(counts).toEqual([1, 3, 2, 1]);
+    expect(next[2]).toMatchObject({ HAS_SPECULAR: 0 });
+    expect(next[3]).toMatchObject({ HAS_DIFFUSE: 0, HAS_SPECULAR: 1 });
+    // one key names a variant: the same define set in another key order is the same variant
+    const d = specialisedVariant(sceneOf(), options).defines;
+    const reversed = Object.fromEntries(Object.entries(d).reverse());
+    expect(definesKey(reversed)).toBe(definesKey(d));
+    expect(new Set(next.map(definesKey)).size).toBe(next.length);
   });
 });
