@@ -59,12 +59,16 @@ export class ExercisePanel {
       this.pendingNotice = 'none';
     }
     if (this.answers.length !== this.task.scene.lights.length) this.answers = this.task.scene.lights.map(() => ({ diffuse: '', specular: '' }));
-    const f = (x: number, d = 3) => formatNumber(x, lang, d);
-    const v = (a: readonly number[], d = 3) => formatVector(a, lang, d);
-    const s = this.task.scene;
     const root = this.root;
     root.replaceChildren();
 
+    root.append(this.bar(lang), ...this.given(lang), this.answerTable(lang));
+    const { extra, fields } = this.extraFields(lang);
+    root.append(extra, ...this.checkButton(lang, fields));
+  }
+
+  /** The lecture's task, a new random one, a task number, and "In der Szene zeigen". */
+  private bar(lang: Language): HTMLElement {
     const bar = el('div', { class: 'exercise-bar' });
     const lecture = el('button', { type: 'button', 'data-action': 'lecture' }, t(lang, 'exercise.lecture'));
     lecture.addEventListener('click', () => this.setTask('lecture'));
@@ -90,8 +94,14 @@ export class ExercisePanel {
       this.store.update((d) => { d.selectedLight = 0; });
     });
     bar.append(lecture, fresh, seedLabel, show);
-    root.append(bar);
+    return bar;
+  }
 
+  /** The task's title and its given numbers. */
+  private given(lang: Language): HTMLElement[] {
+    const f = (x: number, d = 3) => formatNumber(x, lang, d);
+    const v = (a: readonly number[], d = 3) => formatVector(a, lang, d);
+    const s = this.task.scene;
     const title = el('p', { class: 'exercise-task', 'data-task': String(this.taskId) }, this.taskId === 'lecture' ? t(lang, 'exercise.lectureTitle') : t(lang, 'exercise.randomTitle', { seed: String(this.taskId) }));
     const given = el('p', { class: 'exercise-given' }, t(lang, 'exercise.given', {
       P: v(s.points[0].position, 0), N: v(s.points[0].normal, 0), eye: v(s.camera.eye, 2), n: f(s.material.n, 0), tol: f(tolerance, 3),
@@ -100,8 +110,13 @@ export class ExercisePanel {
     const material = el('p', { class: 'exercise-given exercise-material' }, t(lang, 'exercise.material', {
       Ia: f(s.ambient[0], 2), ka: f(m.ka[0], 2), kd: f(m.kd[0], 2), ks: f(m.ks[0], 2), Il: f(l0?.Id[0] ?? 0, 2),
     }));
-    root.append(title, given, material);
+    return [title, given, material];
+  }
 
+  /** A row per light: position, c1–c3, the two answers, the grade with hints, and the solution on request. */
+  private answerTable(lang: Language): HTMLElement {
+    const v = (a: readonly number[], d = 3) => formatVector(a, lang, d);
+    const s = this.task.scene;
     const table = el('table', { class: 'exercise-table' });
     const head = el('tr');
     for (const key of ['exercise.light', 'exercise.position', 'exercise.attenuation', 'exercise.diffuse', 'exercise.specular', 'exercise.result'] as const) head.append(el('th', { scope: 'col' }, t(lang, key)));
@@ -135,30 +150,38 @@ export class ExercisePanel {
       result.append(solve);
       tr.append(result);
       body.append(tr);
-      if (this.shownSolutions.has(i)) {
-        const st = solutionSteps(this.task, i);
-        const row = el('tr', { class: 'solution-row', 'data-solution': String(i) });
-        const cell = el('td', { colspan: '6' });
-        const ol = el('ol', { class: 'solution' });
-        const steps: Array<[string, string, number | number[]]> = [
-          ['L', t(lang, 'solution.L', { L: v(st.L, 4), d: f(st.d, 4) }), st.L],
-          ['NdotL', t(lang, 'solution.NdotL', { value: f(st.NdotL, 4), factor: f(st.diffuseFactor, 4) }), st.diffuseFactor],
-          ['R', t(lang, 'solution.R', { R: v(st.R, 4) }), st.R],
-          ['V', t(lang, 'solution.V', { V: v(st.V, 4) }), st.V],
-          ['RdotV', t(lang, 'solution.RdotV', { value: f(st.RdotV, 4), n: f(st.n, 0), factor: formatSmart(st.specularFactor, lang, 4) }), st.specularFactor],
-          ['fatt', t(lang, 'solution.fatt', { value: f(st.fatt, 4) }), st.fatt],
-        ];
-        for (const [key, text, value] of steps) ol.append(el('li', { 'data-step': key, 'data-value': JSON.stringify(value) }, text));
-        cell.append(ol);
-        row.append(cell);
-        body.append(row);
-      }
+      if (this.shownSolutions.has(i)) body.append(this.solutionRow(i, lang));
     });
     table.append(thead, body);
     const wrap = el('div', { class: 'table-wrap' });
     wrap.append(table);
-    root.append(wrap);
-    // the far light's f_att and share, and the whole I: the parts of the equation the factors leave out
+    return wrap;
+  }
+
+  /** The worked solution of light i, step by step with the numbers. */
+  private solutionRow(i: number, lang: Language): HTMLElement {
+    const f = (x: number, d = 3) => formatNumber(x, lang, d);
+    const v = (a: readonly number[], d = 3) => formatVector(a, lang, d);
+    const st = solutionSteps(this.task, i);
+    const row = el('tr', { class: 'solution-row', 'data-solution': String(i) });
+    const cell = el('td', { colspan: '6' });
+    const ol = el('ol', { class: 'solution' });
+    const steps: Array<[string, string, number | number[]]> = [
+      ['L', t(lang, 'solution.L', { L: v(st.L, 4), d: f(st.d, 4) }), st.L],
+      ['NdotL', t(lang, 'solution.NdotL', { value: f(st.NdotL, 4), factor: f(st.diffuseFactor, 4) }), st.diffuseFactor],
+      ['R', t(lang, 'solution.R', { R: v(st.R, 4) }), st.R],
+      ['V', t(lang, 'solution.V', { V: v(st.V, 4) }), st.V],
+      ['RdotV', t(lang, 'solution.RdotV', { value: f(st.RdotV, 4), n: f(st.n, 0), factor: formatSmart(st.specularFactor, lang, 4) }), st.specularFactor],
+      ['fatt', t(lang, 'solution.fatt', { value: f(st.fatt, 4) }), st.fatt],
+    ];
+    for (const [key, text, value] of steps) ol.append(el('li', { 'data-step': key, 'data-value': JSON.stringify(value) }, text));
+    cell.append(ol);
+    row.append(cell);
+    return row;
+  }
+
+  /** The far light's f_att and share, and the whole I: the parts of the equation the factors leave out. */
+  private extraFields(lang: Language): { extra: HTMLElement; fields: Array<[keyof ExtraAnswers, string]> } {
     const far = farLight(this.task);
     const extra = el('fieldset', { class: 'exercise-extra' });
     extra.append(el('legend', {}, t(lang, 'exercise.extraHeading')));
@@ -181,7 +204,11 @@ export class ExercisePanel {
       }
       extra.append(row);
     }
-    root.append(extra);
+    return { extra, fields };
+  }
+
+  /** The check button and the summary of what is right. */
+  private checkButton(lang: Language, fields: Array<[keyof ExtraAnswers, string]>): HTMLElement[] {
     const summaryText = () => {
       if (!this.graded) return '';
       const right = this.graded.filter((g) => g.diffuseOk && g.specularOk).length;
@@ -200,7 +227,7 @@ export class ExercisePanel {
     });
     const summary = el('p', { class: 'exercise-summary', role: 'status' });
     summary.textContent = summaryText();
-    root.append(check, summary);
+    return [check, summary];
   }
 }
 

@@ -4,42 +4,46 @@
  * draggable (mouse, touch, arrow keys); R is drawn with the lecture's
  * construction on request, and both R formulas are shown with the numbers.
  */
-import { attenuation } from '../math/attenuation';
-import { specularFactor } from '../math/specular';
 import { mat3TransformVec3, normalMatrixDirection, objectNormalFromWorld, transformPoint } from '../math/mat4';
-import { reflectGLSL, reflectLecture } from '../math/reflect';
 import { cross, dot, negate, normalize, scale, subtract, type Vec3 } from '../math/vec3';
 import { mat4Identity } from '../math/mat4';
 import { cameraAxes, directionToWorld, viewMatrix } from '../scene/camera-space';
 import type { SolvedPoint } from '../scene/solve';
 import type { XYZ } from '../scene/types';
-import { formatNumber, formatSmart, formatVector, t, type Language } from './i18n';
+import { formatNumber, t } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
-import { argumentSeparator } from './equation';
 import { LabelPlacer } from './labels';
 import { patchChildren } from './patch';
+import { el, setText, SVG } from './svg';
+import { plotNodes, readoutNodes, reflectionSteps } from './lab2d-numbers';
 
-const SVG = 'http://www.w3.org/2000/svg';
 const W = 440, H = 300, CX = 220, CY = 205, U = 105;
 
 interface Basis { e1: Vec3; e2: Vec3; e3: Vec3; P: Vec3; scale: number }
 
-function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number>, parent?: Element): SVGElementTagNameMap[K] {
-  const e = document.createElementNS(SVG, name);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
-  parent?.append(e);
-  return e;
-}
-
-/** Sets an attribute (or, with null, the text) only when it differs: an unchanged write still invalidates layout. */
-function setText(e: Element, attribute: string | null, value: string): void {
-  if (attribute === null) {
-    if (e.textContent !== value) e.textContent = value;
-  } else if (e.getAttribute(attribute) !== value) e.setAttribute(attribute, value);
+/** How the figure draws: an arrow from a point (default: the surface point), a direction into the lab's plane, a tip's place. */
+interface LabDraw {
+  arrow: (v: [number, number], cls: string, label: string, len?: number, dash?: string, from?: [number, number]) => [number, number];
+  dir2: (v: ArrayLike<number>) => [number, number];
+  at: (v: [number, number], len?: number) => [number, number];
 }
 
 /** A camera-space vector of the solution back in world coordinates, where the lab draws. */
 const toWorld = (view: ArrayLike<number>, v: readonly number[]): Vec3 => directionToWorld([0, 0, 0], view as number[], v as Vec3);
+
+/** The unit circle (every drawn direction has length 1) and the surface through the point, perpendicular to N (n2 in the drawing). */
+function drawPlane(svg: SVGSVGElement, n2: [number, number]): void {
+  const defs = el('defs', {}, svg);
+  defs.innerHTML = '<marker id="lab-head" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="14" markerHeight="14" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
+  el('circle', { cx: CX, cy: CY, r: U, class: 'unit-circle' }, svg);
+  const t2: [number, number] = [n2[1], -n2[0]];
+  el('line', { x1: CX - t2[0] * 200, y1: CY + t2[1] * 200, x2: CX + t2[0] * 200, y2: CY - t2[1] * 200, class: 'surface' }, svg);
+  const hatch = el('g', { class: 'surface-hatch' }, svg);
+  for (let i = -9; i <= 9; i++) {
+    const x = CX + t2[0] * i * 20, y = CY - t2[1] * i * 20;
+    el('line', { x1: x, y1: y, x2: x - n2[0] * 10 - t2[0] * 8, y2: y + n2[1] * 10 + t2[1] * 8 }, hatch);
+  }
+}
 
 export class Lab2D {
   readonly svg: SVGSVGElement;
@@ -189,19 +193,8 @@ export class Lab2D {
     const dir2 = (v: ArrayLike<number>): [number, number] => [dot(v as Vec3, b.e1), dot(v as Vec3, b.e2)];
     const at = (v: [number, number], len = U): [number, number] => [CX + v[0] * len, CY - v[1] * len];
 
-    const defs = el('defs', {}, svg);
-    defs.innerHTML = '<marker id="lab-head" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="14" markerHeight="14" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
-    // unit circle: every drawn direction has length 1
-    el('circle', { cx: CX, cy: CY, r: U, class: 'unit-circle' }, svg);
-    // the surface, perpendicular to N
     const n2 = dir2(N);
-    const t2: [number, number] = [n2[1], -n2[0]];
-    el('line', { x1: CX - t2[0] * 200, y1: CY + t2[1] * 200, x2: CX + t2[0] * 200, y2: CY - t2[1] * 200, class: 'surface' }, svg);
-    const hatch = el('g', { class: 'surface-hatch' }, svg);
-    for (let i = -9; i <= 9; i++) {
-      const x = CX + t2[0] * i * 20, y = CY - t2[1] * i * 20;
-      el('line', { x1: x, y1: y, x2: x - n2[0] * 10 - t2[0] * 8, y2: y + n2[1] * 10 + t2[1] * 8 }, hatch);
-    }
+    drawPlane(svg, n2);
 
     // labels are placed after every line, arc and handle is down, so that none lies on another or on a mark
     this.handleSpots.length = 0;
@@ -219,44 +212,59 @@ export class Lab2D {
       return end;
     };
     const sub = s.lights.filter((l) => l.enabled).length > 1 ? String(s.selectedLight + 1) : '';
-    if (L && R && term) {
-      const cos = term.NdotL;
-      // angle arcs: θ between N and L, θ between N and R, α between R and V
-      this.arc(dir2(N), dir2(L), 34, 'θ', 'angle sym sym-L');
-      this.arc(dir2(N), dir2(R), 44, 'θ', 'angle sym sym-R');
-      this.arc(dir2(R), dir2(V), 58, 'α', 'angle sym sym-V');
-      if (this.constructionBox.checked) {
-        const nc: [number, number] = [n2[0] * cos, n2[1] * cos];
-        const ncEnd = arrow(nc, 'construction', 'N·cosθ', U, '3 3');
-        const Sv = dir2(subtract([0, 0, 0], scale([0, 0, 0], N, cos), L));
-        arrow(Sv, 'construction', 'S', U, '3 3', at(dir2(L)));
-        arrow(Sv, 'construction', 'S', U, '3 3', ncEnd);
-      }
-      arrow(dir2(L), 'sym-L', `L${sub}`);
-      arrow(dir2(R), 'sym-R', `R${sub}`, U, '7 4');
-      // Blinn-Phong: the half vector H between L and V, whose angle to N sets the highlight
-      if (term.H) arrow(dir2(toWorld(view, term.H)), 'sym-H', `H${sub}`, U, '1 3');
-    }
+    if (L && R && term) this.drawLightVectors({ arrow, dir2, at }, N, V, L, R, term, toWorld(view, term.H ?? [0, 0, 0]), sub);
     arrow(n2, 'sym-N', 'N');
     arrow(dir2(V), 'sym-V', 'V', U, '2 3');
     el('circle', { cx: CX, cy: CY, r: 4, class: 'lab-point' }, svg);
 
-    // handles: the light, the eye, the tip of N
-    if (k >= 0) this.handle('light', this.toScreen(b, s.lights[s.selectedLight].position), t(lang, 'lab.handleLight', { light: s.selectedLight + 1 }), 'sym-L', String(s.selectedLight + 1));
-    this.handle('eye', this.toScreen(b, s.camera.eye), t(lang, 'lab.handleEye'), 'sym-V', 'eye');
-    this.handle('N', at(n2, U), t(lang, 'lab.handleN'), 'sym-N', '');
+    this.drawHandles(s, b, at(n2, U), k >= 0);
     for (const [x, y] of this.handleSpots) labels.block(x, y, 12);
     for (const [x, y] of this.angleSpots) labels.block(x + 4, y - 4, 7);
     for (const p of pending) labels.place(svg, p.label, `arrow-label sym ${p.cls}`, p.from, p.end, p.size);
     patchChildren(this.svg, [...svg.childNodes]);
-    this.renderReadouts(s, p, term, b, view);
-    this.renderPlots(s, term);
-    this.renderSteps(lang, N, L);
-    // a handle that was replaced (the drawing changed its shape) gets the focus back
-    if (focused && !this.svg.contains(document.activeElement)) {
-      if (this.dragging) this.focusAfterDrag = focused;
-      else (this.svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
+    patchChildren(this.readouts, readoutNodes(s, p, term));
+    // how far V leaves the lab's plane: the drawing shows its projection
+    setText(this.note, null, t(lang, 'lab.outOfPlane', { value: formatNumber(dot(V, b.e3), lang, 3) }));
+    patchChildren(this.plots, term ? plotNodes(s, term) : []);
+    patchChildren(this.steps, L ? reflectionSteps(lang, N, L) : []);
+    this.restoreFocus(focused);
+  }
+
+  /** The handles: the selected light (when one is on), the eye, the tip of N. */
+  private drawHandles(s: AppState, b: Basis, tipN: [number, number], light: boolean): void {
+    const lang = s.lang;
+    if (light) this.handle('light', this.toScreen(b, s.lights[s.selectedLight].position), t(lang, 'lab.handleLight', { light: s.selectedLight + 1 }), 'sym-L', String(s.selectedLight + 1));
+    this.handle('eye', this.toScreen(b, s.camera.eye), t(lang, 'lab.handleEye'), 'sym-V', 'eye');
+    this.handle('N', tipN, t(lang, 'lab.handleN'), 'sym-N', '');
+  }
+
+  /** A handle that was replaced (the drawing changed its shape) gets the focus back; during a drag, once it ends. */
+  private restoreFocus(focused: string | null): void {
+    if (!focused || this.svg.contains(document.activeElement)) return;
+    if (this.dragging) this.focusAfterDrag = focused;
+    else (this.svg.querySelector(`[data-handle="${focused}"]`) as SVGElement | null)?.focus();
+  }
+
+  /** The selected light's L and R (H in Blinn-Phong), the angle arcs θ, θ and α, and on request the construction of R = N·cos θ + S. */
+  private drawLightVectors(d: LabDraw, N: Vec3, V: Vec3, L: Vec3, R: Vec3, term: SolvedPoint['lights'][number], H: Vec3, sub: string): void {
+    const { arrow, dir2, at } = d;
+    const n2 = dir2(N);
+    const cos = term.NdotL;
+    // angle arcs: θ between N and L, θ between N and R, α between R and V
+    this.arc(dir2(N), dir2(L), 34, 'θ', 'angle sym sym-L');
+    this.arc(dir2(N), dir2(R), 44, 'θ', 'angle sym sym-R');
+    this.arc(dir2(R), dir2(V), 58, 'α', 'angle sym sym-V');
+    if (this.constructionBox.checked) {
+      const nc: [number, number] = [n2[0] * cos, n2[1] * cos];
+      const ncEnd = arrow(nc, 'construction', 'N·cosθ', U, '3 3');
+      const Sv = dir2(subtract([0, 0, 0], scale([0, 0, 0], N, cos), L));
+      arrow(Sv, 'construction', 'S', U, '3 3', at(dir2(L)));
+      arrow(Sv, 'construction', 'S', U, '3 3', ncEnd);
     }
+    arrow(dir2(L), 'sym-L', `L${sub}`);
+    arrow(dir2(R), 'sym-R', `R${sub}`, U, '7 4');
+    // Blinn-Phong: the half vector H between L and V, whose angle to N sets the highlight
+    if (term.H) arrow(dir2(H), 'sym-H', `H${sub}`, U, '1 3');
   }
 
   private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {
@@ -367,124 +375,5 @@ export class Lab2D {
     this.setNormal([Math.sin(a), Math.cos(a)]);
   }
 
-  private renderReadouts(s: AppState, p: SolvedPoint, term: SolvedPoint['lights'][number] | undefined, b: Basis, view: number[]): void {
-    const lang = s.lang;
-    const items: Array<[string, string, string, number | null]> = [];
-    const sep = argumentSeparator(lang);
-    if (term) {
-      items.push(['sym-N', 'N·L', 'NdotL', term.NdotL], ['sym-L', `max(0${sep} N·L)`, 'diffuseFactor', term.diffuseFactor],
-        ...(term.NdotH !== undefined
-          ? [['sym-H', 'N·H', 'NdotH', term.NdotH], ['sym-H', `max(0${sep} N·H)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>
-          : [['sym-R', 'R·V', 'RdotV', term.RdotV], ['sym-R', `max(0${sep} R·V)^${formatNumber(s.material.n, lang, 0)}`, 'specularFactor', term.specularFactor]] as Array<[string, string, string, number]>),
-        ['sym-L', 'θ', 'theta', angleDegrees(term.NdotL, Math.hypot(...p.N))],
-        ['sym-V', 'α', 'alpha', angleDegrees(term.RdotV, Math.hypot(...term.R))],
-        ['sym-fatt', 'd', 'd', term.d], ['sym-fatt', 'f_att', 'fatt', term.fatt]);
-      // not re-normalised: N·L and R·V are no cosines, and the length that makes them so is shown
-      const length = Math.hypot(...p.N);
-      if (Math.abs(length - 1) > 1e-9) items.splice(0, 0, ['sym-N', '|N|', 'Nlength', length]);
-    }
-    const Vw = toWorld(view, p.V);
-    const out = dot(Vw, b.e3);
-    const nodes: Node[] = [];
-    for (const [cls, label, key, value] of items) {
-      const dt = document.createElement('dt');
-      dt.className = `sym ${cls}`;
-      dt.textContent = label;
-      const dd = document.createElement('dd');
-      dd.dataset.readout = key;
-      dd.dataset.value = String(value);
-      dd.textContent = key === 'theta' || key === 'alpha' ? `${formatNumber(value!, lang, 1)}°` : formatSmart(value!, lang, 4);
-      nodes.push(dt, dd);
-    }
-    patchChildren(this.readouts, nodes);
-    setText(this.note, null, t(lang, 'lab.outOfPlane', { value: formatNumber(out, lang, 3) }));
-  }
 
-  private renderPlots(s: AppState, term: SolvedPoint['lights'][number] | undefined): void {
-    const lang = s.lang;
-    const plots: Node[] = [];
-    if (!term) return patchChildren(this.plots, plots);
-    const plot = (title: string, xs: number[], ys: number[], x0: number, y0: number, xLabel: string, cls: string) => {
-      const w = 200, h = 110, pad = 22;
-      const svg = document.createElementNS(SVG, 'svg');
-      svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
-      svg.setAttribute('role', 'img');
-      svg.setAttribute('aria-label', `${title}: ${formatNumber(y0, lang, 4)}`);
-      svg.classList.add('plot');
-      const xmin = xs[0], xmax = xs[xs.length - 1];
-      const X = (x: number) => pad + ((x - xmin) / (xmax - xmin)) * (w - pad - 6);
-      const Y = (y: number) => h - pad - y * (h - pad - 14);
-      el('line', { x1: pad, y1: Y(0), x2: w - 4, y2: Y(0), class: 'axis' }, svg);
-      el('line', { x1: pad, y1: Y(0), x2: pad, y2: 8, class: 'axis' }, svg);
-      el('polyline', { points: xs.map((x, i) => `${X(x)},${Y(ys[i])}`).join(' '), class: `curve ${cls}`, fill: 'none' }, svg);
-      el('line', { x1: X(x0), y1: Y(0), x2: X(x0), y2: Y(y0), class: `marker ${cls}`, 'stroke-dasharray': '3 2' }, svg);
-      el('circle', { cx: X(x0), cy: Y(y0), r: 4, class: `marker-dot ${cls}` }, svg);
-      const tt = el('text', { x: pad + 4, y: 11, class: 'plot-title' }, svg);
-      tt.textContent = title;
-      const xl = el('text', { x: w - 6, y: h - 6, 'text-anchor': 'end', class: 'plot-axis' }, svg);
-      xl.textContent = xLabel;
-      const one = el('text', { x: pad - 4, y: Y(1) + 4, 'text-anchor': 'end', class: 'plot-axis' }, svg);
-      one.textContent = '1';
-      plots.push(svg);
-    };
-    const n = s.material.n;
-    const alphas = Array.from({ length: 181 }, (_, i) => -90 + i);
-    plot(t(lang, 'lab.specPlot'), alphas, alphas.map((a) => specularFactor(Math.cos((a * Math.PI) / 180), n)),
-      angleDegrees(term.RdotV, Math.hypot(...term.R)), Math.min(1, term.specularFactor), 'α [°]', 'sym-R');
-    const light = s.lights[s.selectedLight];
-    const dmax = Math.max(1, term.d * 2);
-    const ds = Array.from({ length: 101 }, (_, i) => (i / 100) * dmax);
-    plot(t(lang, 'lab.attPlot'), ds, ds.map((d) => attenuation(light.attenuation[0], light.attenuation[1], light.attenuation[2], d)), term.d, term.fatt, 'd', 'sym-fatt');
-    patchChildren(this.plots, plots);
-  }
-
-  /** Both ways to R, step by step with the current numbers (world coordinates, as drawn). */
-  private renderSteps(lang: Language, N: Vec3, L: Vec3 | null): void {
-    const blocks: Node[] = [];
-    if (!L) return patchChildren(this.steps, blocks);
-    const f = (v: ArrayLike<number>) => formatVector(v, lang);
-    const cos = dot(L, N);
-    const nc = scale([0, 0, 0], N, cos);
-    const S = subtract([0, 0, 0], nc, L);
-    const R1 = reflectLecture([0, 0, 0], N, L);
-    const I = negate([0, 0, 0], L);
-    const NI = dot(N, I);
-    const R2 = reflectGLSL([0, 0, 0], I, N);
-    const block = (title: string, lines: string[], id: string) => {
-      const div = document.createElement('div');
-      div.className = 'r-formula';
-      div.dataset.formula = id;
-      const h = document.createElement('h4');
-      h.textContent = title;
-      const ol = document.createElement('ol');
-      for (const line of lines) {
-        const li = document.createElement('li');
-        li.textContent = line;
-        ol.append(li);
-      }
-      div.append(h, ol);
-      blocks.push(div);
-    };
-    const length = Math.hypot(N[0], N[1], N[2]);
-    block(t(lang, 'lab.rLecture'), [
-      ...(Math.abs(length - 1) > 1e-9
-        ? [`L·N = ${formatNumber(cos, lang, 4)}`, t(lang, 'lab.notCosine', { length: formatNumber(length, lang, 4) })]
-        : [`cos θ = L·N = ${formatNumber(cos, lang, 4)}`]),
-      `N·cos θ = ${f(nc)}`,
-      `S = N·cos θ − L = ${f(S)}`,
-      `R = N·cos θ + S = 2·N·(L·N) − L = ${f(R1)}`,
-    ], 'lecture');
-    block(t(lang, 'lab.rGlsl'), [
-      `I = −L = ${f(I)}`,
-      `N·I = ${formatNumber(NI, lang, 4)}`,
-      `R = reflect(I, N) = I − 2·(N·I)·N = ${f(R2)}`,
-    ], 'glsl');
-    patchChildren(this.steps, blocks);
-  }
-}
-
-/** The angle in degrees between a and a unit vector, from a·(unit) and |a|: 90° for a zero a. */
-function angleDegrees(product: number, length: number): number {
-  const c = length > 0 ? product / length : 0;
-  return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
 }
