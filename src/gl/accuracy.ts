@@ -199,6 +199,33 @@ export interface EndToEndReport {
   alongRay: EndToEndErrors;
 }
 
+/** The mesh in camera coordinates, float64: vertices by Model·View, normals by the normal matrix (not normalised). */
+function inCameraSpace(mesh: PickableMesh, mv: ArrayLike<number>, nm: ArrayLike<number>): PickableMesh {
+  const vertexCount = mesh.positions.length / 3;
+  const positions = new Float64Array(vertexCount * 3), normals = new Float64Array(vertexCount * 3);
+  const tmp: Vec3 = [0, 0, 0], src: Vec3 = [0, 0, 0];
+  for (let v = 0; v < vertexCount; v++) {
+    for (let c = 0; c < 3; c++) src[c] = mesh.positions[v * 3 + c];
+    transformPoint(tmp, mv as number[], src);
+    positions.set(tmp, v * 3);
+    for (let c = 0; c < 3; c++) src[c] = mesh.normals[v * 3 + c];
+    mat3TransformVec3(tmp, nm as number[], src);
+    normals.set(tmp, v * 3);
+  }
+  return { positions, normals, indices: mesh.indices };
+}
+
+const errorFields = { P: 'position', N: 'normal', color: 'color255' } as const;
+
+/** Keeps the larger error and where it was; NaN counts as the worst there is. */
+function note(e: EndToEndErrors, what: 'P' | 'N' | 'color', err: number, x: number, y: number, gpu: number[], expected: number[]): void {
+  const field = errorFields[what];
+  if (!(err <= e[field])) {
+    e[field] = Number.isFinite(err) ? err : Infinity;
+    e.worst[what] = { x, y, gpu, expected };
+  }
+}
+
 /**
  * End to end through the transforms: for pixels of a G-buffer (every
  * `stride`-th, interior only) rays are cast in float64 against the mesh's
@@ -215,19 +242,7 @@ export interface EndToEndReport {
 export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderScene, options: RenderOptions, clipFromCamera: ArrayLike<number>, stride = 3, minFacing = 0.35): EndToEndReport {
   const { lights, lighting, useAmbient, useDiffuse, useSpecular, shading } = referenceSetup(scene, options);
   const { modelView: mv, normalMatrix: nm } = toCameraSpace({ camera: scene.camera, model: scene.model, lights: [] });
-  const vertexCount = mesh.positions.length / 3;
-  // the mesh in camera coordinates, float64
-  const cp = new Float64Array(vertexCount * 3), cn = new Float64Array(vertexCount * 3);
-  const tmp: Vec3 = [0, 0, 0], src: Vec3 = [0, 0, 0];
-  for (let v = 0; v < vertexCount; v++) {
-    for (let c = 0; c < 3; c++) src[c] = mesh.positions[v * 3 + c];
-    transformPoint(tmp, mv, src);
-    cp.set(tmp, v * 3);
-    for (let c = 0; c < 3; c++) src[c] = mesh.normals[v * 3 + c];
-    mat3TransformVec3(tmp, nm, src);
-    cn.set(tmp, v * 3);
-  }
-  const cameraMesh = { positions: cp, normals: cn, indices: mesh.indices };
+  const cameraMesh = inCameraSpace(mesh, mv, nm);
   const P: Vec3 = [0, 0, 0], N: Vec3 = [0, 0, 0];
   const eye = [0, 0, 0];
   /** the nearest hit of the ray from the eye (the origin) along d, into P and N (unit); false for none */
@@ -248,15 +263,6 @@ export function compareEndToEnd(g: GBuffer, mesh: PickableMesh, scene: RenderSce
   const gpuP = (i4: number) => [(position[i4] + origin[0]) * k, (position[i4 + 1] + origin[1]) * k, (position[i4 + 2] + origin[2]) * k];
   const errors = (): EndToEndErrors => ({ position: 0, normal: 0, color255: 0, worst: {} });
   const report: EndToEndReport = { samples: 0, pixelCentre: errors(), alongRay: errors() };
-  const fields = { P: 'position', N: 'normal', color: 'color255' } as const;
-  const note = (e: EndToEndErrors, what: 'P' | 'N' | 'color', err: number, x: number, y: number, gpu: number[], expected: number[]) => {
-    const field = fields[what];
-    // NaN counts as the worst there is
-    if (!(err <= e[field])) {
-      e[field] = Number.isFinite(err) ? err : Infinity;
-      e.worst[what] = { x, y, gpu, expected };
-    }
-  };
   const compare = (e: EndToEndErrors, x: number, y: number, i4: number) => {
     const gp = gpuP(i4);
     note(e, 'P', Math.hypot(gp[0] - P[0], gp[1] - P[1], gp[2] - P[2]) / Math.hypot(P[0], P[1], P[2]), x, y, gp, [...P]);

@@ -6,7 +6,7 @@
  */
 import { mat4 as glMat4 } from 'gl-matrix';
 import { mat3Determinant, mat3FromMat4, mat4Identity, mat4Invert, mat4Multiply, transformPoint, type Mat3, type Mat4 } from '../math/mat4';
-import { lightToCamera, modelViewMatrix, normalTransform, viewMatrix } from '../scene/camera-space';
+import { lightToCamera, modelViewMatrix, normalTransform, normalTransformFor, viewMatrix } from '../scene/camera-space';
 import type { ReadonlyVec3 } from '../math/vec3';
 import type { SceneLight } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
@@ -61,9 +61,8 @@ export function cameraFrame(s: RenderScene, o: FrameOptions, mesh: MeshSphere, a
   const view = viewMatrix(mat4Identity(), s.camera);
   const mv = modelViewMatrix(mat4Identity(), view, s.model);
   const nm: Mat3 = new Array<number>(9).fill(0);
-  // the pitfall of normals × M: transformed like positions (the direction is what is shown);
-  // without re-normalisation the length matters: the exact (T^T)^-1
-  normalTransform(nm, mv, o.normalMatrix === 'model' ? 'model' : o.renormalize ? 'inverseTranspose' : 'withLength');
+  // the solver's rule (normalTransformFor): the pitfall × M, (T^T)^-1 with its length, or as a direction
+  normalTransform(nm, mv, normalTransformFor({ normals: o.normalMatrix, renormalize: o.renormalize }));
   // the mesh's bounding sphere in camera coordinates decides the scale and the near and far planes
   const center = transformPoint([0, 0, 0], mv, mesh.center as ReadonlyVec3) as number[];
   const size = Math.max(Math.hypot(mv[0], mv[1], mv[2]), Math.hypot(mv[4], mv[5], mv[6]), Math.hypot(mv[8], mv[9], mv[10]));

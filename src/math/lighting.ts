@@ -155,6 +155,11 @@ function boundedProduct(c: number): number {
 /**
  * One light's contribution at point P with unit normal N and unit eye vector V
  * (either may be (0,0,0) when undefined; pass the matching flags).
+ *
+ * Longer than the rest on purpose: it is the lecture's equation for one light
+ * read from top to bottom (L and d, f_att, N·L, R or H, the power, the
+ * products), with each degenerate case decided where it arises, so that the
+ * order of the lecture and of the code is the same.
  */
 export function evaluateLight(
   out: LightTerm,

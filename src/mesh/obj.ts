@@ -41,6 +41,10 @@ function fail(problems: ObjProblem[]): ObjResult {
 /**
  * `onProgress` (optional) is told the fraction of the text read so far, every
  * 65 536 lines: the app's import worker turns it into its progress bar.
+ *
+ * One function on purpose: it is a single pass over files of up to 2·10⁶
+ * triangles, and its line loop keeps the counts, the limit and the arrays in
+ * locals (helpers per line cost measurably at that size).
  */
 export function parseObj(text: string, maxTriangles: number = objLimits.maxTriangles, onProgress?: (fraction: number) => void): ObjResult {
   if (text.includes('\u0000')) return fail([{ line: 1, message: 'this is a binary file, not a text OBJ file' }]);

@@ -61,6 +61,17 @@ export function normalTransform(out: Mat3, modelView: ReadonlyMat4, how: NormalT
   return singular;
 }
 
+/**
+ * Which normal transform a view shows: the pitfall × M (the direction is what
+ * shows); without re-normalisation the exact (T^T)^-1 with its length (the
+ * length then counts); otherwise (T^T)^-1 as a direction. The renderer and
+ * the solver choose by this one rule, so table and pixel agree.
+ */
+export function normalTransformFor(view: { normals?: 'inverseTranspose' | 'model'; renormalize?: boolean }): NormalTransform {
+  if (view.normals === 'model') return 'model';
+  return view.renormalize === false ? 'withLength' : 'inverseTranspose';
+}
+
 /** A light's position in camera coordinates: View · p_world. */
 export function lightToCamera(out: Vec3, view: ReadonlyMat4, worldPosition: ReadonlyVec3): Vec3 {
   return transformPoint(out, view, worldPosition);

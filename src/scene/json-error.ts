@@ -13,6 +13,11 @@ export interface JsonErrorLocation {
 
 const whitespace = new Set([' ', '\t', '\n', '\r']);
 
+/**
+ * Where a text stops being JSON: line, column and why. One function on purpose:
+ * it is one iterative state machine over the text (no recursion, so 10⁵ levels
+ * of nesting are fine), and its states share the position and the stack.
+ */
 export function locateJsonError(text: string): JsonErrorLocation | null {
   let i = 0;
   const stack: Array<'{' | '['> = [];

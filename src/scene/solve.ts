@@ -8,7 +8,7 @@
 import { createPointShading, flagNames, Flags, shade, type LightingOptions, type PointShading } from '../math/lighting';
 import { mat3TransformVec3, transformPoint } from '../math/mat4';
 import type { ReadonlyVec3, Vec3 } from '../math/vec3';
-import { toCameraSpace, type CameraSpace, type NormalTransform } from './camera-space';
+import { normalTransformFor, toCameraSpace, type CameraSpace } from './camera-space';
 import type { Scene } from './types';
 
 export interface SolvedLight {
@@ -88,10 +88,8 @@ export function solvePoints(scene: Scene, view: SolveView, each: (point: SolvedP
   const blinn = view.highlight === 'blinn';
   const raw = view.renormalize === false;
   const options = blinn || raw ? { ...scene.options, ...(blinn ? { highlight: 'blinn' as const } : {}), ...(raw ? { renormalize: false } : {}) } : scene.options;
-  // without re-normalisation the length counts: the exact (T^T)^-1, as the renderer uploads it;
-  // the pitfall of normals × M: the 3×3 of Model·View, like positions (the direction is what shows)
-  const normals: NormalTransform = view.normals === 'model' ? 'model' : raw ? 'withLength' : 'inverseTranspose';
-  const cs = toCameraSpace(scene, normals);
+  // the renderer's rule (normalTransformFor): table and pixel show the same normal
+  const cs = toCameraSpace(scene, normalTransformFor(view));
   const shading = createPointShading(scene.lights.length);
   scene.points.forEach((pt, i) => {
     each(snapshot(shadePoint(shading, cs, pt, scene, options), shading, blinn), i);

@@ -172,7 +172,11 @@ function join(path: string, key: string): string {
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
-/** Checks an already-parsed JSON value against the scene format. */
+/**
+ * Checks an already-parsed JSON value against the scene format. It reads as
+ * the format does (README, "The scene format"): one block per top-level key,
+ * each a few checker calls, which is why it is longer than sixty lines.
+ */
 export function validateScene(input: unknown): ParseResult {
   const c = new Checker();
   const root = c.object('', input, ['ambient', 'material', 'camera', 'points'], ['lights', 'model', 'options']);

@@ -94,10 +94,10 @@ export const pointParams: readonly Param[] = [
  * The control of a render setting: its values and labels, or on/off, from
  * the declaration (render-settings.ts); the question it asks is given here.
  */
-export function settingParam(key: string, id: string, symbol: string, label: Text, symbolTex?: { tex: string; colour: SymbolName }, table: RenderSettingTable = renderSettings): ChoiceParam | BoolParam {
+export function settingParam(key: string, id: string, symbol: string, label: Text, table: RenderSettingTable = renderSettings): ChoiceParam | BoolParam {
   const d = table[key];
   const render = (s: AppState) => s.render as unknown as Record<string, string | boolean>;
-  const base = { id, tex: symbolTex?.tex ?? '', symbol, ...(symbolTex ? { colour: symbolTex.colour } : {}), label };
+  const base = { id, tex: '', symbol, label };
   if ('choices' in d) return { ...base, kind: 'choice', choices: d.choices, get: (s) => String(render(s)[key]), set: (s, v) => { render(s)[key] = v; } };
   return { ...base, kind: 'bool', get: (s) => render(s)[key] === true, set: (s, v) => { render(s)[key] = v; } };
 }

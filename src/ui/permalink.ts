@@ -63,13 +63,19 @@ export function encodeState(s: AppState, task: TaskId = s.task): string {
 export type Decoded = { ok: true; state: AppState; task: TaskId } | { ok: false; error: string; problem: LinkProblem };
 export interface LinkProblem { key: MessageKey; vars: Record<string, string | number> }
 
-function fail(key: MessageKey, vars: Record<string, string | number> = {}): Decoded {
+type Fail = Extract<Decoded, { ok: false }>;
+
+function fail(key: MessageKey, vars: Record<string, string | number> = {}): Fail {
   return { ok: false, error: t('en', key, vars), problem: { key, vars } };
 }
 
 const meshes: readonly MeshKind[] = ['uvSphere', 'icoSphere', 'torus', 'cube', 'plane', 'teapot'];
-/** Decodes a URL fragment; `null` when the fragment holds no state at all. */
-export function decodeState(hash: string, base: AppState | null, settings: RenderSettingTable = renderSettings): Decoded | null {
+/** A part of a link read, or why it could not be. */
+type Read<T> = { ok: true; value: T } | Fail;
+const read = <T>(value: T): Read<T> => ({ ok: true, value });
+
+/** The link's JSON object, checked for its version and for fields the app does not know; `null` when the fragment holds no state. */
+function payload(hash: string): Read<Record<string, unknown>> | null {
   if (!hash || hash === '#') return null;
   if (hash.length > maxPermalinkLength) return fail('link.tooLong', { length: hash.length, max: maxPermalinkLength });
   const m = /^#v(\d+)\.(.*)$/s.exec(hash);
@@ -95,6 +101,51 @@ export function decodeState(hash: string, base: AppState | null, settings: Rende
   const known = ['v', 'scene', 'enabled', 'render', 'mesh', 'detail', 'selectedLight', 'lang', 'task', 'transform', 'observer'];
   const unknown = Object.keys(d).filter((k) => !known.includes(k));
   if (unknown.length) return fail('link.unknownFields', { fields: unknown.slice(0, 5).map((k) => quoteText(k, 30)).join(', ') });
+  return read(d);
+}
+
+/** The 3D view's settings as declared (render-settings.ts): links made before one existed get its default. */
+function readRender(given: unknown, settings: RenderSettingTable): Read<RenderSettings> {
+  if (typeof given !== 'object' || given === null || Array.isArray(given)) return fail('link.renderMissing');
+  const render: Record<string, unknown> = { ...laterDefaults(settings), ...given };
+  for (const key of Object.keys(settings)) {
+    const allowed = allowedValues(key, settings);
+    if (!allowed.includes(render[key] as string | boolean)) return fail('link.renderChoice', { key, allowed: allowed.join(', ') });
+  }
+  // own keys only: `in` would let constructor, toString or __proto__ through
+  if (Object.keys(render).some((k) => !Object.hasOwn(settings, k))) return fail('link.renderUnknown');
+  return read({ ...(render as unknown as RenderSettings) });
+}
+
+/** The model's translate, rotate and scale, which must compose to the scene's model matrix; null for a model given as a matrix. */
+function readTransform(given: unknown, model: readonly number[]): Read<TRS | null> {
+  if (given === null) return read(null);
+  const t = given as Record<string, unknown>;
+  const ok = typeof t === 'object' && t !== null && ['translate', 'rotate', 'scale'].every((k) => Array.isArray(t[k]) && (t[k] as unknown[]).length === 3 && (t[k] as unknown[]).every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e6))
+    && Object.keys(t).length === 3;
+  if (!ok) return fail('link.transform');
+  const transform = { translate: t.translate as TRS['translate'], rotate: t.rotate as TRS['rotate'], scale: t.scale as TRS['scale'] };
+  const m = composeTRS(new Array<number>(16), transform);
+  if (m.some((x, i) => Math.abs(x - model[i]) > 1e-9 * Math.max(1, Math.abs(x)))) return fail('link.transformMismatch');
+  return read(transform);
+}
+
+/** The observer (optional in links): eye, target and up that make a view. */
+function readObserver(given: unknown): Read<ViewCamera | undefined> {
+  if (given === undefined) return read(undefined);
+  const o = given as Record<string, unknown> | null;
+  const xyz = (x: unknown) => Array.isArray(x) && x.length === 3 && x.every((c) => typeof c === 'number' && Number.isFinite(c));
+  if (typeof o !== 'object' || o === null || Object.keys(o).length !== 3 || !xyz(o.eye) || !xyz(o.target) || !xyz(o.up) || lookAtProblem(o.eye as XYZ, o.target as XYZ, o.up as XYZ) !== null) {
+    return fail('link.observer');
+  }
+  return read({ eye: o.eye as XYZ, target: o.target as XYZ, up: o.up as XYZ });
+}
+
+/** Decodes a URL fragment; `null` when the fragment holds no state at all. */
+export function decodeState(hash: string, base: AppState | null, settings: RenderSettingTable = renderSettings): Decoded | null {
+  const p = payload(hash);
+  if (!p || !p.ok) return p;
+  const d = p.value;
   const v = validateScene(d.scene);
   if (!v.ok) return fail('link.scene', { problems: v.problems.slice(0, 3).map(formatProblem).join('; ') });
   if (v.scene.points.length !== 1) return fail('link.onePoint');
@@ -103,16 +154,8 @@ export function decodeState(hash: string, base: AppState | null, settings: Rende
   if (!Array.isArray(enabled) || enabled.length !== scene.lights.length || !enabled.every((x) => typeof x === 'boolean')) {
     return fail('link.enabled');
   }
-  const given = d.render as Record<string, unknown> | null;
-  if (typeof given !== 'object' || given === null || Array.isArray(given)) return fail('link.renderMissing');
-  // the settings as declared (render-settings.ts): links made before one existed get its default
-  const render: Record<string, unknown> = { ...laterDefaults(settings), ...given };
-  for (const key of Object.keys(settings)) {
-    const allowed = allowedValues(key, settings);
-    if (!allowed.includes(render[key] as string | boolean)) return fail('link.renderChoice', { key, allowed: allowed.join(', ') });
-  }
-  // own keys only: `in` would let constructor, toString or __proto__ through
-  if (Object.keys(render).some((k) => !Object.hasOwn(settings, k))) return fail('link.renderUnknown');
+  const render = readRender(d.render, settings);
+  if (!render.ok) return render;
   if (!meshes.includes(d.mesh as MeshKind)) return fail('link.mesh', { meshes: meshes.join(', ') });
   if (!Number.isInteger(d.detail) || (d.detail as number) < 1 || (d.detail as number) > 4) return fail('link.detail');
   if (!Number.isInteger(d.selectedLight) || (d.selectedLight as number) < 0 || (d.selectedLight as number) >= Math.max(1, scene.lights.length)) {
@@ -121,30 +164,17 @@ export function decodeState(hash: string, base: AppState | null, settings: Rende
   if (d.lang !== 'de' && d.lang !== 'en') return fail('link.lang');
   const task = d.task;
   if (task !== 'lecture' && !(Number.isInteger(task) && (task as number) >= 0 && (task as number) <= 2 ** 31)) return fail('link.task');
-  let transform: TRS | null = null;
-  if (d.transform !== null) {
-    const t = d.transform as Record<string, unknown>;
-    const ok = typeof t === 'object' && t !== null && ['translate', 'rotate', 'scale'].every((k) => Array.isArray(t[k]) && (t[k] as unknown[]).length === 3 && (t[k] as unknown[]).every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e6))
-      && Object.keys(t).length === 3;
-    if (!ok) return fail('link.transform');
-    transform = { translate: t.translate as TRS['translate'], rotate: t.rotate as TRS['rotate'], scale: t.scale as TRS['scale'] };
-    const m = composeTRS(new Array<number>(16), transform);
-    if (m.some((x, i) => Math.abs(x - scene.model[i]) > 1e-9 * Math.max(1, Math.abs(x)))) return fail('link.transformMismatch');
-  }
+  const transform = readTransform(d.transform, scene.model);
+  if (!transform.ok) return transform;
+  const observer = readObserver(d.observer);
+  if (!observer.ok) return observer;
   const state = stateFromScene(scene, base, d.lang as 'de' | 'en', d.mesh as MeshKind);
   state.lights.forEach((l, i) => { l.enabled = enabled[i] as boolean; });
-  state.render = { ...(render as unknown as RenderSettings) };
+  state.render = render.value;
   state.detail = d.detail as number;
   state.selectedLight = d.selectedLight as number;
-  state.transform = transform;
+  state.transform = transform.value;
   state.task = task as TaskId;
-  if (d.observer !== undefined) {
-    const o = d.observer as Record<string, unknown> | null;
-    const xyz = (x: unknown) => Array.isArray(x) && x.length === 3 && x.every((c) => typeof c === 'number' && Number.isFinite(c));
-    if (typeof o !== 'object' || o === null || Object.keys(o).length !== 3 || !xyz(o.eye) || !xyz(o.target) || !xyz(o.up) || lookAtProblem(o.eye as XYZ, o.target as XYZ, o.up as XYZ) !== null) {
-      return fail('link.observer');
-    }
-    state.observer = { eye: o.eye as XYZ, target: o.target as XYZ, up: o.up as XYZ };
-  }
+  if (observer.value) state.observer = observer.value;
   return { ok: true, state, task: task as TaskId };
 }

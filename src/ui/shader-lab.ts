@@ -13,13 +13,8 @@ import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
 import { gradeImages, labFrame, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { forbidden, stages, type Stage } from '../lesson/shader-stages';
 import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
+import { drawLabImages, metricsText, readStoredCode, storageKey, type Stored } from './shader-lab-view';
 
-const storageKey = 'phong-lab.shaderlab.v1';
-
-interface Stored {
-  version: 1;
-  code: Record<string, string>;
-}
 
 const setErrorLines = StateEffect.define<number[]>();
 const errorLines = StateField.define<DecorationSet>({
@@ -75,23 +70,9 @@ export class ShaderLab {
   static readonly triesBeforeSolution = 3;
 
   constructor(root: HTMLElement, private onMessage: (text: MessageText, kind: 'error' | 'info') => void) {
-    let raw: string | null = null;
-    try {
-      raw = localStorage.getItem(storageKey);
-    } catch {
-      // no storage at all (private mode): the exercise panel says so for the whole app
-    }
-    try {
-      if (raw !== null) {
-        const v = JSON.parse(raw) as unknown;
-        const ok = typeof v === 'object' && v !== null && (v as Stored).version === 1 && typeof (v as Stored).code === 'object' && (v as Stored).code !== null &&
-          Object.values((v as Stored).code).every((c) => typeof c === 'string' && c.length < 100_000);
-        if (ok) for (const [k, c] of Object.entries((v as Stored).code)) if (stages.some((s) => s.id === k)) this.stored.code[k] = c;
-        if (!ok) this.pendingNotice = true;
-      }
-    } catch {
-      this.pendingNotice = true;
-    }
+    const kept = readStoredCode();
+    this.stored.code = kept.code;
+    this.pendingNotice = kept.corrupt;
     const param = new URLSearchParams(location.search).get('stage');
     if (param && /^[1-9]$/.test(param) && Number(param) <= stages.length) this.stageIndex = Number(param) - 1;
     root.replaceChildren();
@@ -354,53 +335,14 @@ export class ShaderLab {
     }
     this.els.metrics.dataset.max = String(g.max255);
     this.els.metrics.dataset.mean = String(g.mean255);
-    this.els.metrics.textContent = t(lang, 'lab.metrics', {
-      // beyond the 8-bit range a number says nothing more (a wrong formula gave "477122666/255")
-      max: !Number.isFinite(g.max255) || g.max255 > 255 ? '> 255' : g.max255 < 0.01 ? g.max255.toExponential(1) : formatNumber(g.max255, lang, 2),
-      mean: g.mean255 > 255 ? '> 255' : g.mean255 < 0.01 ? g.mean255.toExponential(1) : formatNumber(g.mean255, lang, 3),
-      within: formatNumber(100 * g.within, lang, 1), tol: formatNumber(passTolerance255, lang, 1), nan: String(g.nonFinite),
-    });
+    this.els.metrics.textContent = metricsText(g, lang);
     this.els.hints.replaceChildren(...(untouched && !g.passed ? [] : g.hints).map((h) => {
       const li = document.createElement('li');
       li.dataset.hint = h;
       li.textContent = t(lang, h as MessageKey);
       return li;
     }));
-    // the three images: student, reference, signed difference (red: too bright, blue: too dark)
-    const n = images.width;
-    const scale = Math.max(1, Math.ceil(g.max255 > 50 ? 50 : g.max255));
-    const draw = (c: HTMLCanvasElement, f: (p: number) => [number, number, number] | null) => {
-      const ctx = c.getContext('2d')!;
-      const data = ctx.createImageData(n, n);
-      for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) {
-        const p = (n - 1 - y) * n + x; // WebGL rows are bottom first
-        const o = (y * n + x) * 4;
-        const v = images.position[p * 4 + 3] === 1 ? f(p) : null;
-        const rgb = v ?? [30, 33, 40];
-        data.data[o] = rgb[0]; data.data[o + 1] = rgb[1]; data.data[o + 2] = rgb[2]; data.data[o + 3] = 255;
-      }
-      ctx.putImageData(data, 0, 0);
-    };
-    const to8 = (x: number) => (Number.isFinite(x) ? Math.round(255 * Math.min(1, Math.max(0, x))) : 255);
-    draw(this.canvases[0], (p) => {
-      const c = images.color;
-      return Number.isFinite(c[p * 4]) && Number.isFinite(c[p * 4 + 1]) && Number.isFinite(c[p * 4 + 2]) ? [to8(c[p * 4]), to8(c[p * 4 + 1]), to8(c[p * 4 + 2])] : [255, 0, 255];
-    });
-    draw(this.canvases[1], (p) => [to8(g.reference[p * 3]), to8(g.reference[p * 3 + 1]), to8(g.reference[p * 3 + 2])]);
-    draw(this.canvases[2], (p) => {
-      let d = 0;
-      for (let c = 0; c < 3; c++) {
-        const e = (images.color[p * 4 + c] - g.reference[p * 3 + c]) * 255;
-        if (Math.abs(e) > Math.abs(d)) d = e;
-      }
-      if (!Number.isFinite(d)) return [255, 0, 255];
-      const k = Math.min(1, Math.abs(d) / scale);
-      return d > 0 ? [Math.round(255 * k), 0, 0] : [0, 0, Math.round(255 * k)];
-    });
-    const caps = this.canvases.map((c) => c.nextElementSibling as HTMLElement);
-    caps[0].textContent = t(lang, 'lab.imageStudent');
-    caps[1].textContent = t(lang, 'lab.imageReference');
-    caps[2].textContent = t(lang, 'lab.imageDifference', { scale: String(scale) });
+    drawLabImages(this.canvases, images, g, lang);
   }
 
   render(lang: Language): void {
@@ -430,6 +372,12 @@ export class ShaderLab {
     const pre = document.createElement('pre');
     pre.textContent = t(lang, 'lab.docs');
     this.els.docs.append(summary, pre);
+    this.renderTools(lang);
+    this.renderSolution();
+  }
+
+  /** Compile, reset, export, import (at most 100 kB) and a link to this stage. */
+  private renderTools(lang: Language): void {
     const tools = this.els.tools;
     tools.replaceChildren();
     const button = (key: MessageKey, action: string, fn: () => void) => {
@@ -473,6 +421,5 @@ export class ShaderLab {
     link.textContent = t(lang, 'lab.link');
     link.dataset.action = 'link';
     tools.append(link);
-    this.renderSolution();
   }
 }

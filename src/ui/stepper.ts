@@ -224,40 +224,7 @@ export class Stepper {
       line(div, `N = \\frac{(T^T)^{-1} \\cdot n_{\\text{obj}}}{\\lVert (T^T)^{-1} \\cdot n_{\\text{obj}} \\rVert} = ${col(r.N, lang)}`, { vector: 'N', value: JSON.stringify(r.N) });
       if (r.determinant < 0) text(div, 'stepper.mirror');
     });
-    if (shown.includes('V')) add('V', (div) => {
-      text(div, 'stepper.question');
-      const form = document.createElement('form');
-      form.className = 'guess';
-      const inputs = ['x', 'y', 'z'].map((axis, i) => {
-        const input = document.createElement('input');
-        input.type = 'text';
-        input.inputMode = 'decimal';
-        input.value = this.guessValues[i];
-        input.setAttribute('aria-label', `${t(lang, 'stepper.camera')} ${axis}`);
-        input.dataset.guess = axis;
-        form.append(input);
-        return input;
-      });
-      const check = document.createElement('button');
-      check.type = 'submit';
-      check.textContent = t(lang, 'stepper.check');
-      form.append(check);
-      form.addEventListener('submit', (e) => {
-        e.preventDefault();
-        this.guessValues = inputs.map((x) => x.value);
-        const values = inputs.map((x) => Number(x.value.trim().replace(',', '.')));
-        this.guess = values.every((v, i) => inputs[i].value.trim() !== '' && Number.isFinite(v) && Math.abs(v) < 1e-9) ? 'right' : 'wrong';
-        this.render(this.store.state);
-      });
-      div.append(form);
-      if (this.guess !== 'none') {
-        const p = document.createElement('p');
-        p.className = `feedback feedback-${this.guess}`;
-        p.textContent = t(lang, this.guess === 'right' ? 'stepper.right' : this.guess === 'wrong' ? 'stepper.wrong' : 'stepper.answer');
-        div.append(p);
-        line(div, `V = \\frac{0 - P}{\\lVert 0 - P \\rVert} = ${col(r.V, lang)}`, { vector: 'V', value: JSON.stringify(r.V) });
-      }
-    });
+    if (shown.includes('V')) add('V', (div) => this.guessStep(div, r, lang, line, text));
     if (shown.includes('R')) add('R', (div) => {
       r.lights.forEach((l, i) => line(div, `R_${i + 1} = 2 \\cdot N \\cdot (N \\cdot L_${i + 1}) - L_${i + 1} = ${col(l.R, lang)}`, { vector: `R${i}`, value: JSON.stringify(l.R) }));
     });
@@ -271,5 +238,43 @@ export class Stepper {
       });
       text(div, 'stepper.rigid');
     });
+  }
+
+  /** Where is the camera in camera coordinates? The student's guess (the origin), checked, then V = (0 − P)/‖0 − P‖. */
+  private guessStep(div: HTMLElement, r: StepperResult, lang: Language,
+    line: (div: HTMLElement, src: string, data?: Record<string, string>) => void,
+    text: (div: HTMLElement, key: MessageKey, vars?: Record<string, string>) => void): void {
+    text(div, 'stepper.question');
+    const form = document.createElement('form');
+    form.className = 'guess';
+    const inputs = ['x', 'y', 'z'].map((axis, i) => {
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.inputMode = 'decimal';
+      input.value = this.guessValues[i];
+      input.setAttribute('aria-label', `${t(lang, 'stepper.camera')} ${axis}`);
+      input.dataset.guess = axis;
+      form.append(input);
+      return input;
+    });
+    const check = document.createElement('button');
+    check.type = 'submit';
+    check.textContent = t(lang, 'stepper.check');
+    form.append(check);
+    form.addEventListener('submit', (e) => {
+      e.preventDefault();
+      this.guessValues = inputs.map((x) => x.value);
+      const values = inputs.map((x) => Number(x.value.trim().replace(',', '.')));
+      this.guess = values.every((v, i) => inputs[i].value.trim() !== '' && Number.isFinite(v) && Math.abs(v) < 1e-9) ? 'right' : 'wrong';
+      this.render(this.store.state);
+    });
+    div.append(form);
+    if (this.guess !== 'none') {
+      const p = document.createElement('p');
+      p.className = `feedback feedback-${this.guess}`;
+      p.textContent = t(lang, this.guess === 'right' ? 'stepper.right' : this.guess === 'wrong' ? 'stepper.wrong' : 'stepper.answer');
+      div.append(p);
+      line(div, `V = \\frac{0 - P}{\\lVert 0 - P \\rVert} = ${col(r.V, lang)}`, { vector: 'V', value: JSON.stringify(r.V) });
+    }
   }
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { cameraAxes, directionToWorld, lightToCamera, lightsToCamera, modelViewMatrix, normalTransform, toCameraSpace, viewMatrix } from '../../../src/scene/camera-space';
+import { cameraAxes, directionToWorld, lightToCamera, lightsToCamera, modelViewMatrix, normalTransform, normalTransformFor, toCameraSpace, viewMatrix } from '../../../src/scene/camera-space';
 import { mat4Identity, transformPoint } from '../../../src/math/mat4';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
@@ -84,5 +84,15 @@ describe('camera space', () => {
     const mv = modelViewMatrix(mat4Identity(), view, model);
     expect([...transformPoint([0, 0, 0], mv, [0, 0, 0])]).toEqual([4, 0, -5]);
     expect(modelViewMatrix(mat4Identity(), view, identity).map((x) => x + 0)).toEqual(view.map((x) => x + 0));
+  });
+});
+
+describe('normalTransformFor: one rule for the renderer and the solver', () => {
+  it('the pitfall × M wins; without re-normalisation the length counts; otherwise the direction', () => {
+    expect(normalTransformFor({ normals: 'model', renormalize: false })).toBe('model');
+    expect(normalTransformFor({ normals: 'inverseTranspose', renormalize: false })).toBe('withLength');
+    expect(normalTransformFor({ normals: 'inverseTranspose', renormalize: true })).toBe('inverseTranspose');
+    // the solver's defaults (nothing said): the lecture's (T^T)^-1, re-normalised
+    expect(normalTransformFor({})).toBe('inverseTranspose');
   });
 });

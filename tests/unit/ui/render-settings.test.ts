@@ -48,10 +48,10 @@ describe('render settings, declared once', () => {
     expect(r.wireframe).toBe('off');
     expect(r.silhouette).toBe(false);
     // its control writes the state
-    const control = settingParam('wireframe', 'wireframe', 'wireframe', { de: 'Drahtgitter', en: 'Wireframe' }, undefined, table);
+    const control = settingParam('wireframe', 'wireframe', 'wireframe', { de: 'Drahtgitter', en: 'Wireframe' }, table);
     expect(control.kind === 'choice' && control.choices.map((c) => c.value)).toEqual(['off', 'edges']);
     if (control.kind === 'choice') control.set(s, 'edges');
-    const toggle = settingParam('silhouette', 'silhouette', 'silhouette', { de: 'Umriss', en: 'Silhouette' }, undefined, table);
+    const toggle = settingParam('silhouette', 'silhouette', 'silhouette', { de: 'Umriss', en: 'Silhouette' }, table);
     if (toggle.kind === 'bool') toggle.set(s, true, 0);
     expect([r.wireframe, r.silhouette]).toEqual(['edges', true]);
     // the link keeps it
