@@ -8,6 +8,11 @@
  * while a new variant compiles and warms, a generic program that reads the
  * same switches from uniforms draws identical pixels (variants.ts). Nothing
  * is drawn unless something changed (schedule.ts).
+ *
+ * It stays the largest file of src/gl because it is where those parts meet:
+ * one frame (the view, the two halves of a comparison, the camera inset),
+ * the choice of program for it, and the context's lifetime; each of them
+ * calls into the module that holds its concern.
  */
 import type { Mesh } from '../mesh/types';
 import { bounds, isClosed } from '../mesh/types';

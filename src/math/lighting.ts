@@ -5,7 +5,9 @@
  *
  * Intensities and coefficients are RGB and multiplied componentwise; N·L and
  * R·V are scalar products. Every vector is in camera coordinates: the eye is
- * at the origin, so V = normalize(−P).
+ * at the origin, so V = normalize(−P). One file for the whole equation (the
+ * terms, the sum, the degenerate cases and their flags), so that it can be
+ * read beside the lecture from top to bottom.
  *
  * Nothing here allocates per evaluation: callers create the result objects
  * once (createPointShading) and `shade` overwrites them.

@@ -1,6 +1,8 @@
 /**
  * Message tables. German is the default; the choice is kept in localStorage
- * (when it is available: private modes may refuse it).
+ * (when it is available: private modes may refuse it). The file is long
+ * because it is data: one line per message, in both languages; the code is
+ * the few functions at its end.
  */
 import type { Language } from '../lesson/text';
 

@@ -4,22 +4,20 @@
  * draggable (mouse, touch, arrow keys); R is drawn with the lecture's
  * construction on request, and both R formulas are shown with the numbers.
  */
-import { mat3TransformVec3, normalMatrixDirection, objectNormalFromWorld, transformPoint } from '../math/mat4';
+import { mat4Identity, transformPoint } from '../math/mat4';
 import { cross, dot, negate, normalize, scale, subtract, type Vec3 } from '../math/vec3';
-import { mat4Identity } from '../math/mat4';
 import { cameraAxes, directionToWorld, viewMatrix } from '../scene/camera-space';
 import type { SolvedPoint } from '../scene/solve';
-import type { XYZ } from '../scene/types';
 import { formatNumber, t } from './i18n';
 import { enabledIndex, type AppState, type Store } from './state';
 import { LabelPlacer } from './labels';
 import { patchChildren } from './patch';
 import { el, setText, SVG } from './svg';
 import { plotNodes, readoutNodes, reflectionSteps } from './lab2d-numbers';
+import { moveInPlane, placeInPlane, rotateNormalInPlane, setNormalInPlane, type Basis } from './lab2d-input';
 
 const W = 440, H = 300, CX = 220, CY = 205, U = 105;
 
-interface Basis { e1: Vec3; e2: Vec3; e3: Vec3; P: Vec3; scale: number }
 
 /** How the figure draws: an arrow from a point (default: the surface point), a direction into the lab's plane, a tip's place. */
 interface LabDraw {
@@ -307,10 +305,10 @@ export class Lab2D {
     e.preventDefault();
     if (name === 'N') {
       const deg = (big ? 5 : 1) * (m[0] !== 0 ? -m[0] : m[1]);
-      this.rotateNormal((deg * Math.PI) / 180);
+      if (this.basis) rotateNormalInPlane(this.store, this.basis, (deg * Math.PI) / 180);
     } else {
       const step = big ? 0.25 : 0.05;
-      this.moveInPlane(name, m[0] * step, m[1] * step);
+      if (this.basis) moveInPlane(this.store, this.basis, name, m[0] * step, m[1] * step);
     }
   }
 
@@ -323,56 +321,10 @@ export class Lab2D {
     if (this.dragging === 'N') {
       const len = Math.hypot(x - CX, CY - y);
       if (len < 5) return;
-      this.setNormal([(x - CX) / len, (CY - y) / len]);
+      setNormalInPlane(this.store, b, [(x - CX) / len, (CY - y) / len]);
       return;
     }
-    this.setInPlane(this.dragging, u, v);
-  }
-
-  /** Places the light or the eye at in-plane coordinates (u, v), keeping its part outside the plane. */
-  private setInPlane(which: 'light' | 'eye', u: number, v: number): void {
-    const b = this.basis;
-    if (!b) return;
-    this.store.update((d) => {
-      const current = which === 'light' ? d.lights[d.selectedLight].position : d.camera.eye;
-      const off = subtract([0, 0, 0], current, b.P);
-      const w = dot(off, b.e3);
-      const next: XYZ = [0, 1, 2].map((k) => b.P[k] + u * b.e1[k] + v * b.e2[k] + w * b.e3[k]) as XYZ;
-      if (which === 'light') d.lights[d.selectedLight].position = next;
-      else if (Math.hypot(next[0] - b.P[0], next[1] - b.P[1], next[2] - b.P[2]) > 1e-3) d.camera.eye = next;
-    });
-  }
-
-  moveInPlane(which: 'light' | 'eye', du: number, dv: number): void {
-    const s = this.store.state;
-    const b = this.basis;
-    if (!b) return;
-    const pos = which === 'light' ? s.lights[s.selectedLight]?.position : s.camera.eye;
-    if (!pos) return;
-    const off = subtract([0, 0, 0], pos, b.P);
-    this.setInPlane(which, dot(off, b.e1) + du, dot(off, b.e2) + dv);
-  }
-
-  /** Sets N to the in-plane direction (x, y); the object normal follows by M^T (the inverse of (M^T)^-1). */
-  private setNormal(dir: [number, number]): void {
-    const b = this.basis;
-    if (!b) return;
-    const Nw: Vec3 = [0, 1, 2].map((k) => dir[0] * b.e1[k] + dir[1] * b.e2[k]) as Vec3;
-    this.store.update((d) => {
-      d.point.normal = objectNormalFromWorld([0, 0, 0], d.model, Nw) as XYZ;
-    });
-  }
-
-  rotateNormal(angle: number): void {
-    const b = this.basis;
-    const s = this.store.state;
-    if (!b) return;
-    const nm = new Array<number>(9).fill(0);
-    normalMatrixDirection(nm, s.model);
-    const N = mat3TransformVec3([0, 0, 0], nm, s.point.normal);
-    normalize(N, N);
-    const a = Math.atan2(dot(N, b.e1), dot(N, b.e2)) - angle;
-    this.setNormal([Math.sin(a), Math.cos(a)]);
+    placeInPlane(this.store, b, this.dragging, u, v);
   }
 
 

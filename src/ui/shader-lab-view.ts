@@ -5,7 +5,7 @@
  */
 import { passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { stages } from '../lesson/shader-stages';
-import { formatNumber, t, type Language } from './i18n';
+import { formatNumber, t, type Language, type MessageKey } from './i18n';
 
 export const storageKey = 'phong-lab.shaderlab.v1';
 
@@ -87,4 +87,52 @@ export function drawLabImages(canvases: readonly HTMLCanvasElement[], images: La
   caps[0].textContent = t(lang, 'lab.imageStudent');
   caps[1].textContent = t(lang, 'lab.imageReference');
   caps[2].textContent = t(lang, 'lab.imageDifference', { scale: String(scale) });
+}
+
+/** What the tool buttons do. */
+export interface LabActions {
+  compile(): void;
+  reset(): void;
+  /** the code in the editor (exported as a file) */
+  code(): string;
+  /** code read from a file the student chose */
+  load(code: string): void;
+  tooLarge(fileName: string): void;
+}
+
+/** Compile, reset, export, import (at most 100 kB) and a link to this stage. */
+export function labTools(lang: Language, stageNumber: number, act: LabActions): HTMLElement[] {
+  const button = (key: MessageKey, action: string, fn: () => void) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = t(lang, key);
+    b.dataset.action = action;
+    b.addEventListener('click', fn);
+    return b;
+  };
+  const exportCode = () => {
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(new Blob([act.code()], { type: 'text/plain' }));
+    a.download = `phong-lab-stage-${stageNumber}.glsl`;
+    a.click();
+  };
+  const importLabel = document.createElement('label');
+  importLabel.className = 'file-button lab-import';
+  importLabel.textContent = t(lang, 'lab.import');
+  const input = document.createElement('input');
+  input.type = 'file';
+  input.accept = '.glsl,.frag,.txt,text/plain';
+  input.addEventListener('change', async () => {
+    const f = input.files?.[0];
+    input.value = '';
+    if (!f) return;
+    if (f.size > 100_000) return act.tooLarge(f.name);
+    act.load(await f.text());
+  });
+  importLabel.append(input);
+  const link = document.createElement('a');
+  link.href = `?stage=${stageNumber}#shader-lab`;
+  link.textContent = t(lang, 'lab.link');
+  link.dataset.action = 'link';
+  return [button('lab.compile', 'compile', act.compile), button('lab.reset', 'reset', act.reset), button('lab.export', 'export', exportCode), importLabel, link];
 }

@@ -3,6 +3,9 @@
  * with GLSL highlighting); a short pause in typing compiles them in the lab's
  * own WebGL2 context, and the image is graded pixel by pixel against the
  * float64 reference, with a difference image and hints for typical mistakes.
+ * What a grade shows and the tool buttons are in shader-lab-view.ts; this
+ * file keeps the editor, the stages and the compile-and-grade cycle together,
+ * which share the editor's state (hence its length).
  */
 import { EditorView, minimalSetup } from 'codemirror';
 import { Decoration, lineNumbers, type DecorationSet } from '@codemirror/view';
@@ -13,7 +16,7 @@ import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
 import { gradeImages, labFrame, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { forbidden, stages, type Stage } from '../lesson/shader-stages';
 import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
-import { drawLabImages, metricsText, readStoredCode, storageKey, type Stored } from './shader-lab-view';
+import { drawLabImages, labTools, metricsText, readStoredCode, storageKey, type Stored } from './shader-lab-view';
 
 
 const setErrorLines = StateEffect.define<number[]>();
@@ -376,50 +379,14 @@ export class ShaderLab {
     this.renderSolution();
   }
 
-  /** Compile, reset, export, import (at most 100 kB) and a link to this stage. */
+  /** Compile, reset, export, import (at most 100 kB) and a link to this stage (shader-lab-view.ts). */
   private renderTools(lang: Language): void {
-    const tools = this.els.tools;
-    tools.replaceChildren();
-    const button = (key: MessageKey, action: string, fn: () => void) => {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = t(lang, key);
-      b.dataset.action = action;
-      b.addEventListener('click', fn);
-      tools.append(b);
-    };
-    button('lab.compile', 'compile', () => this.compileNow());
-    button('lab.reset', 'reset', () => { this.setCode(this.stage.start); this.compileNow(); });
-    button('lab.export', 'export', () => {
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(new Blob([this.code], { type: 'text/plain' }));
-      a.download = `phong-lab-stage-${this.stageIndex + 1}.glsl`;
-      a.click();
-    });
-    const importLabel = document.createElement('label');
-    importLabel.className = 'file-button lab-import';
-    importLabel.textContent = t(lang, 'lab.import');
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.accept = '.glsl,.frag,.txt,text/plain';
-    input.addEventListener('change', async () => {
-      const f = input.files?.[0];
-      input.value = '';
-      if (!f) return;
-      if (f.size > 100_000) {
-        const file = f.name;
-        this.onMessage((l) => t(l, 'lab.tooLarge', { file }), 'error');
-        return;
-      }
-      this.setCode(await f.text());
-      this.compileNow();
-    });
-    importLabel.append(input);
-    tools.append(importLabel);
-    const link = document.createElement('a');
-    link.href = `?stage=${this.stageIndex + 1}#shader-lab`;
-    link.textContent = t(lang, 'lab.link');
-    link.dataset.action = 'link';
-    tools.append(link);
+    this.els.tools.replaceChildren(...labTools(lang, this.stageIndex + 1, {
+      compile: () => this.compileNow(),
+      reset: () => { this.setCode(this.stage.start); this.compileNow(); },
+      code: () => this.code,
+      load: (code) => { this.setCode(code); this.compileNow(); },
+      tooLarge: (file) => this.onMessage((l) => t(l, 'lab.tooLarge', { file }), 'error'),
+    }));
   }
 }
