@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { canvasDigest, settle } from './helpers';
 
-type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
+type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; refineDelayMs: number; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
 
 test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
@@ -70,6 +70,9 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
       const r = (window as unknown as Win).phongLab.view.renderer;
       r.refinement.frameBudgetMs = b;
       r.refinement.adaptiveReduction = false;
+      // the full frame comes this long after the last reduced one: longer than the two frames the read below
+      // waits, however loaded the machine (with 120 ms, a slow CI machine drew the full frame before the read)
+      r.refinement.refineDelayMs = 2000;
     }, budget);
     const before = (await stats(page)).reducedFrames;
     await page.mouse.move(box.x + 20, box.y + box.height - 30);
