@@ -3,7 +3,7 @@ import { spawnSync } from 'node:child_process';
 import { lectureTask } from '../../src/lesson/exercise';
 import { decodeState } from '../../src/ui/permalink';
 import { qrPath } from '../../src/ui/qr';
-import { appState, choosePreset, settle } from './helpers';
+import { appState, choosePreset, linkFollows, settle } from './helpers';
 
 test.beforeEach(async ({ page }) => {
   await page.goto('/');
@@ -229,7 +229,8 @@ test('a permalink restores the whole state exactly', async ({ page }) => {
   await page.mouse.click(b.x + b.width * 0.45, b.y + b.height * 0.5);
   await settle(page);
   await page.getByRole('button', { name: 'Switch to English' }).click();
-  await page.waitForTimeout(400);
+  await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+  await linkFollows(page);
   const before = await appState(page);
   const url = page.url();
   const context = await page.context().browser()!.newContext();

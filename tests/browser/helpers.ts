@@ -1,5 +1,15 @@
-import type { Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import type { AppState } from '../../src/ui/state';
+import { encodeState } from '../../src/ui/permalink';
+
+/**
+ * Waits until the page's link holds its current state: the URL follows the
+ * state 300 ms after the last change (debounced), later on a loaded machine,
+ * so a fixed wait can read a link one change behind.
+ */
+export async function linkFollows(page: Page): Promise<void> {
+  await expect.poll(async () => new URL(page.url()).hash === encodeState(await appState(page)), { timeout: 10_000 }).toBe(true);
+}
 
 /** The app's state, read from the page. */
 export async function appState(page: Page): Promise<AppState> {

@@ -5,7 +5,7 @@
  * pixels as a frame drawn without any interaction; idle, nothing.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { canvasDigest, settle } from './helpers';
+import { canvasDigest, linkFollows, settle } from './helpers';
 
 type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; refineDelayMs: number; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
@@ -50,7 +50,7 @@ test('a drag draws reduced frames when full ones are too slow, then one full fra
     r.draw();
   });
   expect(await canvasDigest(page)).toBe(after);
-  await page.waitForTimeout(500); // the URL follows the state (debounced)
+  await linkFollows(page);
   const url = page.url();
   expect(url).toContain('#');
   const fresh = await browser.newPage({ viewport: { width: 1280, height: 720 } });

@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { stages } from '../../src/lesson/shader-stages';
-import { settle } from './helpers';
+import { linkFollows, settle } from './helpers';
 
 async function openStage(page: Page, n: number) {
   await page.locator(`.lab-stages [data-stage="${n}"]`).click();
@@ -199,7 +199,8 @@ test('a stage link opens that stage without an error and keeps the saved scene',
   await page.locator('[data-param="n-value"]').fill('7');
   await page.locator('[data-param="n-value"]').press('Enter');
   await settle(page);
-  await page.waitForTimeout(500);
+  // kept in the link and in localStorage together, once the debounce has passed
+  await linkFollows(page);
   await page.goto('/?stage=3#shader-lab');
   await settle(page);
   await page.locator('.lab-editor .cm-editor').waitFor();
