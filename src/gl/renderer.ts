@@ -28,7 +28,6 @@ import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
 import { genericVariant, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
-import { definesKey } from './shader-source';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
@@ -367,7 +366,7 @@ export class Renderer {
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
         if (this.programs.poll(p)) {
-          this.warmer.warmed.add(definesKey(spec.defines));
+          this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
           if (!gbuffer) for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
           return { program: p, lights: spec.lights, generic: false };

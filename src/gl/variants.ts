@@ -118,7 +118,7 @@ export interface WarmHost {
  */
 export class VariantWarmer {
   /** keys of the variants that are compiled and were drawn once */
-  readonly warmed = new Set<string>();
+  private readonly warmed = new Set<string>();
   private queue: Defines[] = [];
   /** cancels the scheduled warm-up step (an idle callback, or a timeout where there is none) */
   private cancel: (() => void) | null = null;
@@ -132,6 +132,11 @@ export class VariantWarmer {
 
   isWarm(defines: Defines): boolean {
     return this.warmed.has(definesKey(defines));
+  }
+
+  /** A variant that a frame compiled and drew itself needs no warm-up. */
+  markWarm(defines: Defines): void {
+    this.warmed.add(definesKey(defines));
   }
 
   /** The three generic programs (one per shading), the fallback of every frame. */

@@ -210,7 +210,7 @@ export class Lab2D {
       return end;
     };
     const sub = s.lights.filter((l) => l.enabled).length > 1 ? String(s.selectedLight + 1) : '';
-    if (L && R && term) this.drawLightVectors({ arrow, dir2, at }, N, V, L, R, term, toWorld(view, term.H ?? [0, 0, 0]), sub);
+    if (L && R && term) this.drawLightVectors({ arrow, dir2, at }, N, V, L, R, term, term.H ? toWorld(view, term.H) : null, sub);
     arrow(n2, 'sym-N', 'N');
     arrow(dir2(V), 'sym-V', 'V', U, '2 3');
     el('circle', { cx: CX, cy: CY, r: 4, class: 'lab-point' }, svg);
@@ -244,7 +244,7 @@ export class Lab2D {
   }
 
   /** The selected light's L and R (H in Blinn-Phong), the angle arcs θ, θ and α, and on request the construction of R = N·cos θ + S. */
-  private drawLightVectors(d: LabDraw, N: Vec3, V: Vec3, L: Vec3, R: Vec3, term: SolvedPoint['lights'][number], H: Vec3, sub: string): void {
+  private drawLightVectors(d: LabDraw, N: Vec3, V: Vec3, L: Vec3, R: Vec3, term: SolvedPoint['lights'][number], H: Vec3 | null, sub: string): void {
     const { arrow, dir2, at } = d;
     const n2 = dir2(N);
     const cos = term.NdotL;
@@ -262,7 +262,7 @@ export class Lab2D {
     arrow(dir2(L), 'sym-L', `L${sub}`);
     arrow(dir2(R), 'sym-R', `R${sub}`, U, '7 4');
     // Blinn-Phong: the half vector H between L and V, whose angle to N sets the highlight
-    if (term.H) arrow(dir2(H), 'sym-H', `H${sub}`, U, '1 3');
+    if (H) arrow(dir2(H), 'sym-H', `H${sub}`, U, '1 3');
   }
 
   private arc(a: [number, number], c: [number, number], r: number, label: string, cls: string): void {

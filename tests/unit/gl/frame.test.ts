@@ -41,13 +41,13 @@ describe('cameraFrame', () => {
 });
 
 describe('gizmos and lights', () => {
-  it('a light on the view axis is at the centre of the screen, one behind the viewer has no gizmo', () => {
+  it('a light far ahead on the view axis is at the centre of the screen; one behind the viewer has no gizmo', () => {
+    // the eye at z = 4 looks down −z at the origin
     const f = cameraFrame(scene([0, 0, 4]), defaultRenderOptions, unitSphere, 1);
-    const p = gizmoPosition(f, light([0, 0, 100]))!;
-    expect(p).toBeNull();
-    const q = gizmoPosition(f, light([0, 0, -1e30]))!;
-    expect(q[0]).toBeCloseTo(0, 9);
-    expect(q[1]).toBeCloseTo(0, 9);
+    const ahead = gizmoPosition(f, light([0, 0, -1e30]))!;
+    expect(ahead[0]).toBeCloseTo(0, 9);
+    expect(ahead[1]).toBeCloseTo(0, 9);
+    expect(gizmoPosition(f, light([0, 0, 100]))).toBeNull();
   });
 
   it('the GPU lights are camera coordinates relative to the frame origin', () => {
