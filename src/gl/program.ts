@@ -28,6 +28,8 @@ export class ProgramCache {
   compiled = 0;
   /** at most this many programs are kept; the least recently used specialised ones go first */
   maxPrograms = 24;
+  /** the key of the program the last frame drew with: never evicted (a warm-up of its neighbours must not push it out) */
+  inUse: string | null = null;
 
   constructor(private gl: WebGL2RenderingContext) {
     this.parallel = gl.getExtension('KHR_parallel_shader_compile') !== null;
@@ -55,7 +57,7 @@ export class ProgramCache {
     if (this.programs.size <= this.maxPrograms) return;
     for (const [key, p] of this.programs) {
       if (this.programs.size <= this.maxPrograms) break;
-      if (key.includes('GENERIC=1') || !key.startsWith('mesh|')) continue;
+      if (key.includes('GENERIC=1') || !key.startsWith('mesh|') || key === this.inUse) continue;
       this.delete(p);
     }
   }

@@ -362,7 +362,7 @@ export class Renderer {
     const o = this.options;
     if (o.program !== 'generic') {
       const spec = specialisedVariant(this.scene, o, gbuffer);
-      const ready = o.program === 'specialised' || gbuffer || (this.warmer.isWarm(spec.defines) && this.programs.has('mesh', spec.defines));
+      const ready = o.program === 'specialised' || gbuffer || this.warmer.isWarm(spec.defines);
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
         if (this.programs.poll(p)) {
@@ -385,6 +385,7 @@ export class Renderer {
   }
 
   private note(p: Program, defines: Defines, generic: boolean, lightCount: number): void {
+    this.programs.inUse = p.key;
     this.lastVariant = { key: p.key, generic, defines, activeUniforms: p.activeUniforms, lightCount };
   }
 

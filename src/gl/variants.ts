@@ -130,8 +130,16 @@ export class VariantWarmer {
     return this.queue.length > 0;
   }
 
+  /**
+   * Whether the variant was drawn once and its program is still cached. The cache drops the least
+   * recently used programs, and a context restore drops them all: a key whose program is gone is
+   * forgotten here too, so that the variant is warmed again instead of leaving every later frame
+   * of its scene to the slower generic program.
+   */
   isWarm(defines: Defines): boolean {
-    return this.warmed.has(definesKey(defines));
+    const key = definesKey(defines);
+    if (this.warmed.has(key) && !this.host.programs.has('mesh', defines)) this.warmed.delete(key);
+    return this.warmed.has(key);
   }
 
   /** A variant that a frame compiled and drew itself needs no warm-up. */
@@ -146,7 +154,7 @@ export class VariantWarmer {
 
   enqueue(defines: Defines): void {
     const key = definesKey(defines);
-    if (this.warmed.has(key) || this.queue.some((d) => definesKey(d) === key)) return;
+    if (this.isWarm(defines) || this.queue.some((d) => definesKey(d) === key)) return;
     this.queue.push(defines);
     this.schedule();
   }

@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { choosePreset, settle } from './helpers';
 
 // Counts every draw call the page makes, on any WebGL2 context.
 async function countDraws(page: Page) {
@@ -243,4 +244,30 @@ test('replaced meshes and variants release their GPU buffers, vertex arrays and 
   expect(counts.end.buffers - counts.start.buffers).toBeLessThanOrEqual(3);
   expect(counts.end.vaos - counts.start.vaos).toBeLessThanOrEqual(1);
   expect(counts.end.programs).toBeLessThan(40);
+});
+
+test('a variant whose program the cache dropped is warmed again, so its scene is not left to the generic program', async ({ page }) => {
+  type R = { programs: { maxPrograms: number; clear(): void }; lastVariant: { generic: boolean; key: string } | null; pending: boolean; stats: { frames: number } };
+  const renderer = (p: Page) => p.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer;
+    return { generic: r.lastVariant?.generic ?? null, key: r.lastVariant?.key ?? '' };
+  });
+  /** idle, and the frame after the warm-up drawn: the variant the page shows from now on */
+  const specialisedOnceIdle = (p: Page) => expect.poll(async () => (await renderer(p)).generic, { timeout: 20_000 }).toBe(false);
+  await page.goto('/');
+  await settle(page);
+  await specialisedOnceIdle(page);
+  const first = (await renderer(page)).key;
+  // a cache of six programs, three of them the generic ones: the other presets and the warm-up of their neighbours push the sphere's variant out
+  await page.evaluate(() => { (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer.programs.maxPrograms = 6; });
+  for (const preset of ['shinyThree', 'fiveLights', 'reflection', 'scaled', 'sphere']) {
+    await choosePreset(page, preset);
+    await specialisedOnceIdle(page);
+  }
+  expect((await renderer(page)).key).toBe(first);
+  // every program deleted at once (what a restored context starts from)
+  await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer.programs.clear());
+  await page.evaluate(() => (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void } } }).phongLab.store.update((d) => { d.material.n += 1; }));
+  await settle(page);
+  await specialisedOnceIdle(page);
 });

@@ -151,28 +151,32 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   await fresh.goto('/');
   await settle(fresh);
   await baselineFrame(fresh);
-  let freshFrame = Infinity;
-  for (let k = 0; k < 5; k++) {
-    endFrame = Math.min(endFrame, await frameMs(page));
-    freshFrame = Math.min(freshFrame, await frameMs(fresh));
-  }
   // the same view: the same state in both pages (a setting left over from the soak would make the comparison say nothing)
   const stateOf = (p: Page) => p.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { phongLab: { store: { state: Record<string, unknown> } } }).phongLab.store.state)) as Record<string, unknown>);
   const [soakedState, freshState] = [await stateOf(page), await stateOf(fresh)];
   const differing = Object.keys({ ...soakedState, ...freshState }).filter((k) => JSON.stringify(soakedState[k]) !== JSON.stringify(freshState[k]));
   console.log(`soak: state differing from the fresh page's: ${differing.map((k) => `${k}: ${JSON.stringify(soakedState[k]).slice(0, 200)} vs ${JSON.stringify(freshState[k]).slice(0, 200)}`).join('; ') || 'none'}`);
-  // what the used page holds that a fresh one does not: its cached programs. Released, measured again (a diagnosis, reported)
-  const programs = async (p: Page) => p.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { programs: { size: number } } } } }).phongLab.view.renderer.programs.size);
-  const [soakedPrograms, freshPrograms] = [await programs(page), await programs(fresh)];
-  await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { programs: { clear(): void } } } } }).phongLab.view.renderer.programs.clear());
-  await settle(page);
-  await frameMs(page);
-  let releasedFrame = Infinity, freshAgain = Infinity;
-  for (let k = 0; k < 5; k++) {
-    releasedFrame = Math.min(releasedFrame, await frameMs(page));
-    freshAgain = Math.min(freshAgain, await frameMs(fresh));
+  // and the same program: the used page once drew this view with the generic program for good, because
+  // its specialised variant had been pushed out of the program cache while the warm-up still counted it
+  // as warm (the 1.37× of issue 15)
+  const variantOf = (p: Page) => p.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { lastVariant: { key: string; generic: boolean } | null; programs: { size: number } } } } }).phongLab.view.renderer;
+    return { key: r.lastVariant?.key, generic: r.lastVariant?.generic, cached: r.programs.size };
+  });
+  const [soakedVariant, freshVariant] = [await variantOf(page), await variantOf(fresh)];
+  // frame times interleaved in rounds, the used page and the fresh one alternately: the ratio of each round, their median and range
+  const ratios: number[] = [];
+  let freshFrame = Infinity;
+  for (let k = 0; k < 9; k++) {
+    const used = await frameMs(page), anew = await frameMs(fresh);
+    endFrame = Math.min(endFrame, used);
+    freshFrame = Math.min(freshFrame, anew);
+    ratios.push(used / anew);
   }
-  console.log(`soak: programs cached ${soakedPrograms} (fresh page ${freshPrograms}); with them released the used page draws in ${releasedFrame.toFixed(1)} ms, the fresh one in ${freshAgain.toFixed(1)} ms (${(releasedFrame / freshAgain).toFixed(2)}×)`);
+  ratios.sort((a, b) => a - b);
+  console.log(`soak: used/fresh frame time per round ${ratios.map((r) => r.toFixed(2)).join(' ')}: median ${ratios[4].toFixed(2)}×; programs cached ${soakedVariant.cached} (fresh page ${freshVariant.cached}); drawn with ${soakedVariant.generic ? 'the generic program' : 'a specialised program'} (fresh page: ${freshVariant.generic ? 'generic' : 'specialised'})`);
+  expect(differing).toEqual([]);
+  expect({ key: soakedVariant.key, generic: soakedVariant.generic }).toEqual({ key: freshVariant.key, generic: freshVariant.generic });
   await fresh.close();
   const growthMB = (samples[samples.length - 1][1] - samples[0][1]) / 1e6;
   // the trend: a least-squares line through the samples, over the whole run
@@ -186,7 +190,9 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   expect(growthMB).toBeLessThan(5);
   expect(trendMB).toBeLessThan(5);
   // frame time, end against start: asserted within 10 % only in the long soak (a 2-minute run on this
-  // machine is too noisy for it). Soaked against fresh is reported: a used page draws this view about
-  // a third slower than a new one from the first minutes on (docs/reliability.md), not tracked down yet.
-  if (seconds >= 1800) expect(endFrame / startFrame).toBeLessThan(1.1);
+  // machine is too noisy for it); used against fresh, the median of the interleaved rounds, likewise
+  if (seconds >= 1800) {
+    expect(endFrame / startFrame).toBeLessThan(1.1);
+    expect(ratios[4]).toBeLessThan(1.05);
+  }
 });
