@@ -27,6 +27,19 @@ export async function settle(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
+/**
+ * Waits until the page's text and panels are up to date (no state update or panel render pending),
+ * without waiting for the 3D view: for checks of the page's text and layout, which need no finished
+ * frame and no warmed shader variant (each preset's variants take SwiftShader seconds to compile).
+ */
+export async function panelsSettled(page: Page): Promise<void> {
+  await page.waitForFunction(() => {
+    const app = (window as unknown as { phongLab?: { store: { pending: boolean }; panels: { pending: boolean } } }).phongLab;
+    return !!app && !app.store.pending && !app.panels.pending;
+  }, null, { timeout: 30_000 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
 export async function choosePreset(page: Page, name: string): Promise<void> {
   await page.locator('#preset').selectOption(name);
   await settle(page);

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { choosePreset, settle } from './helpers';
+import { choosePreset, panelsSettled, settle } from './helpers';
 
 const sizes: Array<[string, number, number]> = [
   ['projector-1280x720', 1280, 720],
@@ -72,7 +72,7 @@ for (const [name, width, height] of sizes) {
 }
 
 test('no formula sticks out of its panel: every preset at 1280×720, 1440×900, 1920×1080, 390×844 and in presenter mode, Phong and Blinn-Phong', async ({ page }) => {
-  // 40 scenes at 4 sizes, each drawn and settled: about 45 s on SwiftShader, more on a busy machine
+  // 40 scenes at 4 sizes; the formulas only need the panels up to date, not the 3D view's frame
   test.setTimeout(150_000);
   const outside = () => page.evaluate(() => {
     const bad: string[] = [];
@@ -93,7 +93,7 @@ test('no formula sticks out of its panel: every preset at 1280×720, 1440×900, 
       for (const model of ['phong', 'blinn']) {
         await page.locator('#preset').selectOption(preset);
         await page.locator('select[data-param="model"]').first().selectOption(model);
-        await settle(page);
+        await panelsSettled(page);
         expect(await outside(), `${w}×${h}, ${preset}, ${model}`).toEqual([]);
       }
     }
