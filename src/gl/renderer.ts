@@ -357,12 +357,18 @@ export class Renderer {
     return this.observer && this.showInset ? insetRectangle(w, h) : null;
   }
 
-  /** The specialised program when it is ready (or asked for), else the generic one while the variant warms. */
+  /**
+   * The specialised program when it is ready (or asked for), else the generic one while the variant
+   * warms. The first frame has no earlier picture to keep showing while a program compiles, so it
+   * compiles its own variant, which is smaller than the generic program (SwiftShader: about 180 ms
+   * against 320 ms); the generic programs are warmed afterwards, when the page is idle.
+   */
   private chooseProgram(gbuffer: boolean): Chosen {
     const o = this.options;
     if (o.program !== 'generic') {
       const spec = specialisedVariant(this.scene, o, gbuffer);
-      const ready = o.program === 'specialised' || gbuffer || this.warmer.isWarm(spec.defines);
+      const first = this.lastVariant === null;
+      const ready = o.program === 'specialised' || gbuffer || first || this.warmer.isWarm(spec.defines);
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
         if (this.programs.poll(p)) {

@@ -271,3 +271,17 @@ test('a variant whose program the cache dropped is warmed again, so its scene is
   await settle(page);
   await specialisedOnceIdle(page);
 });
+
+test('the first frame is drawn with its own specialised program, not the generic one', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const r = await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; stats: { frames: number; genericFrames: number }; lastVariant: { generic: boolean } | null } } } }).phongLab.view.renderer;
+    return { parallel: r.gl.getExtension('KHR_parallel_shader_compile') !== null, frames: r.stats.frames, genericFrames: r.stats.genericFrames, generic: r.lastVariant?.generic };
+  });
+  expect(r.frames).toBeGreaterThan(0);
+  expect(r.generic).toBe(false);
+  // with parallel compilation the first frame may not wait for its variant and uses the generic
+  // program meanwhile; without it (SwiftShader) the wait is the same, and the smaller program is quicker
+  if (!r.parallel) expect(r.genericFrames).toBe(0);
+});
