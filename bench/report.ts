@@ -249,8 +249,8 @@ what the ratios to the fill compare against.
   }
 }
 
-/** Sections of docs/performance.md written by other benchmarks than `npm run bench`'s browser part. */
-const keptSections = ['## Interaction (`npm run bench:ui`)', '## The command line (`npm run bench:cli`)'];
+/** Sections of docs/performance.md written by other benchmarks than `npm run bench`'s browser part, or by hand (a one-off diagnosis). */
+const keptSections = ['## Where the frame goes', '## Interaction (`npm run bench:ui`)', '## The command line (`npm run bench:cli`)'];
 
 /** Where the section that starts with `heading` lies in a Markdown text: [start, end) up to the next `## ` heading, or null. */
 function sectionRange(text: string, heading: string): [number, number] | null {

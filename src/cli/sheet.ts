@@ -9,6 +9,7 @@
 import { extraAnswers, farLight, taskFor, tolerance, type TaskId } from '../lesson/exercise';
 import { solveScene } from '../scene/solve';
 import { formatNumber, formatVector, t, type Language } from '../ui/i18n';
+import '../ui/messages-exercise';
 
 /** At most this many tasks in one sheet (a course has a few hundred students at most). */
 export const maxSheetTasks = 500;

@@ -23,13 +23,16 @@ const COMPLETION_STATUS_KHR = 0x91b1;
 
 export class ProgramCache {
   private programs = new Map<string, Program>();
-  private readonly parallel: boolean;
+  /** KHR_parallel_shader_compile: programs compile without blocking the page */
+  readonly parallel: boolean;
   /** how many programs were compiled since creation (for tests and benches) */
   compiled = 0;
   /** at most this many programs are kept; the least recently used specialised ones go first */
   maxPrograms = 24;
   /** the key of the program the last frame drew with: never evicted (a warm-up of its neighbours must not push it out) */
   inUse: string | null = null;
+  /** told the key (`name|defines`) of every program the cache deletes, evicted or cleared */
+  onDelete: ((key: string) => void) | null = null;
 
   constructor(private gl: WebGL2RenderingContext) {
     this.parallel = gl.getExtension('KHR_parallel_shader_compile') !== null;
@@ -101,13 +104,16 @@ export class ProgramCache {
         this.gl.deleteProgram(p.program);
       }
     }
+    const keys = [...this.programs.keys()];
     this.programs.clear();
+    for (const key of keys) this.onDelete?.(key);
   }
 
   delete(p: Program): void {
     for (const s of p.shaders) this.gl.deleteShader(s);
     this.gl.deleteProgram(p.program);
     this.programs.delete(p.key);
+    this.onDelete?.(p.key);
   }
 
   get size(): number {

@@ -15,7 +15,7 @@
  * calls into the module that holds its concern.
  */
 import type { Mesh } from '../mesh/types';
-import { bounds, isClosed } from '../mesh/types';
+import { boundingSphere, isClosed } from '../mesh/types';
 import type { SceneLight } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
 import { drawGeometry, MeshBuffers } from './geometry';
@@ -117,6 +117,7 @@ export class Renderer {
     canvas.addEventListener('webglcontextrestored', restoredHandler);
     this.listeners.push(() => canvas.removeEventListener('webglcontextlost', lostHandler));
     this.listeners.push(() => canvas.removeEventListener('webglcontextrestored', restoredHandler));
+    this.programs.onDelete = (key) => this.warmer.forget(key);
     this.warmer.queueGeneric(this.options);
   }
 
@@ -143,11 +144,8 @@ export class Renderer {
     this.mesh?.release(this.gl);
     this.mesh = new MeshBuffers(mesh);
     this.meshGeneration++;
-    const b = bounds(mesh);
-    this.meshSphere = {
-      center: [0, 1, 2].map((k) => (b.min[k] + b.max[k]) / 2),
-      radius: Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) / 2),
-    };
+    const b = boundingSphere(mesh.positions);
+    this.meshSphere = { center: b.center, radius: Math.max(1e-30, b.radius) };
     this.meshClosed = mesh.closed ?? isClosed(mesh);
     this.requestDraw();
   }
@@ -361,20 +359,27 @@ export class Renderer {
    * The specialised program when it is ready (or asked for), else the generic one while the variant
    * warms. The first frame has no earlier picture to keep showing while a program compiles, so it
    * compiles its own variant, which is smaller than the generic program (SwiftShader: about 180 ms
-   * against 320 ms); the generic programs are warmed afterwards, when the page is idle.
+   * against 320 ms); the generic program of its shading and the neighbouring variants are warmed
+   * afterwards, when the page is idle.
    */
   private chooseProgram(gbuffer: boolean): Chosen {
     const o = this.options;
     if (o.program !== 'generic') {
       const spec = specialisedVariant(this.scene, o, gbuffer);
       const first = this.lastVariant === null;
-      const ready = o.program === 'specialised' || gbuffer || first || this.warmer.isWarm(spec.defines);
+      // where a compile blocks the page, a frame whose generic program is not warm either compiles
+      // its own variant, the smaller program (as the first frame does)
+      const genericCold = !this.programs.parallel && !this.warmer.isWarm(genericVariant(o, gbuffer));
+      const ready = o.program === 'specialised' || gbuffer || first || genericCold || this.warmer.isWarm(spec.defines);
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
         if (this.programs.poll(p)) {
           this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
-          if (!gbuffer) for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
+          if (!gbuffer) {
+            this.warmer.enqueue(genericVariant(o));
+            for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
+          }
           return { program: p, lights: spec.lights, generic: false };
         }
         if (p.error) throw new Error(`shader variant failed: ${p.error}`);
@@ -384,7 +389,8 @@ export class Renderer {
     const defines = genericVariant(o, gbuffer);
     const g = this.programs.get('mesh', meshVert, meshFrag, defines);
     // without parallel compilation the link status query waits for the driver
-    if (!this.programs.poll(g) && g.error) throw new Error(`generic program failed: ${g.error}`);
+    if (this.programs.poll(g)) this.warmer.markWarm(defines);
+    else if (g.error) throw new Error(`generic program failed: ${g.error}`);
     const lights = viewedLights(this.scene, o);
     this.note(g, defines, true, lights.length);
     return { program: g, lights, generic: true };
@@ -429,6 +435,7 @@ export class Renderer {
     this.lost = false;
     this.programs.clear(false);
     this.programs = new ProgramCache(this.gl);
+    this.programs.onDelete = (key) => this.warmer.forget(key);
     // objects of the lost context are gone with it
     this.mesh?.forget();
     this.refinement.forget();

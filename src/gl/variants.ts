@@ -130,16 +130,18 @@ export class VariantWarmer {
     return this.queue.length > 0;
   }
 
-  /**
-   * Whether the variant was drawn once and its program is still cached. The cache drops the least
-   * recently used programs, and a context restore drops them all: a key whose program is gone is
-   * forgotten here too, so that the variant is warmed again instead of leaving every later frame
-   * of its scene to the slower generic program.
-   */
+  /** Whether the variant was drawn once and its program is still cached. */
   isWarm(defines: Defines): boolean {
-    const key = definesKey(defines);
-    if (this.warmed.has(key) && !this.host.programs.has('mesh', defines)) this.warmed.delete(key);
-    return this.warmed.has(key);
+    return this.warmed.has(definesKey(defines));
+  }
+
+  /**
+   * The cache deleted this program (`name|defines`). It drops the least recently used programs,
+   * and a context restore drops them all: the variant is warmed again when it is next needed,
+   * instead of leaving every later frame of its scene to the slower generic program.
+   */
+  forget(programKey: string): void {
+    if (programKey.startsWith('mesh|')) this.warmed.delete(programKey.slice('mesh|'.length));
   }
 
   /** A variant that a frame compiled and drew itself needs no warm-up. */
@@ -147,9 +149,15 @@ export class VariantWarmer {
     this.warmed.add(definesKey(defines));
   }
 
-  /** The three generic programs (one per shading), the fallback of every frame. */
+  /**
+   * The generic programs, the fallback of frames whose variant is not warm yet. Where programs compile
+   * in parallel, all three shadings (it costs the page nothing); where a compile blocks the page (a
+   * software renderer: about 320 ms each), only the current shading's: the others are warmed after
+   * the first frame that uses them, and a frame whose generic program is cold compiles its own variant.
+   */
   queueGeneric(options: RenderOptions): void {
-    for (const shading of ['phong', 'gouraud', 'flat'] as const) this.enqueue(genericVariant({ ...options, shading }));
+    const shadings = this.host.programs.parallel ? (['phong', 'gouraud', 'flat'] as const) : [options.shading];
+    for (const shading of shadings) this.enqueue(genericVariant({ ...options, shading }));
   }
 
   enqueue(defines: Defines): void {

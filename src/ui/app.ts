@@ -114,6 +114,7 @@ export function startApp(doc: Document): App {
   };
   bindSceneFiles(doc, store, messages, view, (files) => { app.fileImport = files; });
   onDemand.loadShaderLabLater();
+  if (opening.target) keepInView(opening.target);
   // offline use: the service worker's registration is a chunk of its own, loaded after the first screen
   void import('./offline').then((m) => { app.offline = m.registerOffline($('messages').parentElement ?? doc.body, () => store.state.lang); }).catch(() => {});
   (window as unknown as { phongLab: App }).phongLab = app;
@@ -121,6 +122,28 @@ export function startApp(doc: Document): App {
 }
 
 /** The scene kept in the link and in localStorage, and the error boundary, which keeps it before it says what failed. */
+/**
+ * The part of the page a link names (#shader-lab, #exercise) is scrolled to, and kept there while the
+ * panels around it are built and loaded (they change the page's height): until the user scrolls, types
+ * or clicks, or for five seconds. The browser's own jump to the fragment is lost: the page writes its
+ * state into the hash before the panels are up.
+ */
+function keepInView(target: HTMLElement): void {
+  const align = () => target.scrollIntoView();
+  align();
+  if (typeof ResizeObserver !== 'function') return;
+  const resized = new ResizeObserver(align);
+  resized.observe(document.body);
+  const events = ['wheel', 'keydown', 'pointerdown', 'touchstart'] as const;
+  const stop = () => {
+    resized.disconnect();
+    clearTimeout(timer);
+    for (const e of events) removeEventListener(e, stop, true);
+  };
+  for (const e of events) addEventListener(e, stop, { capture: true, passive: true });
+  const timer = window.setTimeout(stop, 5000);
+}
+
 function keepScene(store: Store, opening: Opening, messages: Messages): void {
   const persistence = new Persistence(store, opening);
   const boundary = (detail: string) => {

@@ -7,6 +7,7 @@ import { farLight, grade, gradeExtra, solutionSteps, taskFor, tolerance, type Ex
 import { loadProgress, saveProgress, type Progress } from '../lesson/progress';
 import { questions, isCorrect, type Question } from '../lesson/quiz';
 import { formatNumber, formatSmart, formatVector, t, type Language, type MessageKey, type MessageText } from './i18n';
+import './messages-exercise';
 import { stateFromScene, type Store } from './state';
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, text?: string): HTMLElementTagNameMap[K] {

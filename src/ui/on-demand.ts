@@ -61,8 +61,8 @@ export class OnDemand {
   readonly loadShaderLab = (): Promise<ShaderLab> => (this.shaderLabLoading ??= import('./shader-lab').then(({ ShaderLab: Lab }) => {
     const lab = new Lab(this.$('shaderlab'), this.show);
     this.shaderLab = lab;
+    // the lab compiles its first code when its panel comes near (ShaderLab's observer)
     lab.render(this.store.state.lang);
-    requestAnimationFrame(() => lab.compileNow());
     return lab;
   }).catch((e: unknown) => {
     this.shaderLabLoading = null;
@@ -85,7 +85,8 @@ export class OnDemand {
   loadShaderLabLater(): void {
     const idle = (window as Window & { requestIdleCallback?: (cb: () => void, o?: { timeout: number }) => number }).requestIdleCallback;
     const later = () => void this.loadShaderLab().catch(() => {});
-    if (/(^|[?&])stage=/.test(location.search) || location.hash === '#shader-lab') later();
+    // a link to the lab asks for it: loaded and compiled at once, wherever the page is scrolled to
+    if (/(^|[?&])stage=/.test(location.search) || location.hash === '#shader-lab') void this.loadShaderLab().then((lab) => lab.compileFirst()).catch(() => {});
     else if (idle) idle(later, { timeout: 2000 });
     else setTimeout(later, 1000);
   }

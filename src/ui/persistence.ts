@@ -24,6 +24,8 @@ export interface Opening {
    * The store's replacement count while that protection holds, or −1.
    */
   protectKept: number;
+  /** the part of the page a fragment names (#shader-lab, #exercise), or null */
+  target: HTMLElement | null;
 }
 
 /**
@@ -38,11 +40,12 @@ export function openScene(doc: Document, store: Store): Opening {
   } catch {
     saved = null;
   }
-  const navigation = /^#[A-Za-z][\w-]*$/.test(location.hash) && doc.getElementById(location.hash.slice(1)) !== null;
+  const target = /^#[A-Za-z][\w-]*$/.test(location.hash) ? doc.getElementById(location.hash.slice(1)) : null;
+  const navigation = target !== null;
   const fromLink = (navigation ? null : decodeState(location.hash, null)) ?? (saved ? decodeState(saved, null) : null);
   if (fromLink?.ok) store.replace(fromLink.state);
   const kept = fromLink && !fromLink.ok && saved ? decodeState(saved, null) : null;
-  return { fromLink, kept, protectKept: kept?.ok ? store.replacements : -1 };
+  return { fromLink, kept, protectKept: kept?.ok ? store.replacements : -1, target };
 }
 
 /** A damaged link: say what is wrong with it, and offer the kept scene when there is one. */

@@ -6,6 +6,7 @@
 import { passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { stages } from '../lesson/shader-stages';
 import { formatNumber, t, type Language, type MessageKey } from './i18n';
+import './messages-shader-lab';
 
 export const storageKey = 'phong-lab.shaderlab.v1';
 

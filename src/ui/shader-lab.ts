@@ -16,6 +16,7 @@ import { ShaderLabGL, type CompileProblem } from '../gl/shader-lab-gl';
 import { gradeImages, labFrame, passTolerance255, type Grade, type LabImages } from '../lesson/shader-grading';
 import { forbidden, stages, type Stage } from '../lesson/shader-stages';
 import { formatNumber, t, type Language, type MessageKey, type MessageText } from './i18n';
+import './messages-shader-lab';
 import { drawLabImages, labTools, metricsText, readStoredCode, storageKey, type Stored } from './shader-lab-view';
 
 
@@ -66,6 +67,8 @@ export class ShaderLab {
   private pendingNotice = false;
   /** compiles so far (tests read it) */
   compiles = 0;
+  /** whether the code was checked once (the first check waits until the panel comes near) */
+  private attempted = false;
   /** failed attempts per stage: after three the model solution is offered */
   private failures: Record<string, number> = {};
   private solutionShown = false;
@@ -120,14 +123,24 @@ export class ShaderLab {
     // the editor scrolls: focusable for the keyboard (its text is named in render)
     this.editor.scrollDOM.tabIndex = 0;
     // the lab's own WebGL context exists only while the lab is on screen: made for a compile, released
-    // a moment after the panel leaves the view (a second context kept alive all session slowed the main view)
+    // a moment after the panel leaves the view (a second context kept alive all session slowed the main view).
+    // Its first compile waits until the panel comes near: a lab loaded while the page is idle costs no
+    // context and no compile (about half a second on a software renderer) until a student scrolls to it.
     if (typeof IntersectionObserver === 'function') {
       new IntersectionObserver((records) => {
-        const visible = records[records.length - 1].isIntersecting;
+        const near = records[records.length - 1].isIntersecting;
         clearTimeout(this.releaseTimer);
-        if (!visible) this.releaseTimer = window.setTimeout(() => this.releaseContext(), this.releaseDelayMs);
-      }).observe(root);
+        if (!near) this.releaseTimer = window.setTimeout(() => this.releaseContext(), this.releaseDelayMs);
+        else this.compileFirst();
+      }, { rootMargin: '200px' }).observe(root);
+    } else {
+      requestAnimationFrame(() => this.compileFirst());
     }
+  }
+
+  /** Compiles the code unless it was checked once already (the panel came near, or a link asked for the lab). */
+  compileFirst(): void {
+    if (!this.attempted) this.compileNow();
   }
 
   /** how long after the panel left the view its WebGL context is released */
@@ -212,6 +225,7 @@ export class ShaderLab {
   /** Compiles and grades now; returns the grade (null when it did not compile). */
   compileNow(): Grade | null {
     clearTimeout(this.timer);
+    this.attempted = true;
     this.save();
     const status = this.els.status;
     this.editor.dispatch({ effects: setErrorLines.of([]) });

@@ -7,6 +7,9 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { messages } from '../../src/ui/i18n';
+// the messages the later chunks bring join the table: all of them are checked
+import '../../src/ui/messages-exercise';
+import '../../src/ui/messages-shader-lab';
 import { sceneParams, lightParams, pointParams, modeParams, modelParams, normalModeParams } from '../../src/ui/params';
 import { questions } from '../../src/lesson/quiz';
 import { stages } from '../../src/lesson/shader-stages';

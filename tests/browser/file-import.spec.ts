@@ -14,7 +14,7 @@ type Win = {
   longTasks: number[];
 };
 
-/** The page after its start-up work (the shader lab's first context is made and given back then: a task of its own). */
+/** The page after its start-up work, the shader lab loaded (off screen it holds no WebGL context). */
 async function quietPage(page: Page): Promise<void> {
   await page.goto('/');
   await settle(page);

@@ -16,6 +16,11 @@ export async function appState(page: Page): Promise<AppState> {
   return page.evaluate(() => structuredClone((window as unknown as { phongLab: { store: { state: AppState } } }).phongLab.store.state));
 }
 
+/** Waits for two animation frames: whatever the last change scheduled has been drawn and composited. */
+export async function nextFrames(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
 /** Waits until the app has drawn and is idle (no frame scheduled). */
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => {
@@ -24,7 +29,7 @@ export async function settle(page: Page): Promise<void> {
     // the exercise panel is a chunk that loads right after the first screen
     return !!app && !app.store.pending && !app.panels.pending && app.exercise !== null && (!r || (!r.pending && r.stats.frames > 0));
   }, null, { timeout: 30_000 });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await nextFrames(page);
 }
 
 /**
@@ -37,7 +42,7 @@ export async function panelsSettled(page: Page): Promise<void> {
     const app = (window as unknown as { phongLab?: { store: { pending: boolean }; panels: { pending: boolean } } }).phongLab;
     return !!app && !app.store.pending && !app.panels.pending;
   }, null, { timeout: 30_000 });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await nextFrames(page);
 }
 
 export async function choosePreset(page: Page, name: string): Promise<void> {

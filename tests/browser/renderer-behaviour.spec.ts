@@ -247,26 +247,30 @@ test('replaced meshes and variants release their GPU buffers, vertex arrays and 
 });
 
 test('a variant whose program the cache dropped is warmed again, so its scene is not left to the generic program', async ({ page }) => {
-  type R = { programs: { maxPrograms: number; clear(): void }; lastVariant: { generic: boolean; key: string } | null; pending: boolean; stats: { frames: number } };
-  const renderer = (p: Page) => p.evaluate(() => {
+  type R = { programs: { maxPrograms: number; clear(): void }; lastVariant: { generic: boolean; key: string } | null };
+  /** the variant the last frame drew with, after an optional change to the program cache */
+  const renderer = (p: Page, change: 'none' | 'shrink' | 'clear' = 'none') => p.evaluate((change) => {
     const r = (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer;
+    // a cache of six programs, three of them the generic ones
+    if (change === 'shrink') r.programs.maxPrograms = 6;
+    // every program deleted at once (what a restored context starts from)
+    if (change === 'clear') r.programs.clear();
     return { generic: r.lastVariant?.generic ?? null, key: r.lastVariant?.key ?? '' };
-  });
+  }, change);
   /** idle, and the frame after the warm-up drawn: the variant the page shows from now on */
   const specialisedOnceIdle = (p: Page) => expect.poll(async () => (await renderer(p)).generic, { timeout: 20_000 }).toBe(false);
   await page.goto('/');
   await settle(page);
   await specialisedOnceIdle(page);
   const first = (await renderer(page)).key;
-  // a cache of six programs, three of them the generic ones: the other presets and the warm-up of their neighbours push the sphere's variant out
-  await page.evaluate(() => { (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer.programs.maxPrograms = 6; });
+  // the other presets and the warm-up of their neighbours push the sphere's variant out of the small cache
+  await renderer(page, 'shrink');
   for (const preset of ['shinyThree', 'fiveLights', 'reflection', 'scaled', 'sphere']) {
     await choosePreset(page, preset);
     await specialisedOnceIdle(page);
   }
   expect((await renderer(page)).key).toBe(first);
-  // every program deleted at once (what a restored context starts from)
-  await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: R } } }).phongLab.view.renderer.programs.clear());
+  await renderer(page, 'clear');
   await page.evaluate(() => (window as unknown as { phongLab: { store: { update(f: (d: { material: { n: number } }) => void): void } } }).phongLab.store.update((d) => { d.material.n += 1; }));
   await settle(page);
   await specialisedOnceIdle(page);

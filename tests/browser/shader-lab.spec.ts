@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { stages } from '../../src/lesson/shader-stages';
-import { linkFollows, settle } from './helpers';
+import { linkFollows, nextFrames, settle } from './helpers';
 
 async function openStage(page: Page, n: number) {
   await page.locator(`.lab-stages [data-stage="${n}"]`).click();
@@ -132,12 +132,30 @@ test('code per stage survives a reload, can be reset, and a corrupt stored entry
   await expect(page.locator('.lab-editor .cm-content')).toContainText('vec3 ambient()');
 });
 
+/** How far the top of a part of the page is from the top of the viewport (px). */
+const topOf = (page: Page, id: string) => page.evaluate((id) => Math.abs(Math.round(document.getElementById(id)!.getBoundingClientRect().top)), id);
+
 test('a link opens a stage, and a file can be imported', async ({ page }) => {
   await page.goto('/?stage=3#shader-lab');
   await settle(page);
   await expect(page.locator('.lab-stages [data-stage="3"]')).toHaveAttribute('aria-pressed', 'true');
+  // the page opens at the lab, compiled, though the panels above it were built after the browser's own jump
+  await expect.poll(() => topOf(page, 'shader-lab'), { timeout: 10_000 }).toBe(0);
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-neutral/);
   await page.locator('.lab-import input').setInputFiles({ name: 'mine.glsl', mimeType: 'text/plain', buffer: Buffer.from(stages[2].solution) });
   await expect(page.locator('.lab-status')).toHaveAttribute('data-passed', 'true');
+});
+
+test('a lab loaded while its panel is off screen makes no context and compiles nothing until the panel comes near', async ({ page }) => {
+  type Win = { phongLab: { shaderLab: { hasContext: boolean; compiles: number } | null; loadShaderLab(): Promise<unknown> } };
+  const lab = () => page.evaluate(() => { const l = (window as unknown as Win).phongLab.shaderLab!; return { context: l.hasContext, compiles: l.compiles }; });
+  await page.evaluate(() => (window as unknown as Win).phongLab.loadShaderLab());
+  await nextFrames(page);
+  await page.waitForTimeout(300);
+  expect(await lab()).toEqual({ context: false, compiles: 0 });
+  await page.locator('#shader-lab').scrollIntoViewIfNeeded();
+  await expect.poll(lab, { timeout: 10_000 }).toEqual({ context: true, compiles: 1 });
+  await expect(page.locator('.lab-status')).toHaveClass(/lab-status-neutral/);
 });
 
 test('the lab holds its WebGL context only while it is on screen: released when scrolled away, made again for the next compile', async ({ page }) => {
@@ -210,6 +228,7 @@ test('a stage link opens that stage without an error and keeps the saved scene',
   // the section links of the page work the same way
   await page.goto('/#exercise');
   await settle(page);
+  await expect.poll(() => topOf(page, 'exercise'), { timeout: 10_000 }).toBe(0);
   await expect(page.locator('.message-error')).toHaveCount(0);
   expect(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { material: { n: number } } } } }).phongLab.store.state.material.n)).toBe(7);
 });

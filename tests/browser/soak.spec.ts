@@ -165,16 +165,17 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   });
   const [soakedVariant, freshVariant] = [await variantOf(page), await variantOf(fresh)];
   // frame times interleaved in rounds, the used page and the fresh one alternately: the ratio of each round, their median and range
+  const rounds = 9;
   const ratios: number[] = [];
   let freshFrame = Infinity;
-  for (let k = 0; k < 9; k++) {
+  for (let k = 0; k < rounds; k++) {
     const used = await frameMs(page), anew = await frameMs(fresh);
     endFrame = Math.min(endFrame, used);
     freshFrame = Math.min(freshFrame, anew);
     ratios.push(used / anew);
   }
   ratios.sort((a, b) => a - b);
-  console.log(`soak: used/fresh frame time per round ${ratios.map((r) => r.toFixed(2)).join(' ')}: median ${ratios[4].toFixed(2)}×; programs cached ${soakedVariant.cached} (fresh page ${freshVariant.cached}); drawn with ${soakedVariant.generic ? 'the generic program' : 'a specialised program'} (fresh page: ${freshVariant.generic ? 'generic' : 'specialised'})`);
+  console.log(`soak: used/fresh frame time per round ${ratios.map((r) => r.toFixed(2)).join(' ')}: median ${ratios[rounds >> 1].toFixed(2)}×; programs cached ${soakedVariant.cached} (fresh page ${freshVariant.cached}); drawn with ${soakedVariant.generic ? 'the generic program' : 'a specialised program'} (fresh page: ${freshVariant.generic ? 'generic' : 'specialised'})`);
   expect(differing).toEqual([]);
   expect({ key: soakedVariant.key, generic: soakedVariant.generic }).toEqual({ key: freshVariant.key, generic: freshVariant.generic });
   await fresh.close();
@@ -193,6 +194,6 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   // machine is too noisy for it); used against fresh, the median of the interleaved rounds, likewise
   if (seconds >= 1800) {
     expect(endFrame / startFrame).toBeLessThan(1.1);
-    expect(ratios[4]).toBeLessThan(1.05);
+    expect(ratios[rounds >> 1]).toBeLessThan(1.05);
   }
 });

@@ -44,8 +44,9 @@ const allowed: Record<string, string[]> = {
   lesson: ['math', 'mesh', 'scene'],
   gl: ['math', 'mesh', 'scene', 'shaders'],
   ui: ['math', 'mesh', 'scene', 'lesson', 'gl', 'shaders'],
-  // the printable sheets use the app's words and number format (one table for both languages, src/ui/i18n.ts)
-  cli: ['math', 'mesh', 'scene', 'lesson', 'ui/i18n'],
+  // the printable sheets use the app's words and number format (one table for both languages, src/ui/i18n.ts,
+  // and the exercise's messages, which the app loads with its exercise panel)
+  cli: ['math', 'mesh', 'scene', 'lesson', 'ui/i18n', 'ui/messages-exercise'],
   main: ['ui'],
 };
 /** Type-only imports may also reach a sibling: the grading (lesson) reads the images the lab's GL code returns. */

@@ -49,8 +49,8 @@ describe('exerciseSheet', () => {
     const en = exerciseSheet(['lecture', 9], 'en');
     expect(en).toContain('lang="en"');
     for (const key of ['sheet.keyHeading', 'sheet.work', 'exercise.extraHeading', 'exercise.light', 'sheet.taskHeading'] as const) {
-      expect(en).not.toContain(messages.de[key]);
-      expect(en).toContain(messages.en[key].replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`));
+      expect(en).not.toContain(messages.de[key]!);
+      expect(en).toContain(messages.en[key]!.replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`));
     }
     expect(en).toMatch(/0\.\d{3}/);
     expect(exerciseSheet([9], 'de')).toMatch(/0,\d{3}/);

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { formatVector, messages } from '../../../src/ui/i18n';
+// the messages the later chunks bring: with them the table is complete
+import { exerciseMessages } from '../../../src/ui/messages-exercise';
+import { shaderLabMessages } from '../../../src/ui/messages-shader-lab';
 import { lightParams, modeParams, modelParams, normalModeParams, pointParams, sceneParams } from '../../../src/ui/params';
 import { renderSettings } from '../../../src/ui/render-settings';
 import { questions } from '../../../src/lesson/quiz';
@@ -19,9 +22,22 @@ describe('both languages', () => {
     const placeholders = (s: string) => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
     expect(Object.keys(messages.en).sort()).toEqual(Object.keys(messages.de).sort());
     for (const key of Object.keys(messages.de) as Array<keyof typeof messages.de>) {
-      expect(messages.de[key].trim(), key).not.toBe('');
-      expect(messages.en[key].trim(), key).not.toBe('');
-      expect(placeholders(messages.en[key]), key).toEqual(placeholders(messages.de[key]));
+      expect(messages.de[key]?.trim(), key).not.toBe('');
+      expect(messages.en[key]?.trim(), key).not.toBe('');
+      expect(placeholders(messages.en[key] ?? ''), key).toEqual(placeholders(messages.de[key] ?? ''));
+    }
+  });
+
+  it('a chunk\'s messages are its own: no key in two tables, every key of a chunk in the table once loaded', () => {
+    const parts = [exerciseMessages, shaderLabMessages];
+    const seen = new Set<string>();
+    for (const part of parts) {
+      expect(Object.keys(part.en).sort()).toEqual(Object.keys(part.de).sort());
+      for (const [key, text] of Object.entries(part.de)) {
+        expect(seen.has(key), key).toBe(false);
+        seen.add(key);
+        expect(messages.de[key as keyof typeof messages.de]).toBe(text);
+      }
     }
   });
 
