@@ -2,6 +2,11 @@ import { defineConfig } from '@playwright/test';
 import { chromiumArgs, findChromium } from './tests/browser/find-chromium';
 
 const port = Number(process.env.PHONG_LAB_TEST_PORT ?? 4417);
+/** the built site, as it is deployed (bundled, with its Content Security Policy) */
+const site = `http://127.0.0.1:${port}/`;
+/** the dev server, for the test harness: a page that imports the renderer's TypeScript directly */
+const harness = `http://127.0.0.1:${port + 1}/`;
+const harnessSpecs = ['**/end-to-end.spec.ts', '**/renderer-accuracy.spec.ts', '**/renderer-behaviour.spec.ts'];
 
 export default defineConfig({
   testDir: 'tests/browser',
@@ -12,17 +17,33 @@ export default defineConfig({
   forbidOnly: !!process.env.CI,
   reporter: [['list']],
   use: {
-    baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1280, height: 720 },
     launchOptions: { executablePath: findChromium(), args: chromiumArgs },
   },
-  webServer: {
-    // --bypass-lock: a developer may have `npm run dev` open at the same time
-    command: `npx vite --port ${port} --strictPort --host 127.0.0.1 --bypass-lock`,
-    url: `http://127.0.0.1:${port}/`,
-    reuseExistingServer: !process.env.CI,
-    timeout: 60_000,
-    stdout: 'ignore',
-    stderr: 'pipe',
-  },
+  projects: [
+    // the app as students get it; each test's context without the service worker (every fresh context
+    // would precache the whole build): static-site.spec.ts tests the worker on a server of its own
+    { name: 'site', testIgnore: harnessSpecs, use: { baseURL: site, serviceWorkers: 'block' } },
+    { name: 'harness', testMatch: harnessSpecs, use: { baseURL: harness } },
+  ],
+  webServer: [
+    {
+      // built once per run, never reused: a site left over from an earlier build would test old code
+      command: `npx vite build --outDir .test-site --emptyOutDir --logLevel error && npx vite preview --outDir .test-site --port ${port} --strictPort --host 127.0.0.1`,
+      url: site,
+      reuseExistingServer: false,
+      timeout: 180_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+    {
+      // --bypass-lock: a developer may have `npm run dev` open at the same time
+      command: `npx vite --port ${port + 1} --strictPort --host 127.0.0.1 --bypass-lock`,
+      url: harness,
+      reuseExistingServer: !process.env.CI,
+      timeout: 60_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+  ],
 });

@@ -3,8 +3,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { chromiumArgs, findChromium } from './find-chromium';
 import { settle } from './helpers';
 
-// `npm test` soaks for 2 minutes; `npm run soak` for 30 (SOAK_SECONDS=1800).
-const seconds = Number(process.env.SOAK_SECONDS ?? 120);
+// `npm test` soaks for 1 minute (a smoke test of the long run); `npm run soak` for 30 (SOAK_SECONDS=1800).
+const seconds = Number(process.env.SOAK_SECONDS ?? 60);
 test.use({ launchOptions: { executablePath: findChromium(), args: [...chromiumArgs, '--enable-precise-memory-info', '--js-flags=--expose-gc'] } });
 // the warm-up (60 rounds in the long run) and the measurements at both ends come on top of the soak itself
 test.setTimeout((seconds + 600) * 1000);

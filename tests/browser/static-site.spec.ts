@@ -17,6 +17,8 @@ let mode: 'up' | 'down' | 'newBuild' = 'up';
 let build = 1;
 /** requests that reached the server while it was down */
 const whileDown: string[] = [];
+// the service worker is what these tests are about (the other specs' contexts block it)
+test.use({ serviceWorkers: 'allow' });
 
 test.beforeAll(async () => {
   const out = mkdtempSync(join(tmpdir(), 'phong-lab-dist-'));
