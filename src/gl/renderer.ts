@@ -94,7 +94,7 @@ export class Renderer {
     this.gl = gl;
     this.scene = scene;
     this.options = { ...defaultRenderOptions, ...options };
-    this.programs = new ProgramCache(gl);
+    this.programs = this.newProgramCache();
     const renderer = this;
     this.warmer = new VariantWarmer({
       gl,
@@ -117,8 +117,14 @@ export class Renderer {
     canvas.addEventListener('webglcontextrestored', restoredHandler);
     this.listeners.push(() => canvas.removeEventListener('webglcontextlost', lostHandler));
     this.listeners.push(() => canvas.removeEventListener('webglcontextrestored', restoredHandler));
-    this.programs.onDelete = (key) => this.warmer.forget(key);
     this.warmer.queueGeneric(this.options);
+  }
+
+  /** A program cache whose deletions the warm-up hears of (a variant whose program is gone is warmed again). */
+  private newProgramCache(): ProgramCache {
+    const programs = new ProgramCache(this.gl);
+    programs.onDelete = (key) => this.warmer.forget(key);
+    return programs;
   }
 
   /** Follows the element's size (device pixel ratio capped at 2). */
@@ -434,8 +440,7 @@ export class Renderer {
   private restore(): void {
     this.lost = false;
     this.programs.clear(false);
-    this.programs = new ProgramCache(this.gl);
-    this.programs.onDelete = (key) => this.warmer.forget(key);
+    this.programs = this.newProgramCache();
     // objects of the lost context are gone with it
     this.mesh?.forget();
     this.refinement.forget();
