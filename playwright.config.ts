@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { chromiumArgs, findChromium } from './tests/browser/find-chromium';
+import { testChromiumArgs, findChromium } from './tests/browser/find-chromium';
 
 const port = Number(process.env.PHONG_LAB_TEST_PORT ?? 4417);
 /** the built site, as it is deployed (bundled, with its Content Security Policy) */
@@ -18,7 +18,7 @@ export default defineConfig({
   reporter: [['list']],
   use: {
     viewport: { width: 1280, height: 720 },
-    launchOptions: { executablePath: findChromium(), args: chromiumArgs },
+    launchOptions: { executablePath: findChromium(), args: testChromiumArgs },
   },
   projects: [
     // the app as students get it; each test's context without the service worker (every fresh context
@@ -28,8 +28,9 @@ export default defineConfig({
   ],
   webServer: [
     {
-      // built once per run, never reused: a site left over from an earlier build would test old code
-      command: `npx vite build --outDir .test-site --emptyOutDir --logLevel error && npx vite preview --outDir .test-site --port ${port} --strictPort --host 127.0.0.1`,
+      // built once per run, never reused: a site left over from an earlier build would test old code;
+      // --bypass-lock: a developer may have `npm run preview` open at the same time
+      command: `npx vite build --outDir .test-site --emptyOutDir --logLevel error && npx vite preview --outDir .test-site --port ${port} --strictPort --host 127.0.0.1 --bypass-lock`,
       url: site,
       reuseExistingServer: false,
       timeout: 180_000,

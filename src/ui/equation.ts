@@ -33,13 +33,52 @@ const katexOptions = {
 
 let narrowQuery: MediaQueryList | null = null;
 
-/** Renders the equation; on narrow screens in three lines instead of two. */
+/** What each equation element shows: its TeX, language, and width as the last layout made it (0: not laid out or hidden). */
+const equations = new WeakMap<HTMLElement, { tex: string; lang: Language; width: number; observed: boolean }>();
+let equationWidths: ResizeObserver | null = null;
+
+/**
+ * Renders the equation; on narrow screens in three lines instead of two. KaTeX runs only when the
+ * TeX changes (presenter mode and the language call this on every change of theirs). The column's
+ * width comes from a ResizeObserver, after a layout: reading clientWidth here made the browser lay
+ * out the whole page while it was being built (twice per load, about 0.2 s each on a slow machine).
+ * So the first render waits for the first layout, and comes one frame after it; a hidden equation
+ * (presenter mode shows it in parts) is typeset when it is shown again.
+ */
 export function renderEquation(el: HTMLElement, lang: Language): void {
   // one MediaQueryList for the page: Chromium keeps every one matchMedia() returns
   if (!narrowQuery && typeof matchMedia === 'function') narrowQuery = matchMedia('(max-width: 700px)');
+  let shown = equations.get(el);
+  if (!shown) {
+    const observed = typeof ResizeObserver === 'function';
+    shown = { tex: '', lang, width: observed ? 0 : el.clientWidth, observed };
+    equations.set(el, shown);
+    if (observed) {
+      equationWidths ??= new ResizeObserver((entries) => {
+        for (const entry of entries) {
+          const target = entry.target as HTMLElement;
+          const e = equations.get(target);
+          // the layout is fresh here: clientWidth costs nothing
+          if (!e || e.width === target.clientWidth) continue;
+          e.width = target.clientWidth;
+          // typeset in the next frame: typesetting here changes the element's size while the observer
+          // reports, which the browser counts as a loop ("ResizeObserver loop completed with
+          // undelivered notifications", an error event on the window)
+          requestAnimationFrame(() => renderEquation(target, e.lang));
+        }
+      });
+      equationWidths.observe(el);
+    }
+  }
+  shown.lang = lang;
+  // not laid out yet, or hidden: typeset when the observer reports a width (a hidden equation's old width would pick the wrong form)
+  if (shown.observed && shown.width === 0) return;
   // three lines where two do not fit: a phone, presenter mode, or a narrow column
-  const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter') || (el.clientWidth > 0 && el.clientWidth < 470);
-  katex.render(lectureEquationTeX(lang, narrow), el, { ...katexOptions, displayMode: true });
+  const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter') || (shown.width > 0 && shown.width < 470);
+  const tex = lectureEquationTeX(lang, narrow);
+  if (shown.tex === tex) return;
+  katex.render(tex, el, { ...katexOptions, displayMode: true });
+  shown.tex = tex;
 }
 
 export { argumentSeparator } from './i18n';

@@ -1,6 +1,12 @@
 import { expect, test, type Page } from '@playwright/test';
 import { closeSync, openSync, writeFileSync, ftruncateSync } from 'node:fs';
 import { appState, settle } from './helpers';
+import { chromiumArgs, findChromium } from './find-chromium';
+
+// The page's longest tasks are measured here: composited on the GPU path, as on a student's machine with
+// a GPU. Composited in software (the other specs' flags), the main thread also waits for each WebGL
+// frame to be drawn by SwiftShader, and those waits (about 80 ms here) would be counted as the page's.
+test.use({ launchOptions: { executablePath: findChromium(), args: chromiumArgs } });
 
 // Scene files and OBJ meshes are read in a worker (src/ui/file-import.ts): the page keeps answering while a
 // file of tens of megabytes is read, shows how far it is, can cancel, and changes nothing until the file is in.

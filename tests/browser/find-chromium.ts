@@ -42,3 +42,16 @@ export const chromiumArgs = [
   '--disable-default-apps',
   '--disable-extensions',
 ];
+
+/**
+ * The browser tests' flags: the page itself (text, SVG, the compositor's layers) is rastered and
+ * composited in software, as Chromium does on a machine whose GPU it cannot use; WebGL stays on
+ * SwiftShader. Left on the GPU path, SwiftShader also draws every tile and every composited frame of
+ * the page, on the GPU process's one thread that also runs the WebGL frames: a page load took 4.0 s
+ * to settle instead of 2.5 s (medians of 8, interleaved, 2026-12-17). The canvases' pixels, which the
+ * tests read back, are the same either way. One difference: composited in software, the main thread
+ * waits for each WebGL frame to be finished (the longest task while a big file was read: about 160 ms
+ * instead of 75), so the spec that measures the page's longest tasks (file-import.spec.ts) runs with
+ * the GPU path's flags.
+ */
+export const testChromiumArgs = [...chromiumArgs, '--disable-gpu-rasterization', '--disable-gpu-compositing'];

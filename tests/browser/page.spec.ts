@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { watchConsole } from './helpers';
+import { panelsSettled, watchConsole } from './helpers';
 
 test('the page loads with the typeset equation, no console error and no foreign request', async ({ page, baseURL }) => {
   const errors: string[] = [];
@@ -73,4 +73,42 @@ test('every heading is shown once: no caption, legend or title repeats its panel
     });
     expect(repeats, lang).toEqual([]);
   }
+});
+
+test('the equation is typeset once per load, again only when its TeX changes, and breaks where its column is narrow', async ({ page }) => {
+  // every KaTeX render of the equation replaces its child: counted from the first one on
+  await page.addInitScript(() => {
+    const w = window as unknown as { equationRenders: number };
+    w.equationRenders = 0;
+    new MutationObserver((records) => {
+      for (const r of records) for (const n of r.addedNodes) if (n instanceof HTMLElement && n.parentElement?.id === 'equation' && n.classList.contains('katex-display')) w.equationRenders++;
+    }).observe(document, { childList: true, subtree: true });
+  });
+  const renders = () => page.evaluate(() => (window as unknown as { equationRenders: number }).equationRenders);
+  /** the lines of the equation as typeset: the TeX in KaTeX's annotation, split at its line breaks */
+  const lines = async () => (await page.locator('#equation annotation').textContent())!.split('\\\\').length;
+  const columnWidth = () => page.locator('#equation').evaluate((e) => e.clientWidth);
+  await page.goto('/');
+  await panelsSettled(page);
+  // at 1280×720 the equation's column is narrower than the two-line form (470 px): three lines, typeset once
+  expect(await columnWidth()).toBeLessThan(470);
+  expect(await lines()).toBe(3);
+  expect(await renders()).toBe(1);
+  // presenter mode asks for the equation on every step; its TeX is the same three lines: not typeset again
+  await page.locator('body').press('p');
+  await expect(page.locator('body')).toHaveClass(/presenter/);
+  await page.locator('body').press('PageDown');
+  await page.locator('body').press('p');
+  await expect(page.locator('body')).not.toHaveClass(/presenter/);
+  await panelsSettled(page);
+  expect(await renders()).toBe(1);
+  // another language is another TeX
+  await page.locator('#lang-toggle').click();
+  await expect(page.locator('#equation .katex-html')).toContainText('diffuse');
+  expect(await renders()).toBe(2);
+  // a wider column (this layout at 1100 px) takes the two-line form, once the layout has said so
+  await page.setViewportSize({ width: 1100, height: 720 });
+  await expect.poll(lines).toBe(2);
+  expect(await columnWidth()).toBeGreaterThanOrEqual(470);
+  expect(await renders()).toBe(3);
 });

@@ -1,11 +1,13 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { chromiumArgs, findChromium } from './find-chromium';
+import { testChromiumArgs, findChromium } from './find-chromium';
 import { settle } from './helpers';
 
 // `npm test` soaks for 1 minute (a smoke test of the long run); `npm run soak` for 30 (SOAK_SECONDS=1800).
 const seconds = Number(process.env.SOAK_SECONDS ?? 60);
-test.use({ launchOptions: { executablePath: findChromium(), args: [...chromiumArgs, '--enable-precise-memory-info', '--js-flags=--expose-gc'] } });
+/** the long soak asserts the frame times; the short one only reports them, from fewer samples */
+const long = seconds >= 1800;
+test.use({ launchOptions: { executablePath: findChromium(), args: [...testChromiumArgs, '--enable-precise-memory-info', '--js-flags=--expose-gc'] } });
 // the warm-up (60 rounds in the long run) and the measurements at both ends come on top of the soak itself
 test.setTimeout((seconds + 600) * 1000);
 
@@ -18,19 +20,20 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   await settle(page);
   // the shader lab loads on its own once the page is idle: part of the start, not growth during the run
   await page.locator('.lab-editor .cm-editor').waitFor();
-  /** ms per frame: the median of 41 samples of four draws and one read-back (which waits for them), divided by four */
-  const frameMs = (p: Page = page) => p.evaluate(() => {
+  /** ms per frame: the median of 41 samples (11 in the short soak) of four draws and one read-back (which waits for them), divided by four */
+  const samplesPerMedian = long ? 41 : 11;
+  const frameMs = (p: Page = page) => p.evaluate((n) => {
     const r = (window as unknown as { phongLab: { view: { renderer: { draw(): void; gl: WebGL2RenderingContext } } } }).phongLab.view.renderer;
     const px = new Uint8Array(4);
     const times: number[] = [];
-    for (let i = 0; i < 41; i++) {
+    for (let i = 0; i < n; i++) {
       const t0 = performance.now();
       for (let k = 0; k < 4; k++) r.draw();
       r.gl.readPixels(0, 0, 1, 1, r.gl.RGBA, r.gl.UNSIGNED_BYTE, px);
       times.push((performance.now() - t0) / 4);
     }
-    return times.sort((a, b) => a - b)[20];
-  });
+    return times.sort((a, b) => a - b)[n >> 1];
+  }, samplesPerMedian);
   const heap = () => page.evaluate(async () => {
     const g = (window as unknown as { gc?: () => void }).gc;
     g?.();
@@ -132,7 +135,7 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
     return Math.min(await frameMs(p), await frameMs(p), await frameMs(p));
   };
   // warm-up: every preset, mesh and variant once; the long soak also lets the JIT settle (its code is heap too)
-  const warmRounds = seconds >= 600 ? 60 : 10;
+  const warmRounds = seconds >= 600 ? 60 : 5;
   for (let i = 0; i < warmRounds; i++) await round(i);
   const startFrame = await baselineFrame();
   const samples: Array<[number, number]> = [[0, await heap()]];
@@ -165,7 +168,7 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   });
   const [soakedVariant, freshVariant] = [await variantOf(page), await variantOf(fresh)];
   // frame times interleaved in rounds, the used page and the fresh one alternately: the ratio of each round, their median and range
-  const rounds = 9;
+  const rounds = long ? 9 : 3;
   const ratios: number[] = [];
   let freshFrame = Infinity;
   for (let k = 0; k < rounds; k++) {
@@ -192,7 +195,7 @@ test(`soak: ${seconds} s of scripted use leave the heap flat and raise no error`
   expect(trendMB).toBeLessThan(5);
   // frame time, end against start: asserted within 10 % only in the long soak (a 2-minute run on this
   // machine is too noisy for it); used against fresh, the median of the interleaved rounds, likewise
-  if (seconds >= 1800) {
+  if (long) {
     expect(endFrame / startFrame).toBeLessThan(1.1);
     expect(ratios[rounds >> 1]).toBeLessThan(1.05);
   }
