@@ -103,6 +103,8 @@ export function startApp(doc: Document): App {
   };
   keepScene(store, opening, messages);
   store.subscribe(() => {
+    // the panels show older numbers from now until the refresh (a test or a print waits for them)
+    live.panels.invalidate();
     if (!frame) frame = requestAnimationFrame(refresh);
   });
   refresh();

@@ -99,13 +99,27 @@ export function numberControl(ctx: ControlContext, p: NumberParam, { row, label,
     ctx.store.update((d) => p.set(d, v, light()));
   };
   // slider events are coalesced to one update per frame (Store.updateSoon)
-  range.addEventListener('input', () => {
-    const v = p.log ? logToValue(Number(range.value) / 1000, p.max) : Number(range.value);
+  const queue = (v: number) => {
     const li = light();
     ctx.store.updateSoon(`${p.id}:${li}`, (d) => {
       if (!lightParams.includes(p) || d.lights[li]) p.set(d, v, li);
     });
-  });
+  };
+  range.addEventListener('input', () => queue(p.log ? logToValue(Number(range.value) / 1000, p.max) : Number(range.value)));
+  if (p.log) {
+    // An arrow key moves the logarithmic slider one step of 1000: below n ≈ 50 that changes n by less
+    // than 1, which rounds back to the same n, so each key press was lost. Each press is at least ±1.
+    range.addEventListener('keydown', (e) => {
+      const up = e.key === 'ArrowRight' || e.key === 'ArrowUp', down = e.key === 'ArrowLeft' || e.key === 'ArrowDown';
+      if (!up && !down) return;
+      e.preventDefault();
+      const pos = Number(range.value), v = logToValue(pos / 1000, p.max);
+      const next = up ? Math.min(p.max, Math.max(v + 1, logToValue(Math.min(1000, pos + 1) / 1000, p.max))) : Math.max(0, Math.min(v - 1, logToValue(Math.max(0, pos - 1) / 1000, p.max)));
+      if (next === v) return;
+      range.value = String(Math.round(valueToLog(next, p.max) * 1000));
+      queue(next);
+    });
+  }
   num.addEventListener('change', () => {
     const v = parseNumber(num.value);
     if (!Number.isFinite(v) || v < p.min || v > p.max) {
@@ -125,7 +139,9 @@ export function numberControl(ctx: ControlContext, p: NumberParam, { row, label,
     if (lightParams.includes(p) && !s.lights[light()]) return;
     const v = p.get(s, light());
     const pos = p.log ? String(Math.round(valueToLog(v, p.max) * 1000)) : String(v);
-    if (range.value !== pos) range.value = pos;
+    // a logarithmic slider between two positions of the same n stays where the pointer put it
+    const same = p.log && logToValue(Number(range.value) / 1000, p.max) === v;
+    if (range.value !== pos && !same) range.value = pos;
     if (document.activeElement !== num) {
       num.value = formatNumber(v, lang, p.step >= 1 ? 0 : p.step >= 0.01 ? 2 : 3);
       num.removeAttribute('aria-invalid');

@@ -68,6 +68,14 @@ export class LazyPanels {
     if (deferred) this.quiet.arm(() => this.flush());
   }
 
+  /**
+   * The state changed and the numbers follow in the next frame: until then every panel counts as
+   * stale (`pending`), so that nobody reads a panel between the change and its redraw as current.
+   */
+  invalidate(): void {
+    for (const e of this.entries) e.stale = true;
+  }
+
   /** Draws every stale panel now, visible or not. */
   flush(): void {
     this.quiet.cancel();

@@ -333,6 +333,27 @@ test('the table is updated in place while the lights stay the same, and rebuilt 
   await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(state.lights.length + 1);
 });
 
+test('each arrow key on the logarithmic n slider changes n by at least 1, pressed one at a time', async ({ page }) => {
+  // one slider step is a factor of 1.0093 in n + 1: below n ≈ 50 it rounded back to the same n, and the key was lost
+  const slider = page.locator('#controls input[type="range"][data-param="n"]');
+  const field = page.locator('#controls input[data-param="n-value"]');
+  for (const start of [1, 32, 2000]) {
+    await field.fill(String(start));
+    await field.press('Enter');
+    await settle(page);
+    let n = (await appState(page)).material.n;
+    expect(n).toBe(start);
+    await slider.focus();
+    for (const [key, sign] of [['ArrowRight', 1], ['ArrowUp', 1], ['ArrowRight', 1], ['ArrowLeft', -1], ['ArrowDown', -1]] as const) {
+      await page.keyboard.press(key);
+      await settle(page);
+      const next = (await appState(page)).material.n;
+      expect(sign * (next - n), `${key} at n = ${n}`).toBeGreaterThanOrEqual(1);
+      n = next;
+    }
+  }
+});
+
 test('n between 0 and 1 is refused in the number field with its reason; 0 and 1 are taken', async ({ page }) => {
   await page.goto('/');
   await settle(page);

@@ -44,6 +44,21 @@ describe('LazyPanels', () => {
     vi.useRealTimers();
   });
 
+  it('counts every panel as pending from a change until the refresh that draws it (invalidate draws nothing)', () => {
+    delete (globalThis as { IntersectionObserver?: unknown }).IntersectionObserver;
+    const panels = new LazyPanels();
+    const p = { element: {} as Element, render: vi.fn() };
+    panels.add(p);
+    panels.refresh();
+    expect(panels.pending).toBe(false);
+    panels.invalidate();
+    expect(panels.pending).toBe(true);
+    expect(p.render).toHaveBeenCalledTimes(1);
+    panels.refresh();
+    expect(panels.pending).toBe(false);
+    expect(p.render).toHaveBeenCalledTimes(2);
+  });
+
   it('skips a redraw whose inputs (key) did not change', () => {
     delete (globalThis as { IntersectionObserver?: unknown }).IntersectionObserver;
     const panels = new LazyPanels();
