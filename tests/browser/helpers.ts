@@ -80,3 +80,17 @@ export function watchConsole(page: Page): string[] {
   });
   return problems;
 }
+
+/**
+ * The 3D view's pixels as drawn (RGBA rows, bottom row first, as readPixels gives them). They cross the
+ * protocol as one base64 string: as an array of numbers, a 560×440 image took seconds to serialise.
+ */
+export async function canvasPixels(page: Page): Promise<Uint8Array> {
+  const base64 = await page.evaluate(() => {
+    const px = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas();
+    let binary = '';
+    for (let i = 0; i < px.length; i += 0x8000) binary += String.fromCharCode(...px.subarray(i, i + 0x8000));
+    return btoa(binary);
+  });
+  return new Uint8Array(Buffer.from(base64, 'base64'));
+}

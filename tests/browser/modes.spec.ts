@@ -8,7 +8,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { solveScene, type SolveView } from '../../src/scene/solve';
 import type { Scene } from '../../src/scene/types';
 import { sceneOf } from '../../src/ui/state';
-import { appState, choosePreset, settle } from './helpers';
+import { appState, canvasPixels, choosePreset, settle } from './helpers';
 
 async function pixelAtPoint(page: Page): Promise<number[]> {
   return page.evaluate(() => {
@@ -122,7 +122,7 @@ for (const [compare, param, value] of [['gouraud', 'shading', 'gouraud'], ['blin
     await page.locator('select[data-param="viewpoint"]').selectOption('camera');
     await page.locator('select[data-param="shading"]').selectOption('phong');
     await settle(page);
-    const read = () => page.evaluate(() => Array.from((window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas()));
+    const read = () => canvasPixels(page);
     const width = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { canvas: HTMLCanvasElement } } } }).phongLab.view.renderer.canvas.width);
     const phong = await read();
     await page.locator(`select[data-param="${param}"]`).first().selectOption(value);

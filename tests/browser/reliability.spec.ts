@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { appState, settle, watchConsole } from './helpers';
+import { appState, canvasPixels, settle, watchConsole } from './helpers';
 
 test('an unexpected exception shows the error boundary; reloading keeps the scene', async ({ page }) => {
   await page.goto('/');
@@ -273,7 +273,7 @@ async function importScene(page: Page, name: string, scene: unknown): Promise<Ui
   // the file is read asynchronously: the scene is in once its message is shown, then the view settles
   await expect(page.locator('.message-info').filter({ hasText: name })).toBeVisible();
   await settle(page);
-  return Uint8Array.from(await page.evaluate(() => Array.from((window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas())));
+  return canvasPixels(page);
 }
 
 test('scenes beyond float32 (1e100 and 1e-100) draw the same image as at scale 1, and the numbers stay right', async ({ page }) => {

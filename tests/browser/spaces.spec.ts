@@ -2,7 +2,7 @@ import { expect, test } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
 import { normalLabNumbers } from '../../src/ui/normal-lab';
 import { sceneOf } from '../../src/ui/state';
-import { appState, choosePreset, settle } from './helpers';
+import { appState, canvasPixels, choosePreset, settle } from './helpers';
 
 test.beforeEach(async ({ page }) => {
   await page.goto('/');
@@ -59,10 +59,6 @@ test('editing T updates every number to the float64 core, and singular or mirror
   expect((await lineValue(page, 'correct')).correct).toEqual([-0.5, 1, 0]);
 });
 
-const canvasPixels = (page: import('@playwright/test').Page) => page.evaluate(() => {
-  const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer;
-  return Array.from(r.readCanvas());
-});
 
 test('normals × M changes a non-uniformly scaled sphere and leaves a uniformly scaled one unchanged', async ({ page }) => {
   // several full-canvas pixel read-backs: about 45 s on SwiftShader, more on a busy machine
