@@ -6,7 +6,11 @@
 import { buildSource, definesKey, type Defines } from './shader-source';
 
 export interface Program {
+  /** `name|defines`: the cache's key */
   key: string;
+  /** the source pair's name ('mesh') and the define set, of which the key is made */
+  name: string;
+  defines: Defines;
   program: WebGLProgram;
   /** false until compiled and linked (and, with the extension, reported complete) */
   ready: boolean;
@@ -31,8 +35,8 @@ export class ProgramCache {
   maxPrograms = 24;
   /** the key of the program the last frame drew with: never evicted (a warm-up of its neighbours must not push it out) */
   inUse: string | null = null;
-  /** told the key (`name|defines`) of every program the cache deletes, evicted or cleared */
-  onDelete: ((key: string) => void) | null = null;
+  /** told of every program the cache deletes, evicted or cleared */
+  onDelete: ((p: Program) => void) | null = null;
 
   constructor(private gl: WebGL2RenderingContext) {
     this.parallel = gl.getExtension('KHR_parallel_shader_compile') !== null;
@@ -47,7 +51,7 @@ export class ProgramCache {
       this.programs.delete(key);
       this.programs.set(key, p);
     } else {
-      p = this.compile(key, vertex, fragment, defines);
+      p = this.compile(key, name, vertex, fragment, defines);
       this.programs.set(key, p);
       this.evict();
     }
@@ -60,7 +64,7 @@ export class ProgramCache {
     if (this.programs.size <= this.maxPrograms) return;
     for (const [key, p] of this.programs) {
       if (this.programs.size <= this.maxPrograms) break;
-      if (key.includes('GENERIC=1') || !key.startsWith('mesh|') || key === this.inUse) continue;
+      if (p.name !== 'mesh' || 'GENERIC' in p.defines || key === this.inUse) continue;
       this.delete(p);
     }
   }
@@ -104,23 +108,23 @@ export class ProgramCache {
         this.gl.deleteProgram(p.program);
       }
     }
-    const keys = [...this.programs.keys()];
+    const deleted = [...this.programs.values()];
     this.programs.clear();
-    for (const key of keys) this.onDelete?.(key);
+    for (const p of deleted) this.onDelete?.(p);
   }
 
   delete(p: Program): void {
     for (const s of p.shaders) this.gl.deleteShader(s);
     this.gl.deleteProgram(p.program);
     this.programs.delete(p.key);
-    this.onDelete?.(p.key);
+    this.onDelete?.(p);
   }
 
   get size(): number {
     return this.programs.size;
   }
 
-  private compile(key: string, vertex: string, fragment: string, defines: Defines): Program {
+  private compile(key: string, name: string, vertex: string, fragment: string, defines: Defines): Program {
     const gl = this.gl;
     const program = gl.createProgram()!;
     const shaders = [
@@ -139,6 +143,6 @@ export class ProgramCache {
     gl.bindAttribLocation(program, 2, 'a_center');
     gl.linkProgram(program);
     this.compiled++;
-    return { key, program, ready: false, uniforms: new Map(), attributes: new Map(), activeUniforms: [], shaders };
+    return { key, name, defines, program, ready: false, uniforms: new Map(), attributes: new Map(), activeUniforms: [], shaders };
   }
 }

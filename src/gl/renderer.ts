@@ -123,7 +123,7 @@ export class Renderer {
   /** A program cache whose deletions the warm-up hears of (a variant whose program is gone is warmed again). */
   private newProgramCache(): ProgramCache {
     const programs = new ProgramCache(this.gl);
-    programs.onDelete = (key) => this.warmer.forget(key);
+    programs.onDelete = (p) => this.warmer.forget(p);
     return programs;
   }
 
@@ -370,12 +370,13 @@ export class Renderer {
    */
   private chooseProgram(gbuffer: boolean): Chosen {
     const o = this.options;
+    const generic = genericVariant(o, gbuffer);
     if (o.program !== 'generic') {
       const spec = specialisedVariant(this.scene, o, gbuffer);
       const first = this.lastVariant === null;
       // where a compile blocks the page, a frame whose generic program is not warm either compiles
       // its own variant, the smaller program (as the first frame does)
-      const genericCold = !this.programs.parallel && !this.warmer.isWarm(genericVariant(o, gbuffer));
+      const genericCold = !this.programs.parallel && !this.warmer.isWarm(generic);
       const ready = o.program === 'specialised' || gbuffer || first || genericCold || this.warmer.isWarm(spec.defines);
       if (ready) {
         const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
@@ -383,7 +384,7 @@ export class Renderer {
           this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
           if (!gbuffer) {
-            this.warmer.enqueue(genericVariant(o));
+            this.warmer.enqueue(generic);
             for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
           }
           return { program: p, lights: spec.lights, generic: false };
@@ -392,13 +393,12 @@ export class Renderer {
       }
       this.warmer.enqueue(spec.defines);
     }
-    const defines = genericVariant(o, gbuffer);
-    const g = this.programs.get('mesh', meshVert, meshFrag, defines);
+    const g = this.programs.get('mesh', meshVert, meshFrag, generic);
     // without parallel compilation the link status query waits for the driver
-    if (this.programs.poll(g)) this.warmer.markWarm(defines);
+    if (this.programs.poll(g)) this.warmer.markWarm(generic);
     else if (g.error) throw new Error(`generic program failed: ${g.error}`);
     const lights = viewedLights(this.scene, o);
-    this.note(g, defines, true, lights.length);
+    this.note(g, generic, true, lights.length);
     return { program: g, lights, generic: true };
   }
 

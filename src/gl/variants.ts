@@ -8,7 +8,7 @@
  * cache and in the warm-up alike.
  */
 import type { Scene, SceneLight } from '../scene/types';
-import type { ProgramCache } from './program';
+import type { Program, ProgramCache } from './program';
 import type { RenderOptions, ShadingMethod } from './render-options';
 import { definesKey, type Defines } from './shader-source';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
@@ -136,12 +136,12 @@ export class VariantWarmer {
   }
 
   /**
-   * The cache deleted this program (`name|defines`). It drops the least recently used programs,
+   * The cache deleted this program. It drops the least recently used programs,
    * and a context restore drops them all: the variant is warmed again when it is next needed,
    * instead of leaving every later frame of its scene to the slower generic program.
    */
-  forget(programKey: string): void {
-    if (programKey.startsWith('mesh|')) this.warmed.delete(programKey.slice('mesh|'.length));
+  forget(p: Program): void {
+    if (p.name === 'mesh') this.warmed.delete(definesKey(p.defines));
   }
 
   /** A variant that a frame compiled and drew itself needs no warm-up. */

@@ -23,11 +23,10 @@ export function triangleCount(mesh: Mesh): number {
   return mesh.indices.length / 3;
 }
 
-/** Axis-aligned bounds of a mesh's positions. */
-export function bounds(mesh: Mesh): { min: [number, number, number]; max: [number, number, number] } {
+/** Axis-aligned bounds of points (xyz, flat); no points: min +∞, max −∞. */
+export function bounds(p: ArrayLike<number>): { min: [number, number, number]; max: [number, number, number] } {
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
   const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
-  const p = mesh.positions;
   for (let i = 0; i < p.length; i += 3) {
     for (let k = 0; k < 3; k++) {
       if (p[i + k] < min[k]) min[k] = p[i + k];
@@ -46,7 +45,7 @@ export function isClosed(mesh: Mesh): boolean {
   const p = mesh.positions;
   const ids = new Map<string, number>();
   // positions equal up to rounding (a seam at 0 and 2π) are one point
-  const b = bounds(mesh);
+  const b = bounds(p);
   const q = 1e-6 * Math.max(1e-30, Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]));
   const id = (v: number) => {
     const key = `${Math.round(p[v * 3] / q)},${Math.round(p[v * 3 + 1] / q)},${Math.round(p[v * 3 + 2] / q)}`;
@@ -95,13 +94,7 @@ export function fitToUnitSphere(mesh: Mesh): Mesh {
  */
 export function boundingSphere(p: ArrayLike<number>): { center: [number, number, number]; radius: number } {
   if (p.length < 3) return { center: [0, 0, 0], radius: 0 };
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      if (p[i + k] < min[k]) min[k] = p[i + k];
-      if (p[i + k] > max[k]) max[k] = p[i + k];
-    }
-  }
+  const { min, max } = bounds(p);
   const center = [0, 1, 2].map((k) => min[k] / 2 + max[k] / 2) as [number, number, number];
   let radius = 0;
   for (let i = 0; i < p.length; i += 3) radius = Math.max(radius, Math.hypot(p[i] - center[0], p[i + 1] - center[1], p[i + 2] - center[2]));
