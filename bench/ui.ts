@@ -8,7 +8,10 @@
  *
  * `--baseline REV` builds REV too (a git revision, in a temporary worktree)
  * and measures both builds interleaved in rounds (the order alternating), so
- * their ratio comes from one run. `--rounds N` (default 3).
+ * their ratio comes from one run. `--rounds N` (default 3). `--software` measures every build
+ * twice, interleaved: in Chromium as it runs on SwiftShader's GPU path, and with the page rastered
+ * and composited in software (as Chromium does where it cannot use the GPU, and as the browser
+ * tests run; WebGL is SwiftShader in both).
  * Writes bench/results/ui.json and the "Interaction" section of docs/performance.md.
  */
 import { chromium, type Page } from '@playwright/test';
@@ -17,7 +20,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, sym
 import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
-import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
+import { chromiumArgs, findChromium, testChromiumArgs } from '../tests/browser/find-chromium';
 import { replaceSection } from './report';
 
 const arg = (name: string) => {
@@ -26,6 +29,7 @@ const arg = (name: string) => {
 };
 const baselineRev = arg('--baseline');
 const rounds = Number(arg('--rounds') ?? 3);
+const software = process.argv.includes('--software');
 const root = resolve(import.meta.dirname, '..');
 
 function build(dir: string): string {
@@ -205,18 +209,24 @@ if (baselineRev) {
   builds.push({ name: `baseline ${baselineRev}`, dir: build(worktree) });
 }
 const servers = await Promise.all(builds.map((b) => serve(b.dir)));
-const browser = await chromium.launch({ executablePath: findChromium(), args: chromiumArgs });
+/** the browsers measured: SwiftShader's GPU path, and (--software) the page composited in software */
+const browsers = [{ name: '', browser: await chromium.launch({ executablePath: findChromium(), args: chromiumArgs }) }];
+if (software) browsers.push({ name: ', composited in software', browser: await chromium.launch({ executablePath: findChromium(), args: testChromiumArgs }) });
+/** every build in every browser */
+const variants = builds.flatMap((b, bi) => browsers.map((w) => ({ name: `${b.name}${w.name}`, bi, browser: w.browser })));
 const results: Record<string, Record<string, Record<string, Sample[]>>> = {};
-const floors: Record<'DOM' | 'WebGL', number[][]> = { DOM: [], WebGL: [] };
+const floors = browsers.map(() => ({ DOM: [] as number[][], WebGL: [] as number[][] }));
 try {
   for (let round = 0; round < rounds; round++) {
-    for (const what of ['DOM', 'WebGL'] as const) floors[what].push(await floor(browser, what));
-    // the builds alternate which goes first, so drift over the run falls on both alike
-    const order = builds.map((_, i) => i);
+    for (const [wi, w] of browsers.entries()) for (const what of ['DOM', 'WebGL'] as const) floors[wi][what].push(await floor(w.browser, what));
+    // the builds and browsers alternate which goes first, so drift over the run falls on all alike
+    const order = variants.map((_, i) => i);
     if (round % 2 === 1) order.reverse();
-    for (const bi of order) {
+    for (const vi of order) {
+      const { bi, browser } = variants[vi];
+      const name = variants[vi].name;
       const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-      page.on('pageerror', (e) => console.error(`${builds[bi].name}: page error: ${e.message}`));
+      page.on('pageerror', (e) => console.error(`${name}: page error: ${e.message}`));
       await page.goto(servers[bi].url);
       await settle(page);
       for (const [sceneName, preset] of scenes) {
@@ -235,16 +245,16 @@ try {
           const sample = await measure(page, what);
           await settle(page);
           if (!sample) continue;
-          ((results[builds[bi].name] ??= {})[sceneName] ??= {})[what] ??= [];
-          results[builds[bi].name][sceneName][what].push(sample);
-          console.log(`round ${round + 1} ${builds[bi].name} ${sceneName} ${what}: p50 ${quantile(sample.frames, 0.5).toFixed(1)} ms, p95 ${quantile(sample.frames, 0.95).toFixed(1)} ms, longest task ${sample.longest.toFixed(0)} ms, script ${sample.scriptPerFrame.toFixed(1)} ms/frame`);
+          ((results[name] ??= {})[sceneName] ??= {})[what] ??= [];
+          results[name][sceneName][what].push(sample);
+          console.log(`round ${round + 1} ${name} ${sceneName} ${what}: p50 ${quantile(sample.frames, 0.5).toFixed(1)} ms, p95 ${quantile(sample.frames, 0.95).toFixed(1)} ms, longest task ${sample.longest.toFixed(0)} ms, script ${sample.scriptPerFrame.toFixed(1)} ms/frame`);
         }
       }
       await page.close();
     }
   }
 } finally {
-  await browser.close();
+  for (const w of browsers) await w.browser.close();
   for (const s of servers) s.server.close();
   if (worktree) execFileSync('git', ['worktree', 'remove', '--force', worktree], { cwd: root });
 }
@@ -254,7 +264,7 @@ const rows: string[] = [];
 const summary: Record<string, unknown> = {};
 for (const [sceneName] of scenes) {
   for (const what of interactions) {
-    const cells = builds.map((b) => {
+    const cells = variants.map((b) => {
       const samples = results[b.name]?.[sceneName]?.[what];
       if (!samples?.length) return null;
       const frames = samples.flatMap((s) => s.frames);
@@ -262,25 +272,25 @@ for (const [sceneName] of scenes) {
       return { p50: quantile(frames, 0.5), p95: quantile(frames, 0.95), longest: Math.max(...samples.map((s) => s.longest)), script: quantile(samples.map((s) => s.scriptPerFrame), 0.5), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
     });
     const bucket = (summary[sceneName] ??= {}) as Record<string, unknown>;
-    bucket[what] = Object.fromEntries(builds.map((b, i) => [b.name, cells[i]]));
+    bucket[what] = Object.fromEntries(variants.map((b, i) => [b.name, cells[i]]));
     const fmt = (c: (typeof cells)[number]) => (c ? `${c.p50.toFixed(0)} (${c.p50Range.map((x) => x.toFixed(0)).join('–')}) | ${c.p95.toFixed(0)} | ${c.longest.toFixed(0)} | ${c.script.toFixed(1)}` : '– | – | – | –');
     rows.push(`| ${sceneName} | ${what} | ${cells.map(fmt).join(' | ')} |`);
   }
 }
-const floorRows = (['DOM', 'WebGL'] as const).map((what) => {
-  const all = floors[what].flat(), perRound = floors[what].map((f) => quantile(f, 0.5));
-  summary[`floor ${what}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
-  return `| ${what === 'DOM' ? 'one small element changed per frame' : 'a 560×440 WebGL canvas cleared per frame'} | ${quantile(all, 0.5).toFixed(0)} (${Math.min(...perRound).toFixed(0)}–${Math.max(...perRound).toFixed(0)}) | ${quantile(all, 0.95).toFixed(0)} |`;
-});
+const floorRows = browsers.flatMap((w, wi) => (['DOM', 'WebGL'] as const).map((what) => {
+  const all = floors[wi][what].flat(), perRound = floors[wi][what].map((f) => quantile(f, 0.5));
+  summary[`floor ${what}${w.name}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
+  return `| ${what === 'DOM' ? 'one small element changed per frame' : 'a 560×440 WebGL canvas cleared per frame'}${w.name} | ${quantile(all, 0.5).toFixed(0)} (${Math.min(...perRound).toFixed(0)}–${Math.max(...perRound).toFixed(0)}) | ${quantile(all, 0.95).toFixed(0)} |`;
+}));
 mkdirSync(join(root, 'bench/results'), { recursive: true });
-writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify({ date: new Date().toISOString(), rounds, builds: builds.map((b) => b.name), summary }, null, 1)}\n`);
-const head = builds.map((b) => `${b.name}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ');
+writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify({ date: new Date().toISOString(), rounds, builds: variants.map((b) => b.name), summary }, null, 1)}\n`);
+const head = variants.map((b) => `${b.name}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ');
 const section = [
   '## Interaction (`npm run bench:ui`)',
   '',
-  `Measured on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${rounds} rounds${baselineRev ? `, the builds interleaved (order alternating per round)` : ''}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
+  `Measured on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${rounds} rounds${variants.length > 1 ? `, the ${baselineRev ? 'builds' : 'browsers'} interleaved (order alternating per round)` : ''}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
   '',
-  `Rerun: \`npm run bench:ui\`${baselineRev ? ` (this table: \`npm run bench:ui -- --baseline ${baselineRev} --rounds ${rounds}\`)` : ''}. Raw numbers: \`bench/results/ui.json\`.`,
+  `Rerun: \`npm run bench:ui\`${variants.length > 1 ? ` (this table: \`npm run bench:ui --${baselineRev ? ` --baseline ${baselineRev}` : ''}${software ? ' --software' : ''} --rounds ${rounds}\`)` : ''}. Raw numbers: \`bench/results/ui.json\`.`,
   '',
   'The floor: what this browser on this machine gives a page that does almost nothing per frame, measured in the same run. Where the floor is above 17 ms, no page can be faster than it here.',
   '',
@@ -289,7 +299,7 @@ const section = [
   ...floorRows,
   '',
   `| scene | interaction | ${head} |`,
-  `|---|---|${builds.map(() => '---|---|---|---|').join('')}`,
+  `|---|---|${variants.map(() => '---|---|---|---|').join('')}`,
   ...rows,
   '',
 ].join('\n');
