@@ -176,9 +176,8 @@ function startViews(doc: Document, store: Store, show: Messages['show'], interac
   return { view, lab, stepper: new Stepper($('stepper'), store), normalLab: new NormalLab($('normal-lab'), show) };
 }
 
-/** The language toggle (remembered), and the equation's line breaks when the window crosses the phone width. */
+/** The language toggle (remembered). The equation follows its column's width by itself (renderEquation). */
 function bindLanguage(doc: Document, store: Store): void {
-  matchMedia('(max-width: 700px)').addEventListener('change', () => renderEquation(doc.getElementById('equation')!, store.state.lang));
   doc.getElementById('lang-toggle')!.addEventListener('click', () => {
     const next = store.state.lang === 'de' ? 'en' : 'de';
     storeLanguage(next);

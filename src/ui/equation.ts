@@ -34,7 +34,7 @@ const katexOptions = {
 let narrowQuery: MediaQueryList | null = null;
 
 /** What each equation element shows: its TeX, language, and width as the last layout made it (0: not laid out or hidden). */
-const equations = new WeakMap<HTMLElement, { tex: string; lang: Language; width: number; observed: boolean }>();
+const equations = new WeakMap<HTMLElement, { tex: string; lang: Language; width: number }>();
 let equationWidths: ResizeObserver | null = null;
 
 /**
@@ -43,17 +43,17 @@ let equationWidths: ResizeObserver | null = null;
  * width comes from a ResizeObserver, after a layout: reading clientWidth here made the browser lay
  * out the whole page while it was being built (twice per load, about 0.2 s each on a slow machine).
  * So the first render waits for the first layout, and comes one frame after it; a hidden equation
- * (presenter mode shows it in parts) is typeset when it is shown again.
+ * (presenter mode shows it in parts) is typeset when it is shown again, and a window that crosses the
+ * phone width changes the column's width, which brings the other form.
  */
 export function renderEquation(el: HTMLElement, lang: Language): void {
   // one MediaQueryList for the page: Chromium keeps every one matchMedia() returns
   if (!narrowQuery && typeof matchMedia === 'function') narrowQuery = matchMedia('(max-width: 700px)');
   let shown = equations.get(el);
   if (!shown) {
-    const observed = typeof ResizeObserver === 'function';
-    shown = { tex: '', lang, width: observed ? 0 : el.clientWidth, observed };
+    shown = { tex: '', lang, width: typeof ResizeObserver === 'function' ? 0 : el.clientWidth };
     equations.set(el, shown);
-    if (observed) {
+    if (typeof ResizeObserver === 'function') {
       equationWidths ??= new ResizeObserver((entries) => {
         for (const entry of entries) {
           const target = entry.target as HTMLElement;
@@ -72,7 +72,7 @@ export function renderEquation(el: HTMLElement, lang: Language): void {
   }
   shown.lang = lang;
   // not laid out yet, or hidden: typeset when the observer reports a width (a hidden equation's old width would pick the wrong form)
-  if (shown.observed && shown.width === 0) return;
+  if (equationWidths && shown.width === 0) return;
   // three lines where two do not fit: a phone, presenter mode, or a narrow column
   const narrow = !!narrowQuery?.matches || document.body.classList.contains('presenter') || (shown.width > 0 && shown.width < 470);
   const tex = lectureEquationTeX(lang, narrow);

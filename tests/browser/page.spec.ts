@@ -111,4 +111,8 @@ test('the equation is typeset once per load, again only when its TeX changes, an
   await expect.poll(lines).toBe(2);
   expect(await columnWidth()).toBeGreaterThanOrEqual(470);
   expect(await renders()).toBe(3);
+  // and a phone-sized window, three lines again (no listener of its own: the column's width changed)
+  await page.setViewportSize({ width: 600, height: 720 });
+  await expect.poll(lines).toBe(3);
+  expect(await renders()).toBe(4);
 });
