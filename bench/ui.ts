@@ -12,7 +12,8 @@
  * twice, interleaved: in Chromium as it runs on SwiftShader's GPU path, and with the page rastered
  * and composited in software (as Chromium does where it cannot use the GPU, and as the browser
  * tests run; WebGL is SwiftShader in both).
- * Writes bench/results/ui.json and the "Interaction" section of docs/performance.md.
+ * Writes bench/results/ui.json and the "Interaction" section of docs/performance.md
+ * (bench/ui-report.ts; `--report-only` writes the section again from ui.json without measuring).
  */
 import { chromium, type Page } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
@@ -21,7 +22,8 @@ import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
 import { chromiumArgs, findChromium, testChromiumArgs } from '../tests/browser/find-chromium';
-import { replaceSection } from './report';
+import { replaceSection, sectionOf } from './report';
+import { heading, interactionNames, uiSection, type UiResults } from './ui-report';
 
 const arg = (name: string) => {
   const i = process.argv.indexOf(name);
@@ -53,7 +55,7 @@ function serve(dir: string): Promise<{ server: Server; url: string }> {
 interface Sample { frames: number[]; longest: number; scriptPerFrame: number }
 
 const scenes = [['default', 'sphere'], ['teapot', 'shinyThree'], ['five lights', 'fiveLights']] as const;
-const interactions = ['orbit drag', 'light drag', 'eye drag', '2D-lab drag', 'slider held (keys)', 'number typed'] as const;
+const interactions = interactionNames;
 type Interaction = (typeof interactions)[number];
 
 async function settle(page: Page): Promise<void> {
@@ -199,6 +201,19 @@ async function floor(browser: import('@playwright/test').Browser, what: 'DOM' | 
   return frames;
 }
 
+/** the Interaction section of docs/performance.md from a run's results, its notes block kept */
+function writeReport(data: UiResults): void {
+  const doc = join(root, 'docs/performance.md');
+  const section = uiSection(data, existsSync(doc) ? sectionOf(readFileSync(doc, 'utf8'), heading) : null);
+  replaceSection(doc, section);
+  console.log(section);
+}
+
+if (process.argv.includes('--report-only')) {
+  writeReport(JSON.parse(readFileSync(join(root, 'bench/results/ui.json'), 'utf8')) as UiResults);
+  process.exit(0);
+}
+
 const builds: Array<{ name: string; dir: string }> = [{ name: 'current', dir: build(root) }];
 let worktree: string | null = null;
 if (baselineRev) {
@@ -260,7 +275,6 @@ try {
 }
 
 // every round's frames pooled per build, scene and interaction
-const rows: string[] = [];
 const summary: Record<string, unknown> = {};
 for (const [sceneName] of scenes) {
   for (const what of interactions) {
@@ -273,35 +287,16 @@ for (const [sceneName] of scenes) {
     });
     const bucket = (summary[sceneName] ??= {}) as Record<string, unknown>;
     bucket[what] = Object.fromEntries(variants.map((b, i) => [b.name, cells[i]]));
-    const fmt = (c: (typeof cells)[number]) => (c ? `${c.p50.toFixed(0)} (${c.p50Range.map((x) => x.toFixed(0)).join('–')}) | ${c.p95.toFixed(0)} | ${c.longest.toFixed(0)} | ${c.script.toFixed(1)}` : '– | – | – | –');
-    rows.push(`| ${sceneName} | ${what} | ${cells.map(fmt).join(' | ')} |`);
   }
 }
-const floorRows = browsers.flatMap((w, wi) => (['DOM', 'WebGL'] as const).map((what) => {
-  const all = floors[wi][what].flat(), perRound = floors[wi][what].map((f) => quantile(f, 0.5));
-  summary[`floor ${what}${w.name}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
-  return `| ${what === 'DOM' ? 'one small element changed per frame' : 'a 560×440 WebGL canvas cleared per frame'}${w.name} | ${quantile(all, 0.5).toFixed(0)} (${Math.min(...perRound).toFixed(0)}–${Math.max(...perRound).toFixed(0)}) | ${quantile(all, 0.95).toFixed(0)} |`;
-}));
+for (const [wi, w] of browsers.entries()) {
+  for (const what of ['DOM', 'WebGL'] as const) {
+    const all = floors[wi][what].flat(), perRound = floors[wi][what].map((f) => quantile(f, 0.5));
+    summary[`floor ${what}${w.name}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
+  }
+}
 mkdirSync(join(root, 'bench/results'), { recursive: true });
-writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify({ date: new Date().toISOString(), rounds, builds: variants.map((b) => b.name), summary }, null, 1)}\n`);
-const head = variants.map((b) => `${b.name}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ');
-const section = [
-  '## Interaction (`npm run bench:ui`)',
-  '',
-  `Measured on ${new Date().toISOString().slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${rounds} rounds${variants.length > 1 ? `, the ${baselineRev ? 'builds' : 'browsers'} interleaved (order alternating per round)` : ''}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
-  '',
-  `Rerun: \`npm run bench:ui\`${variants.length > 1 ? ` (this table: \`npm run bench:ui --${baselineRev ? ` --baseline ${baselineRev}` : ''}${software ? ' --software' : ''} --rounds ${rounds}\`)` : ''}. Raw numbers: \`bench/results/ui.json\`.`,
-  '',
-  'The floor: what this browser on this machine gives a page that does almost nothing per frame, measured in the same run. Where the floor is above 17 ms, no page can be faster than it here.',
-  '',
-  '| floor page | frame p50 ms (per-round range) | p95 ms |',
-  '|---|---|---|',
-  ...floorRows,
-  '',
-  `| scene | interaction | ${head} |`,
-  `|---|---|${variants.map(() => '---|---|---|---|').join('')}`,
-  ...rows,
-  '',
-].join('\n');
-replaceSection(join(root, 'docs/performance.md'), section);
-console.log(section);
+const data: UiResults = { date: new Date().toISOString(), rounds, builds: variants.map((b) => b.name), summary, options: { baseline: baselineRev, software } };
+writeFileSync(join(root, 'bench/results/ui.json'), `${JSON.stringify(data, null, 1)}\n`);
+writeReport(data);
+
