@@ -4,6 +4,8 @@
  * `npm run bench -- --quick` runs a smaller set (for a first look); `--repeat N`
  * repeats the whole browser part N times and reports the spread between runs;
  * `--no-cli` leaves out the command line's part (bench/cli.ts), `--no-large` its 10⁶-point run.
+ * `--only MESH` (sphere, torus, teapot) measures that mesh's 200k-triangle groups and prints them,
+ * writing nothing (a first look at one change).
  * All figures are ratios measured in this one run on this machine.
  */
 import { chromium } from '@playwright/test';
@@ -39,7 +41,9 @@ const frames = 3, warmup = 1;
 const rounds = 7, warmupRounds = 1;
 const repeat = Math.max(1, Number(process.argv[process.argv.indexOf('--repeat') + 1]) || 1);
 const groups: BenchCase[][] = [];
-const meshes: Array<[BenchCase['mesh'], number]> = quick ? [['sphere', 200_000]] : [['sphere', 20_000], ['sphere', 200_000], ['torus', 200_000], ['teapot', 200_000]];
+const only = process.argv.includes('--only') ? process.argv[process.argv.indexOf('--only') + 1] as BenchCase['mesh'] : null;
+if (only && !['sphere', 'torus', 'teapot'].includes(only)) throw new Error(`--only: no mesh "${only}" (sphere, torus, teapot)`);
+const meshes: Array<[BenchCase['mesh'], number]> = only ? [[only, 200_000]] : quick ? [['sphere', 200_000]] : [['sphere', 20_000], ['sphere', 200_000], ['torus', 200_000], ['teapot', 200_000]];
 const lightCounts = tiny ? [5] : quick ? [1, 5] : [1, 5, 16];
 for (const [mesh, triangles] of meshes) {
   for (const lights of lightCounts) {
@@ -52,7 +56,7 @@ for (const [mesh, triangles] of meshes) {
   }
 }
 // what the specialised variant skips: a black light, k_s = 0, I_a = 0 (5 lights, 200k sphere), specialised and generic in the same rounds
-if (!tiny) {
+if (!tiny && !only) {
   const group: BenchCase[] = [];
   for (const variation of ['blackLight', 'noSpecular', 'noAmbient'] as const) {
     for (const program of ['specialised', 'generic'] as const) {
@@ -112,6 +116,11 @@ async function measure(run: number): Promise<BenchResult[]> {
 const runs: BenchResult[][] = [];
 for (let k = 0; k < repeat; k++) runs.push(await measure(k));
 const results = runs[runs.length - 1];
+if (only) {
+  await browser.close();
+  await server.close();
+  process.exit(0);
+}
 /** Across whole runs (--repeat): each method's ratio to the fill and to three.js, run by run. */
 const spread = repeat > 1 ? results.map((r, i) => ({ key: label(r), fill: runs.map((rs) => rs[i].fill?.median ?? null), three: runs.map((rs) => rs[i].three?.median ?? null) })) : null;
 const lightChange = await page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<unknown> } }).bench.lightChange(c),
