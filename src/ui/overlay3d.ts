@@ -30,10 +30,13 @@ export interface OverlayHost {
   readonly canvas: HTMLCanvasElement;
   readonly renderer: { options: { fovY: number } } | null;
   readonly store: Store;
+  /** the canvas' size in CSS pixels, without a layout where the view knows it */
+  canvasSize(): { width: number; height: number };
   compareDiff: number | null;
   displayCamera(s?: AppState): ViewCamera;
   project(world: ArrayLike<number>, rect?: { width: number; height: number }): [number, number] | null;
-  insetRect(): { x: number; y: number; width: number; height: number } | null;
+  /** the inset in CSS pixels; `cssWidth`: the canvas' CSS width, where the caller has measured it */
+  insetRect(cssWidth?: number): { x: number; y: number; width: number; height: number } | null;
   /** a pointer went down on a handle: the tip of N or L, or the eye */
   beginHandleDrag(e: PointerEvent, handle: 'N' | 'L' | 'eye', at: [number, number]): void;
 }
@@ -47,11 +50,11 @@ export class Overlay3D {
   constructor(private svg: SVGSVGElement, private host: OverlayHost) {}
 
   /** Length of the drawn vectors, in world units: a fixed share of the view's height at the point's depth. */
-  private arrowLength(s: AppState, P: Vec3): number {
+  private arrowLength(s: AppState, P: Vec3, cssHeight: number): number {
     const cam = this.host.displayCamera(s);
     const dist = Math.hypot(cam.eye[0] - P[0], cam.eye[1] - P[1], cam.eye[2] - P[2]);
     // a larger share on a small view (a phone), so a foreshortened vector is still an arrow
-    const share = 0.3 * Math.min(1.6, Math.max(1, 400 / Math.max(1, this.host.canvas.clientHeight)));
+    const share = 0.3 * Math.min(1.6, Math.max(1, 400 / Math.max(1, cssHeight)));
     return share * dist * Math.tan((this.host.renderer?.options.fovY ?? 0.8) / 2);
   }
 
@@ -59,8 +62,10 @@ export class Overlay3D {
   draw(): number {
     const s = this.host.store.state;
     const svg = this.svg;
+    // the size once, from the view (no layout): every size read after the overlay's own changes
+    // (clientHeight, clientWidth) made the browser lay the page out again, several times a frame
+    const r = this.host.canvasSize();
     svg.replaceChildren();
-    const r = this.host.canvas.getBoundingClientRect();
     svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
     const defs = document.createElementNS(SVG, 'defs');
     defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
@@ -73,7 +78,7 @@ export class Overlay3D {
     const enabled = s.lights.map((l, i) => ({ l, i })).filter(({ l }) => l.enabled);
     const w = worldVectors({ camera: s.camera, model: s.model, lights: enabled.map(({ l }) => l) }, s.point);
     const P = w.P;
-    const len = this.arrowLength(s, P);
+    const len = this.arrowLength(s, P, r.height);
     const arrows = this.arrows(s, w, enabled, len);
     const p0 = proj(P);
     // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
@@ -108,7 +113,7 @@ export class Overlay3D {
       });
     }
     if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
-    this.drawInsetFrame(s);
+    this.drawInsetFrame(s, r.width);
     return len;
   }
 
@@ -199,9 +204,9 @@ export class Overlay3D {
   }
 
   /** The frame and caption of the camera's own image, inset in the lower right. */
-  private drawInsetFrame(s: AppState): void {
+  private drawInsetFrame(s: AppState, cssWidth: number): void {
     const svg = this.svg;
-    const inset = this.host.insetRect();
+    const inset = this.host.insetRect(cssWidth);
     if (inset) {
       const frame = document.createElementNS(SVG, 'rect');
       frame.setAttribute('x', String(inset.x));

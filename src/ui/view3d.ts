@@ -67,6 +67,9 @@ export class View3D {
   /** the drawn vectors' length in world units (the overlay measures it each frame) */
   arrowScale = 1;
   private visibility: IntersectionObserver | null = null;
+  /** the canvas' CSS size as the last layout left it (a ResizeObserver), or null before the first */
+  private cssSize: { width: number; height: number } | null = null;
+  private sizeObserver: ResizeObserver | null = null;
   private compareTimer = 0;
   /** the comparison's largest difference in 1/255, once measured */
   compareDiff: number | null = null;
@@ -85,6 +88,14 @@ export class View3D {
     this.message.className = 'view3d-message';
     this.message.hidden = true;
     container.append(this.canvas, this.overlay, this.message);
+    if (typeof ResizeObserver === 'function') {
+      this.sizeObserver = new ResizeObserver((entries) => {
+        const box = entries[entries.length - 1].borderBoxSize?.[0];
+        const rect = entries[entries.length - 1].contentRect;
+        this.cssSize = box ? { width: box.inlineSize, height: box.blockSize } : { width: rect.width, height: rect.height };
+      });
+      this.sizeObserver.observe(this.canvas);
+    }
     this.mesh = this.currentMesh(store.state);
     try {
       this.renderer = this.startRenderer();
@@ -192,11 +203,23 @@ export class View3D {
     return throughCamera(s.render) ? s.camera : s.observer;
   }
 
+  /**
+   * The canvas' size in CSS pixels. Kept from the last layout, so that the overlay, drawn after each
+   * frame, reads it without making the browser lay out the page again (the panels have changed the
+   * page by then: getBoundingClientRect there cost about 0.7 ms a frame in a drag); measured where
+   * no layout has been observed yet.
+   */
+  canvasSize(): { width: number; height: number } {
+    if (this.cssSize && this.cssSize.width > 0) return this.cssSize;
+    const r = this.canvas.getBoundingClientRect();
+    return { width: r.width, height: r.height };
+  }
+
   /** The inset showing the scene camera's image, in CSS pixels from the canvas' top left, or null. */
-  insetRect(): { x: number; y: number; width: number; height: number } | null {
+  insetRect(cssWidth?: number): { x: number; y: number; width: number; height: number } | null {
     const r = this.renderer?.insetRect();
     if (!r || this.canvas.width === 0) return null;
-    const k = this.canvas.clientWidth / this.canvas.width;
+    const k = (cssWidth ?? this.canvas.clientWidth) / this.canvas.width;
     return { x: r.x * k, y: (this.canvas.height - r.y - r.height) * k, width: r.width * k, height: r.height * k };
   }
 
@@ -211,7 +234,7 @@ export class View3D {
     const s = this.store.state;
     let cam = this.displayCamera(s);
     let box = { x: 0, y: 0, width: r.width, height: r.height };
-    const inset = this.insetRect();
+    const inset = this.insetRect(r.width);
     const px = clientX - r.left, py = clientY - r.top;
     if (inset && px >= inset.x && px <= inset.x + inset.width && py >= inset.y && py <= inset.y + inset.height) {
       cam = s.camera;
@@ -265,6 +288,7 @@ export class View3D {
   dispose(): void {
     clearTimeout(this.compareTimer);
     this.visibility?.disconnect();
+    this.sizeObserver?.disconnect();
     this.unsubscribe();
     this.renderer?.dispose();
   }

@@ -280,3 +280,47 @@ test('a light gizmo is drawn where the light is on screen, even far beyond the m
   expect(r).toBeGreaterThan(200);
   expect(g).toBeLessThan(80);
 });
+
+test('a light drag lays the page out about once a frame, and the overlay keeps the canvas\' size after a resize', async ({ page }) => {
+  // layouts counted by the browser (the DevTools protocol's LayoutCount), not timed: the overlay,
+  // drawn after each frame, once read the canvas' size after the panels and itself had changed the
+  // page, which laid it out three or four times a frame
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const layouts = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'LayoutCount')!.value;
+  const canvas = (await page.locator('.view3d-canvas').boundingBox())!;
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[]; enabled: boolean }[] } } } }).phongLab;
+    const l = app.store.state.lights.find((x) => x.enabled)!;
+    return app.view.project(l.position);
+  });
+  expect(at).not.toBeNull();
+  const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
+  const before = await appState(page);
+  const f0 = await frames(), l0 = await layouts();
+  const x = canvas.x + at![0], y = canvas.y + at![1];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    await page.mouse.move(x - (50 * i) / 20, y + (30 * i) / 20);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok(null))));
+  }
+  await page.mouse.up();
+  await settle(page);
+  const drawn = (await frames()) - f0, laidOut = (await layouts()) - l0;
+  expect((await appState(page)).lights[0].position).not.toEqual(before.lights[0].position);
+  expect(drawn).toBeGreaterThanOrEqual(15);
+  expect(laidOut).toBeLessThanOrEqual(1.5 * drawn + 6);
+  // the size the overlay uses follows the canvas when the window changes
+  for (const size of [{ width: 1920, height: 1080 }, { width: 900, height: 700 }]) {
+    await page.setViewportSize(size);
+    await settle(page);
+    const r = await page.evaluate(() => {
+      const c = document.querySelector('.view3d-canvas')!.getBoundingClientRect();
+      return { canvas: [c.width, c.height], viewBox: document.querySelector('.view3d-overlay')!.getAttribute('viewBox') };
+    });
+    const [, , vw, vh] = r.viewBox!.split(' ').map(Number);
+    expect(vw).toBeCloseTo(r.canvas[0], 1);
+    expect(vh).toBeCloseTo(r.canvas[1], 1);
+  }
+});
