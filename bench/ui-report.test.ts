@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { heading, notesOf, uiSection, type UiResults } from '../../../bench/ui-report';
+import { heading, notesOf, uiSection, type UiResults } from './ui-report';
 
 const cell = (p50: number) => ({ p50, p95: p50 * 2, longest: 40, script: 2.5, p50Range: [p50 - 1, p50 + 1] as [number, number] });
 
