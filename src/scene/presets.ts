@@ -58,7 +58,10 @@ export const presets: Record<PresetName, () => Scene> = {
     ],
     camera: { eye: [0, 0.9, 3.1], target: [0, 0, 0], up: [0, 1, 0] },
     model: [...identity],
-    points: [{ position: [0, 0, 1], normal: [0, 0, 1] }],
+    // on the unit sphere; the app carries it onto the teapot along this direction (src/ui/state.ts),
+    // a point on the body's lower left lit by all three lights, where the default view shows every
+    // vector broadside enough to read
+    points: [unitPoint(-0.4, -0.2, 1)],
     options: { specular: 'lecture', reflect: 'lecture' },
   }),
   /** The lecture's non-uniform scaling T = diag(2, 1, 1): normals need (T^T)^-1. */

@@ -11,6 +11,8 @@ import type { RGB, Scene, SceneLight, XYZ } from '../scene/types';
 import { t, type Language } from './i18n';
 import { trsOfScaleTranslate, type TRS } from '../math/transform';
 import { defaultObserver, type ViewCamera } from '../scene/observer';
+import type { Mesh } from '../mesh/types';
+import { buildMesh, pointOnMesh } from './meshes';
 
 export interface AppLight extends SceneLight {
   name: string;
@@ -85,7 +87,25 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
 }
 
 export function presetState(name: PresetName, base: AppState | null, lang: Language): AppState {
-  return stateFromScene(presets[name](), base, lang, presetMeshes[name]);
+  const scene = presets[name]();
+  const state = stateFromScene(scene, base, lang, presetMeshes[name]);
+  // the presets' points lie on the unit sphere or the plane; the teapot lies inside that sphere
+  if (state.mesh === 'teapot') {
+    const p = pointOnMesh(teapotAt(state.detail), state.point.position, state.point.normal);
+    if (p) {
+      state.point = p;
+      state.observer = defaultObserver(scene, p);
+    }
+  }
+  return state;
+}
+
+const teapots = new Map<number, Mesh>();
+/** The teapot of a detail level, built once (a preset chosen again picks on the same mesh). */
+function teapotAt(detail: number): Mesh {
+  let m = teapots.get(detail);
+  if (!m) teapots.set(detail, (m = buildMesh('teapot', detail)));
+  return m;
 }
 
 /** The scene of the state: enabled lights only, the selected point as the one point. */

@@ -9,34 +9,20 @@ import { mat4Identity, mat4Invert, transformDirection, transformPoint } from '..
 import { modelViewMatrix, viewMatrix } from '../scene/camera-space';
 import type { Vec3 } from '../math/vec3';
 import { pickMesh } from '../mesh/pick';
-import { cube, plane, torus } from '../mesh/shapes';
-import { icoSphere, uvSphere } from '../mesh/sphere';
-import { teapot } from '../mesh/teapot';
-import { fitToUnitSphere, type Mesh } from '../mesh/types';
+import type { Mesh } from '../mesh/types';
+import { buildMesh } from './meshes';
 import type { XYZ } from '../scene/types';
 import { quoteName } from '../scene/validate';
 import type { ObjResult } from '../mesh/obj';
 import { formatCount, t, type MessageText } from './i18n';
 import { autoShading } from '../gl/quality';
-import { enabledIndex, sceneOf, type AppState, type MeshKind, type Store } from './state';
+import { enabledIndex, sceneOf, type AppState, type Store } from './state';
 import type { ViewCamera } from '../scene/observer';
 import { View3DInput } from './view3d-input';
 import { Overlay3D, throughCamera } from './overlay3d';
 export { throughCamera } from './overlay3d';
 
 const SVG = 'http://www.w3.org/2000/svg';
-
-export function buildMesh(kind: Exclude<MeshKind, 'obj'>, detail: number): Mesh {
-  const d = Math.max(1, Math.min(4, Math.round(detail)));
-  switch (kind) {
-    case 'uvSphere': return uvSphere(8 * 2 ** d, 4 * 2 ** d);
-    case 'icoSphere': return icoSphere(d + 1);
-    case 'torus': return torus(0.7, 0.3, 12 * 2 ** d, 6 * 2 ** d);
-    case 'cube': return cube(0.6);
-    case 'plane': return plane(1, 2 ** (d + 1));
-    case 'teapot': return fitToUnitSphere(teapot(2 + 3 * d));
-  }
-}
 
 export function renderSceneOf(state: AppState): RenderScene {
   const { points: _points, ...rest } = sceneOf(state);
