@@ -57,6 +57,9 @@ export const presetMeshes: Record<PresetName, MeshKind> = {
   scaled: 'uvSphere',
 };
 
+/** The mesh detail a new state starts with (1 to 4). */
+export const defaultDetail = 3;
+
 export function stateFromScene(scene: Scene, base: AppState | null, lang: Language, mesh?: MeshKind): AppState {
   const render: RenderSettings = base?.render ?? defaultRenderSettings();
   const copy3 = (v: readonly number[]) => [v[0], v[1], v[2]] as [number, number, number];
@@ -76,7 +79,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
     options: { ...scene.options },
     render,
     mesh: mesh ?? base?.mesh ?? 'uvSphere',
-    detail: base?.detail ?? 3,
+    detail: base?.detail ?? defaultDetail,
     point: { position: copy3(scene.points[0].position), normal: copy3(scene.points[0].normal) },
     selectedLight: 0,
     lang,
@@ -89,9 +92,11 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
 export function presetState(name: PresetName, base: AppState | null, lang: Language): AppState {
   const scene = presets[name]();
   const state = stateFromScene(scene, base, lang, presetMeshes[name]);
-  // the presets' points lie on the unit sphere or the plane; the teapot lies inside that sphere
+  // the presets' points lie on the unit sphere or the plane; the teapot lies inside that sphere.
+  // Always on the default detail's teapot: the preset is then the same at every detail (the preset
+  // menu recognises it by its numbers), within the tessellation's difference of the mesh drawn
   if (state.mesh === 'teapot') {
-    const p = pointOnMesh(teapotAt(state.detail), state.point.position, state.point.normal);
+    const p = pointOnMesh(teapotAt(defaultDetail), state.point.position, state.point.normal);
     if (p) {
       state.point = p;
       state.observer = defaultObserver(scene, p);

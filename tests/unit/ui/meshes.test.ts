@@ -24,6 +24,17 @@ describe('the preset point on its mesh', () => {
     for (let k = 0; k < 3; k++) expect(hit.position[k]).toBeCloseTo(P[k], 6);
   });
 
+  it('gives the teapot preset the same point at every mesh detail, so the preset menu still recognises it', () => {
+    const at3 = presetState('shinyThree', null, 'de');
+    for (const detail of [1, 2, 4]) {
+      const base = { ...presetState('sphere', null, 'de'), detail };
+      const s = presetState('shinyThree', base, 'de');
+      expect(s.detail).toBe(detail);
+      expect(s.point).toEqual(at3.point);
+      expect(s.observer).toEqual(at3.observer);
+    }
+  });
+
   it('leaves the points of the other presets where the lecture puts them', () => {
     for (const name of presetNames.filter((n) => presetMeshes[n] !== 'teapot')) {
       expect(presetState(name, null, 'de').point).toEqual(presets[name]().points[0]);
