@@ -77,6 +77,11 @@ export class Renderer {
   private meshSphere: MeshSphere = { center: [0, 0, 0], radius: 1 };
   private meshClosed = false;
   private resizeObserver: ResizeObserver | null = null;
+  /**
+   * The canvas' size in CSS pixels at the last layout the observer reported, or null before the first:
+   * read after a frame (the overlay), it costs no layout, where the canvas' own size would.
+   */
+  cssSize: { width: number; height: number } | null = null;
   private listeners: Array<() => void> = [];
   private observer: ViewCamera | null = null;
   private showInset = true;
@@ -130,7 +135,11 @@ export class Renderer {
   /** Follows the element's size (device pixel ratio capped at 2). */
   observeSize(): void {
     if (typeof ResizeObserver === 'undefined') return;
-    this.resizeObserver = new ResizeObserver(() => this.fitCanvas());
+    this.resizeObserver = new ResizeObserver((entries) => {
+      const e = entries[entries.length - 1], box = e.borderBoxSize?.[0];
+      this.cssSize = box ? { width: box.inlineSize, height: box.blockSize } : { width: e.contentRect.width, height: e.contentRect.height };
+      this.fitCanvas();
+    });
     this.resizeObserver.observe(this.canvas);
     this.fitCanvas();
   }

@@ -53,9 +53,6 @@ export class View3D {
   /** the drawn vectors' length in world units (the overlay measures it each frame) */
   arrowScale = 1;
   private visibility: IntersectionObserver | null = null;
-  /** the canvas' CSS size as the last layout left it (a ResizeObserver), or null before the first */
-  private cssSize: { width: number; height: number } | null = null;
-  private sizeObserver: ResizeObserver | null = null;
   private compareTimer = 0;
   /** the comparison's largest difference in 1/255, once measured */
   compareDiff: number | null = null;
@@ -74,14 +71,6 @@ export class View3D {
     this.message.className = 'view3d-message';
     this.message.hidden = true;
     container.append(this.canvas, this.overlay, this.message);
-    if (typeof ResizeObserver === 'function') {
-      this.sizeObserver = new ResizeObserver((entries) => {
-        const box = entries[entries.length - 1].borderBoxSize?.[0];
-        const rect = entries[entries.length - 1].contentRect;
-        this.cssSize = box ? { width: box.inlineSize, height: box.blockSize } : { width: rect.width, height: rect.height };
-      });
-      this.sizeObserver.observe(this.canvas);
-    }
     this.mesh = this.currentMesh(store.state);
     try {
       this.renderer = this.startRenderer();
@@ -190,13 +179,14 @@ export class View3D {
   }
 
   /**
-   * The canvas' size in CSS pixels. Kept from the last layout, so that the overlay, drawn after each
-   * frame, reads it without making the browser lay out the page again (the panels have changed the
-   * page by then: getBoundingClientRect there cost about 0.7 ms a frame in a drag); measured where
-   * no layout has been observed yet.
+   * The canvas' size in CSS pixels. The renderer's ResizeObserver keeps it from the last layout, so
+   * that the overlay, drawn after each frame, reads it without making the browser lay out the page
+   * again (the panels have changed the page by then: getBoundingClientRect there cost about 0.7 ms a
+   * frame in a drag); measured where no layout has been observed yet.
    */
   canvasSize(): { width: number; height: number } {
-    if (this.cssSize && this.cssSize.width > 0) return this.cssSize;
+    const kept = this.renderer?.cssSize;
+    if (kept && kept.width > 0) return kept;
     const r = this.canvas.getBoundingClientRect();
     return { width: r.width, height: r.height };
   }
@@ -274,7 +264,6 @@ export class View3D {
   dispose(): void {
     clearTimeout(this.compareTimer);
     this.visibility?.disconnect();
-    this.sizeObserver?.disconnect();
     this.unsubscribe();
     this.renderer?.dispose();
   }
