@@ -96,7 +96,7 @@ export function presetState(name: PresetName, base: AppState | null, lang: Langu
   // Always on the default detail's teapot: the preset is then the same at every detail (the preset
   // menu recognises it by its numbers), within the tessellation's difference of the mesh drawn
   if (state.mesh === 'teapot') {
-    const p = pointOnMesh(teapotAt(defaultDetail), state.point.position, state.point.normal);
+    const p = pointOnMesh(presetTeapot(), state.point.position, state.point.normal);
     if (p) {
       state.point = p;
       state.observer = defaultObserver(scene, p);
@@ -105,12 +105,10 @@ export function presetState(name: PresetName, base: AppState | null, lang: Langu
   return state;
 }
 
-const teapots = new Map<number, Mesh>();
-/** The teapot of a detail level, built once (a preset chosen again picks on the same mesh). */
-function teapotAt(detail: number): Mesh {
-  let m = teapots.get(detail);
-  if (!m) teapots.set(detail, (m = buildMesh('teapot', detail)));
-  return m;
+let teapotOfPresets: Mesh | null = null;
+/** The default detail's teapot, built once (a preset chosen again picks on the same mesh). */
+function presetTeapot(): Mesh {
+  return (teapotOfPresets ??= buildMesh('teapot', defaultDetail));
 }
 
 /** The scene of the state: enabled lights only, the selected point as the one point. */
