@@ -14,7 +14,7 @@ export interface BenchCase {
   mesh: 'sphere' | 'torus' | 'teapot';
   triangles: number;
   lights: number;
-  method: 'fill' | 'flat' | 'gouraud' | 'phong' | 'blinn' | 'three-phong' | 'phong-naive' | 'phong-cull';
+  method: 'fill' | 'flat' | 'gouraud' | 'phong' | 'blinn' | 'three-phong' | 'phong-naive' | 'phong-cull' | 'phong-forward';
   program: 'specialised' | 'generic';
   /** scene variations for the "skip what is not needed" measurements */
   variation?: 'none' | 'blackLight' | 'noSpecular' | 'noAmbient';
@@ -240,6 +240,8 @@ function prepare(c: BenchCase): { gl: WebGL2RenderingContext; draw: () => void; 
     program: c.program, gizmos: false,
     specularPower: method === 'phong-naive' ? 'naive' : 'stable',
     backFaces: method === 'phong-cull' ? 'cull' : 'flip',
+    // 'phong' is the app's choice (deferred from two lights on); 'phong-forward' the one-pass shading beside it
+    lightingPass: method === 'phong-forward' ? 'forward' : 'auto',
   };
   if (!renderer) renderer = new Renderer(canvas, scene, options);
   renderer.setScene(scene);

@@ -54,7 +54,20 @@ function analysis(run: Run): string {
   const teapot = (method: string) => run.results.find((r) => r.mesh === 'teapot' && r.lights === 5 && r.method === method && r.program === 'specialised' && !r.variation);
   const tp = teapot('phong'), tc = teapot('phong-cull');
   if (tp?.three && tc?.three) lines.push(`- The teapot is an open mesh (the inside shows through the openings), so the app draws both sides of every triangle (a back face lit with the flipped normal), where MeshPhongMaterial culls the back faces and leaves holes: up to twice the fragments to shade. Drawing front faces only, like three.js (the rows *phong-cull*), takes the 5-light teapot from ${f(tp.three.median)}× to ${f(tc.three.median)}× three.js's time. The app culls only closed meshes seen from outside, where culling changes no pixel.`);
-  lines.push('- What would get there: on a GPU the same programs; on this machine, fewer lit fragments (deferred shading with light volumes, or culling lights whose f_att·I is below 1/512 at the fragment), mediump where 8-bit output allows it, or evaluating the power once per light via a lookup table — each at a cost in the accuracy the tests assert.');
+  // deferred (the app's 'phong') against one pass (phong-forward), in the same rounds
+  const random = rng(2);
+  const deferred: string[] = [];
+  for (const mesh of ['sphere', 'torus', 'teapot'] as const) {
+    const parts: string[] = [];
+    for (const lights of [1, 5, 16]) {
+      const pick = (method: string) => run.results.find((r) => r.mesh === mesh && r.triangles === 200_000 && r.lights === lights && r.method === method && r.program === 'specialised' && !r.variation);
+      const d = pick('phong'), fw = pick('phong-forward');
+      if (d?.roundsMs && fw?.roundsMs) parts.push(`${iv(ratioInterval(d.roundsMs, fw.roundsMs, random))} at ${lights} light${lights === 1 ? '' : 's'}`);
+    }
+    if (parts.length) deferred.push(`the ${mesh} ${parts.join(', ')}`);
+  }
+  if (deferred.length) lines.push(`- Per-fragment Phong is drawn deferred (\`src/gl/deferred.ts\`): the mesh into a G-buffer of the interpolated P and N, then the lighting once per pixel, over a polyhedron around the mesh's bounding sphere. A rasteriser shades 2×2 quads, and the benchmark's triangles cover a few pixels each, so one pass runs the light loop several times per visible pixel (and for the teapot's hidden back faces too). Deferred against one pass (the rows *phong-forward*), per round in the same rounds: ${deferred.join('; ')}. Both give the same pixels (\`tests/browser/renderer-behaviour.spec.ts\` compares them in 15 scenes).`);
+  lines.push('- What would get there where a target is still open: on a GPU the same programs; on this machine, fewer lit pixels per light (culling lights whose f_att·I is below 1/512 at the pixel, a tighter outline than the bounding sphere for the lighting pass), mediump where 8-bit output allows it, or the power from a lookup table — each at a cost in the accuracy the tests assert, except the outline.');
   return lines.join('\n');
 }
 

@@ -48,7 +48,7 @@ const lightCounts = tiny ? [5] : quick ? [1, 5] : [1, 5, 16];
 for (const [mesh, triangles] of meshes) {
   for (const lights of lightCounts) {
     const group: BenchCase[] = [];
-    for (const method of tiny ? ['fill', 'phong', 'phong-naive', 'phong-cull', 'three-phong'] as const : ['fill', 'flat', 'gouraud', 'phong', 'phong-naive', 'phong-cull', 'blinn', 'three-phong'] as const) {
+    for (const method of tiny ? ['fill', 'phong', 'phong-forward', 'phong-naive', 'phong-cull', 'three-phong'] as const : ['fill', 'flat', 'gouraud', 'phong', 'phong-forward', 'phong-naive', 'phong-cull', 'blinn', 'three-phong'] as const) {
       group.push({ mesh, triangles, lights, method, program: 'specialised', frames, warmup, width, height });
     }
     group.push({ mesh, triangles, lights, method: 'phong', program: 'generic', frames, warmup, width, height });

@@ -134,6 +134,36 @@ export function gizmoPosition(frame: Frame, light: SceneLight): number[] | null 
   return [clip[0] / clip[2], clip[1] / clip[2], 0];
 }
 
+/**
+ * The rectangle of normalised device coordinates that the mesh's bounding sphere covers on screen,
+ * [xMin, xMax, yMin, yMax], or null where the sphere reaches the eye's plane (w ≤ 0: no finite
+ * bound). Exact for any projective map: x_ndc = a·p / b·p (rows a and b of clipFromCamera) takes
+ * its extremes over the sphere where the plane (a − t·b)·p = 0 touches it, which is a quadratic in t.
+ */
+export function sphereScreenBounds(frame: Frame): [number, number, number, number] | null {
+  const m = frame.clipFromCamera;
+  const c = frame.center.map((x) => x / frame.scale), r = frame.radius / frame.scale;
+  const row = (i: number) => [m[i], m[4 + i], m[8 + i], m[12 + i]];
+  const w = row(3);
+  const B = w[0] * c[0] + w[1] * c[1] + w[2] * c[2] + w[3];
+  const bb = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  // the whole sphere in front of the eye: w > 0 at every point
+  if (!(B > r * Math.sqrt(bb))) return null;
+  const out: number[] = [];
+  for (const i of [0, 1]) {
+    const a = row(i);
+    const A = a[0] * c[0] + a[1] * c[1] + a[2] * c[2] + a[3];
+    const aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2], ab = a[0] * w[0] + a[1] * w[1] + a[2] * w[2];
+    // (A − tB)² = r²·|a − t·b|²
+    const qa = B * B - r * r * bb, qb = A * B - r * r * ab, qc = A * A - r * r * aa;
+    const disc = qb * qb - qa * qc;
+    if (!(qa > 0) || !(disc >= 0)) return null;
+    const root = Math.sqrt(disc);
+    out.push((qb - root) / qa, (qb + root) / qa);
+  }
+  return out.every(Number.isFinite) ? (out as [number, number, number, number]) : null;
+}
+
 /** Whether the eye lies outside the mesh's bounding sphere (then no back face of a closed mesh can show). */
 export function eyeOutside(model: readonly number[], eye: readonly number[], mesh: MeshSphere): boolean {
   const inv = mat4Invert(mat4Identity(), model);

@@ -20,6 +20,12 @@ export interface RenderOptions {
   gizmos: boolean;
   /** 'auto': the specialised variant once it is ready, the generic one meanwhile */
   program: 'auto' | 'specialised' | 'generic';
+  /**
+   * per-fragment Phong shaded in one pass, or deferred (a G-buffer pass, then the lighting once per
+   * pixel: the same pixels, cheaper with several lights, deferred.ts); 'auto' picks deferred from
+   * deferredMinLights lights on where float targets are available
+   */
+  lightingPass: 'auto' | 'forward' | 'deferred';
   /** the lecture's pitfall switch: normals × (M^T)^-1 (right) or × M (wrong) */
   normalMatrix: 'inverseTranspose' | 'model';
   /** left half with normals × M, right half with (M^T)^-1, for comparison */
@@ -44,6 +50,7 @@ export const defaultRenderOptions: Readonly<RenderOptions> = {
   hedgehog: false,
   gizmos: true,
   program: 'auto',
+  lightingPass: 'auto',
   normalMatrix: 'inverseTranspose',
   splitNormals: false,
   compare: 'none',

@@ -22,14 +22,15 @@ import { drawGeometry, MeshBuffers } from './geometry';
 import { ProgramCache, type Program } from './program';
 import { fitsFloat32 } from './conditioning';
 import type { Defines } from './shader-source';
-import { cameraFrame, eyeOutside, insetRectangle, mirrors, observerFrame, type Frame, type MeshSphere } from './frame';
+import { cameraFrame, eyeOutside, insetRectangle, mirrors, observerFrame, sphereScreenBounds, type Frame, type MeshSphere } from './frame';
 import { uploadMeshUniforms, type GpuInputs } from './mesh-uniforms';
 import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
-import { genericVariant, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
+import { genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
+import { deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy } from './deferred';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
-import meshFrag from '../../shaders/mesh.frag.glsl?raw';
+import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
 import { defaultRenderOptions } from './render-options';
 import { KeptImage } from './target';
@@ -40,6 +41,14 @@ export type { GpuInputs } from './mesh-uniforms';
 export type { GBuffer } from './read-back';
 export type { RenderStats } from './schedule';
 export type { VariantInfo } from './variants';
+
+/** A rectangle of target pixels, GL's way (from the lower left). */
+interface Rect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
 
 /** The program a draw uses, with the lights it is given. */
 interface Chosen {
@@ -53,7 +62,7 @@ export class Renderer {
   gl: WebGL2RenderingContext;
   scene: RenderScene;
   options: RenderOptions;
-  stats: RenderStats = { frames: 0, genericFrames: 0, warmups: 0, lastFrameMs: 0, reducedFrames: 0, fullFrameMs: 0 };
+  stats: RenderStats = { frames: 0, genericFrames: 0, deferredDraws: 0, warmups: 0, lastFrameMs: 0, reducedFrames: 0, fullFrameMs: 0 };
   /** called with each measured frame time */
   onFrameTime: ((ms: number) => void) | null = null;
   /** called after each frame (views that overlay the canvas follow it) */
@@ -89,6 +98,14 @@ export class Renderer {
   private uploaded: GpuInputs | null = null;
   /** whether this frame is drawn reduced, and the size of what it draws into (the canvas, or the reduced target) */
   private reducedNow = false;
+  /** the framebuffer this frame draws into, while a frame of the view is drawn (undefined otherwise: read-backs draw forward) */
+  private frameTarget: WebGLFramebuffer | null | undefined = undefined;
+  /** the deferred lighting's G-buffer, and the geometry its lighting pass runs over (made with the mesh) */
+  private readonly gbuffer = new GBufferTargets();
+  private proxy: LightingProxy | null = null;
+  /** the viewport and the scissor box (null: no scissor test) the current draw of the mesh is confined to */
+  private viewportRect: Rect = { x: 0, y: 0, width: 1, height: 1 };
+  private scissorRect: Rect | null = null;
   private targetWidth = 1;
   private targetHeight = 1;
 
@@ -162,6 +179,8 @@ export class Renderer {
     const b = boundingSphere(mesh.positions);
     this.meshSphere = { center: b.center, radius: Math.max(1e-30, b.radius) };
     this.meshClosed = mesh.closed ?? isClosed(mesh);
+    this.proxy?.release(this.gl);
+    this.proxy = new LightingProxy(this.meshSphere);
     this.requestDraw();
   }
 
@@ -203,10 +222,12 @@ export class Renderer {
     const lowRes = reduced ? this.refinement.target(gl, this.targetWidth, this.targetHeight) : null;
     gl.bindFramebuffer(gl.FRAMEBUFFER, lowRes ? lowRes.fbo : null);
     this.reducedNow = reduced;
+    this.frameTarget = lowRes ? lowRes.fbo : null;
     try {
-      this.drawScene(lowRes ? lowRes.fbo : null);
+      this.drawScene(this.frameTarget);
     } finally {
       this.reducedNow = false;
+      this.frameTarget = undefined;
     }
     if (lowRes) {
       // scaled up into the canvas; the full-quality frame follows once the input pauses
@@ -231,7 +252,7 @@ export class Renderer {
   private drawScene(target: WebGLFramebuffer | null): void {
     const gl = this.gl;
     const chosen = this.chooseProgram(false);
-    gl.viewport(0, 0, this.targetWidth, this.targetHeight);
+    this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
     const bg = this.options.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
@@ -258,23 +279,21 @@ export class Renderer {
    * half with normals × M (wrong) and the right half with (M^T)^-1.
    */
   private drawHalves(chosen: Chosen, frame: Frame): void {
-    const gl = this.gl;
     const w = this.targetWidth, h = this.targetHeight, half = Math.floor(w / 2);
     const saved = this.options;
     const split = saved.splitNormals;
     const left: RenderOptions = split ? { ...saved, normalMatrix: 'model' } : saved;
     const right: RenderOptions = split ? { ...saved, normalMatrix: 'inverseTranspose' } : comparedOptions(saved);
-    gl.enable(gl.SCISSOR_TEST);
     try {
-      gl.scissor(0, 0, half, h);
+      this.setScissor({ x: 0, y: 0, width: half, height: h });
       this.options = left;
       this.drawMesh(chosen, split ? this.viewFrame(w / h) : frame);
       this.options = right;
-      gl.scissor(half + 2, 0, w - half - 2, h);
+      this.setScissor({ x: half + 2, y: 0, width: w - half - 2, height: h });
       this.drawMesh(split ? chosen : this.chooseProgram(false), this.viewFrame(w / h));
     } finally {
       this.options = saved;
-      gl.disable(gl.SCISSOR_TEST);
+      this.setScissor(null);
     }
   }
 
@@ -286,15 +305,46 @@ export class Renderer {
     // reduced frames neither use nor keep the copy
     const key = this.reducedNow ? '' : `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
     if (this.insetImage.restore(gl, key, inset, target)) return;
-    gl.enable(gl.SCISSOR_TEST);
-    gl.scissor(inset.x, inset.y, inset.width, inset.height);
-    gl.viewport(inset.x, inset.y, inset.width, inset.height);
+    this.setScissor(inset);
+    this.setViewport(inset);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     this.drawMesh(chosen, this.frame(inset.width / inset.height));
-    gl.disable(gl.SCISSOR_TEST);
-    gl.viewport(0, 0, this.targetWidth, this.targetHeight);
+    this.setScissor(null);
+    this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
     // kept for the next frame that only moves the observer
     if (key) this.insetImage.keep(gl, key, inset);
+  }
+
+  private setViewport(r: Rect): void {
+    this.viewportRect = { ...r };
+    this.gl.viewport(r.x, r.y, r.width, r.height);
+  }
+
+  private setScissor(r: Rect | null): void {
+    const gl = this.gl;
+    this.scissorRect = r ? { ...r } : null;
+    if (r) {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(r.x, r.y, r.width, r.height);
+    } else gl.disable(gl.SCISSOR_TEST);
+  }
+
+  /**
+   * The pixels the mesh can cover in this draw: its bounding sphere's rectangle on screen (frame.ts,
+   * widened by 2 pixels for float32's rounding of the vertices) inside the viewport and the scissor box;
+   * the viewport's or the box's rectangle where the sphere reaches the eye; null where nothing is left.
+   */
+  private meshRect(frame: Frame): Rect | null {
+    const v = this.viewportRect;
+    let r: Rect = this.scissorRect ?? v;
+    const b = sphereScreenBounds(frame);
+    if (b) {
+      const x0 = Math.floor(v.x + ((b[0] + 1) / 2) * v.width) - 2, x1 = Math.ceil(v.x + ((b[1] + 1) / 2) * v.width) + 2;
+      const y0 = Math.floor(v.y + ((b[2] + 1) / 2) * v.height) - 2, y1 = Math.ceil(v.y + ((b[3] + 1) / 2) * v.height) + 2;
+      const left = Math.max(r.x, x0), bottom = Math.max(r.y, y0);
+      r = { x: left, y: bottom, width: Math.min(r.x + r.width, x1) - left, height: Math.min(r.y + r.height, y1) - bottom };
+    }
+    return r.width > 0 && r.height > 0 ? r : null;
   }
 
   /** frames whose inset came from the kept copy (tests) */
@@ -388,7 +438,7 @@ export class Renderer {
       const genericCold = !this.programs.parallel && !this.warmer.isWarm(generic);
       const ready = o.program === 'specialised' || gbuffer || first || genericCold || this.warmer.isWarm(spec.defines);
       if (ready) {
-        const p = this.programs.get('mesh', meshVert, meshFrag, spec.defines);
+        const p = meshProgram(this.programs, spec.defines);
         if (this.programs.poll(p)) {
           this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
@@ -402,7 +452,7 @@ export class Renderer {
       }
       this.warmer.enqueue(spec.defines);
     }
-    const g = this.programs.get('mesh', meshVert, meshFrag, generic);
+    const g = meshProgram(this.programs, generic);
     // without parallel compilation the link status query waits for the driver
     if (this.programs.poll(g)) this.warmer.markWarm(generic);
     else if (g.error) throw new Error(`generic program failed: ${g.error}`);
@@ -413,13 +463,105 @@ export class Renderer {
 
   private note(p: Program, defines: Defines, generic: boolean, lightCount: number): void {
     this.programs.inUse = p.key;
-    this.lastVariant = { key: p.key, generic, defines, activeUniforms: p.activeUniforms, lightCount };
+    this.lastVariant = { key: p.key, generic, defines, activeUniforms: p.activeUniforms, lightCount, deferred: false };
   }
 
   private drawMesh(chosen: Chosen, frame: Frame): void {
+    const deferred = this.deferredPrograms(chosen);
+    if (deferred) {
+      this.drawDeferred(chosen, frame, deferred.gbuffer, deferred.lighting);
+      return;
+    }
+    const gl = this.gl;
+    gl.useProgram(chosen.program.program);
+    this.rasterState();
+    this.uploaded = uploadMeshUniforms(gl, chosen.program, this.scene, this.options, chosen.lights, chosen.generic, frame);
+    drawGeometry(gl, this.mesh!.forShading(gl, this.options.shading));
+  }
+
+  /**
+   * The programs of a deferred draw of this frame's mesh, or null where it draws forward: read-backs,
+   * other shadings than per-fragment Phong, the generic program, and with 'auto' fewer than
+   * deferredMinLights lights, a target over deferredMaxPixels, or a lighting pass not warm yet
+   * (it warms meanwhile; forward draws the same pixels).
+   */
+  private deferredPrograms(chosen: Chosen): { gbuffer: Program; lighting: Program } | null {
+    const o = this.options;
+    if (this.frameTarget === undefined || chosen.generic || o.shading !== 'phong' || o.lightingPass === 'forward') return null;
+    const auto = o.lightingPass === 'auto';
+    if (auto && (chosen.lights.length < deferredMinLights || this.targetWidth * this.targetHeight > deferredMaxPixels)) return null;
+    if (!this.gbuffer.usable(this.gl)) return null;
+    const defines = { ...chosen.program.defines, DEFERRED: 1 };
+    if (auto && o.program !== 'specialised' && !this.warmer.isWarm(defines)) {
+      this.warmer.enqueue(defines);
+      return null;
+    }
+    const lighting = meshProgram(this.programs, defines);
+    const gbuffer = this.programs.get('gbuffer', meshVert, gbufferFrag, { SHADING: 2 });
+    if (!this.programs.poll(lighting) || !this.programs.poll(gbuffer)) {
+      const error = lighting.error ?? gbuffer.error;
+      if (error) throw new Error(`deferred lighting failed: ${error}`);
+      return null;
+    }
+    this.warmer.markWarm(defines);
+    return { gbuffer, lighting };
+  }
+
+  /** The mesh into the G-buffer, then the lighting once per covered pixel into the frame's target (deferred.ts). */
+  private drawDeferred(chosen: Chosen, frame: Frame, gbufferProgram: Program, lighting: Program): void {
+    const gl = this.gl;
+    const t = this.gbuffer.ensure(gl, this.targetWidth, this.targetHeight);
+    if (!t) {
+      // the targets could not be made: forward from now on
+      this.drawMesh(chosen, frame);
+      return;
+    }
+    // the same viewport as the frame's target: pixel (x, y) of the G-buffer is pixel (x, y) of the target;
+    // both passes only where the mesh can be (the lighting pass costs as much on a background pixel)
+    const rect = this.meshRect(frame);
+    if (!rect) return;
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(rect.x, rect.y, rect.width, rect.height);
+    this.gbuffer.unbindTextures(gl);
+    this.gbuffer.bindAndClear(gl, t);
+    gl.useProgram(gbufferProgram.program);
+    this.rasterState();
+    uploadMeshUniforms(gl, gbufferProgram, this.scene, this.options, [], false, frame);
+    drawGeometry(gl, this.mesh!.forShading(gl, 'phong'));
+
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.frameTarget ?? null);
+    gl.useProgram(lighting.program);
+    // the mesh's depth (gl_FragDepth) is needed only by the hedgehog drawn over it; without the test nothing is written
+    if (this.options.hedgehog) gl.enable(gl.DEPTH_TEST);
+    else gl.disable(gl.DEPTH_TEST);
+    this.uploaded = uploadMeshUniforms(gl, lighting, this.scene, this.options, chosen.lights, false, frame);
+    gl.uniform1i(lighting.uniforms.get('u_gPosition') ?? null, 0);
+    gl.uniform1i(lighting.uniforms.get('u_gNormal') ?? null, 1);
+    this.gbuffer.bindTextures(gl, t);
+    const proxy = this.proxy!;
+    if (proxy.inFront(frame.modelView, frame.projection)) {
+      // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
+      gl.enable(gl.CULL_FACE);
+      gl.cullFace(gl.BACK);
+      proxy.drawPolyhedron(gl);
+    } else {
+      const identity = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+      gl.uniformMatrix4fv(lighting.uniforms.get('u_modelView') ?? null, false, identity);
+      gl.uniformMatrix4fv(lighting.uniforms.get('u_projection') ?? null, false, identity);
+      gl.disable(gl.CULL_FACE);
+      proxy.drawViewport(gl);
+    }
+    this.gbuffer.unbindTextures(gl);
+    this.setScissor(this.scissorRect);
+    gl.enable(gl.DEPTH_TEST);
+    this.stats.deferredDraws++;
+    if (this.lastVariant) this.lastVariant = { ...this.lastVariant, deferred: true };
+  }
+
+  /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
+  private rasterState(): void {
     const gl = this.gl;
     const s = this.scene;
-    gl.useProgram(chosen.program.program);
     gl.enable(gl.DEPTH_TEST);
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
@@ -430,8 +572,6 @@ export class Renderer {
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
     // clockwise on screen, and without this its front would be culled or its normal flipped
     gl.frontFace(mirrors(s.model) ? gl.CW : gl.CCW);
-    this.uploaded = uploadMeshUniforms(gl, chosen.program, s, this.options, chosen.lights, chosen.generic, frame);
-    drawGeometry(gl, this.mesh!.forShading(gl, this.options.shading));
   }
 
   /**
@@ -454,6 +594,8 @@ export class Renderer {
     this.mesh?.forget();
     this.refinement.forget();
     this.insetImage.forget();
+    this.gbuffer.forget();
+    this.proxy?.forget();
     this.warmer.reset();
     this.warmer.queueGeneric(this.options);
     this.requestDraw();
@@ -470,6 +612,8 @@ export class Renderer {
     this.warmer.stop();
     this.refinement.release(this.gl);
     this.insetImage.release(this.gl);
+    this.gbuffer.release(this.gl);
+    this.proxy?.release(this.gl);
     this.resizeObserver?.disconnect();
     for (const off of this.listeners) off();
     this.mesh?.release(this.gl);

@@ -18,6 +18,8 @@ export interface RenderStats {
   frames: number;
   /** frames drawn with the generic program */
   genericFrames: number;
+  /** draws of the mesh by the deferred lighting pass (a frame with an inset or halves has several) */
+  deferredDraws: number;
   /** off-screen warm-up draws of upcoming variants */
   warmups: number;
   /** frames drawn at reduced resolution during an interaction (progressive refinement) */

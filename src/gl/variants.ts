@@ -13,6 +13,7 @@ import type { RenderOptions, ShadingMethod } from './render-options';
 import { definesKey, type Defines } from './shader-source';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
+import proxyVert from '../../shaders/proxy.vert.glsl?raw';
 
 /** What the renderer needs of a scene (points are for the solver only). */
 export type RenderScene = Omit<Scene, 'points'>;
@@ -82,6 +83,11 @@ export function genericVariant(options: RenderOptions, gbuffer = false): Defines
   return d;
 }
 
+/** The mesh program of a define set: a deferred lighting pass (DEFERRED) runs over a polyhedron around the mesh (deferred.ts), the others over the mesh. */
+export function meshProgram(programs: ProgramCache, defines: Defines): Program {
+  return programs.get('mesh', 'DEFERRED' in defines ? proxyVert : meshVert, meshFrag, defines);
+}
+
 /** The variant a frame was drawn with (tests and the developer panel read it). */
 export interface VariantInfo {
   key: string;
@@ -90,6 +96,8 @@ export interface VariantInfo {
   activeUniforms: string[];
   /** lights actually uploaded */
   lightCount: number;
+  /** shaded by the deferred lighting pass (deferred.ts) */
+  deferred: boolean;
 }
 
 /** The variants a student is likely to ask for next: one light more or fewer, a term switched. */
@@ -205,7 +213,7 @@ export class VariantWarmer {
     const defines = this.queue.shift();
     const { gl, programs } = this.host;
     if (!defines || this.host.contextGone) return;
-    const p = programs.get('mesh', meshVert, meshFrag, defines);
+    const p = meshProgram(programs, defines);
     if (!programs.poll(p)) {
       if (!p.error) this.queue.push(defines); // still compiling in parallel: look again later
       return;

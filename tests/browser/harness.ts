@@ -3,10 +3,12 @@ import { Renderer, defaultRenderOptions, specialisedVariant } from '../../src/gl
 import { compareEndToEnd, compareWithReference, highlightFieldOfView, highlightPeak } from '../../src/gl/accuracy';
 import { uvSphere, icoSphere } from '../../src/mesh/sphere';
 import { cube, plane, torus } from '../../src/mesh/shapes';
+import { teapot } from '../../src/mesh/teapot';
+import { fitToUnitSphere } from '../../src/mesh/obj';
 import { presets } from '../../src/scene/presets';
 import { createPointShading, shade } from '../../src/math/lighting';
 
-const api = { Renderer, defaultRenderOptions, specialisedVariant, compareWithReference, meshes: { uvSphere, icoSphere, cube, plane, torus }, presets, createPointShading, shade };
+const api = { Renderer, defaultRenderOptions, specialisedVariant, compareWithReference, meshes: { uvSphere, icoSphere, cube, plane, torus, teapot: (detail: number) => fitToUnitSphere(teapot(detail)) }, presets, createPointShading, shade };
 (window as unknown as { harness: typeof api }).harness = api;
 document.title = 'harness ready';
 

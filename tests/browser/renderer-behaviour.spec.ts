@@ -110,6 +110,94 @@ test.describe('renderer behaviour', () => {
     }
   });
 
+  test('the deferred lighting pass draws the same pixels as the forward one', async ({ page }) => {
+    const r = await page.evaluate(() => {
+      type R = {
+        setMesh(m: unknown): void; setOptions(o: object): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array;
+        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
+      };
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown; teapot: (d: number) => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => { model: number[]; camera: { eye: number[] } } };
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const torus = h.meshes.torus(0.7, 0.3, 48, 24), teapot = h.meshes.teapot(3);
+      const mirrored = (s: { model: number[] }) => { s.model = [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; return s; };
+      const squashed = (s: { model: number[] }) => { s.model = [2, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; return s; };
+      const observer = { eye: [3, 2.5, 4], target: [0, 0, 0], up: [0, 1, 0] };
+      const eyeAt = (s: { camera: { eye: number[] } }, eye: number[]) => { s.camera.eye = eye; return s; };
+      const cases: Array<{ name: string; scene: object; options?: object; mesh?: unknown; observer?: boolean }> = [
+        { name: '3 lights', scene: makeScene({ lights: 3, n: 40 }) },
+        { name: '16 lights, attenuated', scene: makeScene({ lights: 16, n: 80, attenuated: true }) },
+        { name: 'teapot, both sides lit', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot },
+        { name: 'teapot, back faces culled', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot, options: { backFaces: 'cull' } },
+        { name: 'close up, cut by the edges of the view', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.3, 0.2, 1.2]) },
+        { name: 'the eye inside the bounding sphere', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.1, 0.45, 0.2]), mesh: teapot },
+        { name: 'mirroring model', scene: mirrored(makeScene({ lights: 2, n: 40 })) },
+        { name: 'non-uniform scaling, normals × M', scene: squashed(makeScene({ lights: 2, n: 40 })), options: { normalMatrix: 'model' } },
+        { name: 'not renormalised', scene: makeScene({ lights: 2, n: 40 }), options: { renormalize: false } },
+        { name: 'overexposure stripes', scene: makeScene({ lights: 2, n: 20, Is: 3 }), options: { overexposure: true } },
+        { name: 'gated, reflect(), Blinn', scene: makeScene({ lights: 5, n: 500, specular: 'gated', reflect: 'glsl' }), options: { reflectionModel: 'blinn' } },
+        { name: 'naive power, specular term only', scene: makeScene({ lights: 3, n: 0.5 }), options: { specularPower: 'naive', terms: 'specular' } },
+        { name: 'compared with Gouraud', scene: makeScene({ lights: 3, n: 40 }), options: { compare: 'gouraud' } },
+        { name: 'split normals', scene: squashed(makeScene({ lights: 3, n: 40 })), options: { splitNormals: true } },
+        { name: 'observer with inset, gizmos and hedgehog', scene: makeScene({ lights: 3, n: 40 }), options: { gizmos: true, hedgehog: true }, observer: true },
+      ];
+      return cases.map((c) => {
+        const renderer = new h.Renderer(canvas, c.scene, { gizmos: false, program: 'specialised', ...c.options });
+        renderer.setMesh(c.mesh ?? torus);
+        if (c.observer) renderer.setViewpoint(observer, true);
+        renderer.setOptions({ lightingPass: 'forward' });
+        renderer.draw();
+        const forward = renderer.readCanvas();
+        const forwardDraws = renderer.stats.deferredDraws;
+        renderer.setOptions({ lightingPass: 'deferred' });
+        renderer.draw();
+        const deferred = renderer.readCanvas();
+        const deferredDraws = renderer.stats.deferredDraws - forwardDraws;
+        let differing = 0, max = 0, lit = 0;
+        for (let i = 0; i < forward.length; i++) {
+          const d = Math.abs(forward[i] - deferred[i]);
+          if (d) differing++;
+          max = Math.max(max, d);
+        }
+        // pixels of the mesh: not the background (0.12, 0.13, 0.16)
+        for (let i = 0; i < forward.length; i += 4) if (Math.abs(forward[i] - 31) + Math.abs(forward[i + 1] - 33) + Math.abs(forward[i + 2] - 41) > 6) lit++;
+        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred };
+      });
+    });
+    for (const x of r) {
+      // the case draws something, both ways, and the deferred frame really was deferred
+      expect(x.lit, x.name).toBeGreaterThan(500);
+      expect(x.forwardDraws, x.name).toBe(0);
+      expect(x.deferredDraws, x.name).toBeGreaterThan(0);
+      // the comparison's right half is Gouraud, drawn forward, and it is drawn last
+      expect(x.deferredNoted, x.name).toBe(x.name !== 'compared with Gouraud');
+      expect({ name: x.name, differing: x.differing, max: x.max }).toEqual({ name: x.name, differing: 0, max: 0 });
+    }
+  });
+
+  test('auto lighting draws deferred from one light on, ambient alone forward, and the deferred program is warmed first', async ({ page }) => {
+    const r = await page.evaluate(async () => {
+      type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; stats: { deferredDraws: number }; lastVariant: { deferred: boolean; generic: boolean } };
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
+      const renderer = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 0 }), { gizmos: false });
+      renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
+      const idle = async () => { for (let i = 0; i < 600 && renderer.pending; i++) await new Promise((res) => setTimeout(res, 20)); };
+      renderer.draw();
+      const ambient = renderer.lastVariant.deferred;
+      await idle();
+      renderer.setScene(makeScene({ lights: 1 }));
+      renderer.draw();
+      // not warm yet: this frame is forward (the same pixels), the deferred pass warms when idle
+      const first = renderer.lastVariant.deferred;
+      await idle();
+      renderer.draw();
+      const warm = renderer.lastVariant.deferred;
+      return { ambient, first, warm, draws: renderer.stats.deferredDraws };
+    });
+    expect(r).toEqual({ ambient: false, first: false, warm: true, draws: 1 });
+  });
+
   test('no draw call at all while nothing changes for 2 s; one change draws one frame', async ({ page }) => {
     await page.evaluate(() => {
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => unknown; meshes: { uvSphere: () => unknown } } }).harness;

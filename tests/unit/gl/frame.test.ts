@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { cameraFrame, eyeOutside, gizmoPosition, gpuLights, insetRectangle, mirrors, observerFrame } from '../../../src/gl/frame';
+import { cameraFrame, eyeOutside, gizmoPosition, gpuLights, insetRectangle, mirrors, observerFrame, sphereScreenBounds, type Frame } from '../../../src/gl/frame';
 import { defaultRenderOptions } from '../../../src/gl/render-options';
 import { mat4Identity, transformPoint } from '../../../src/math/mat4';
 import { viewMatrix } from '../../../src/scene/camera-space';
@@ -93,5 +93,58 @@ describe('mirrors, eyeOutside and the inset', () => {
       expect(r.y + r.height).toBeLessThanOrEqual(Math.max(h, 2));
       if (w > 100) expect(r.width / w).toBeCloseTo(0.3, 2);
     }
+  });
+});
+
+describe('sphereScreenBounds', () => {
+  /** Points on the frame's bounding sphere (a Fibonacci lattice) in normalised device coordinates. */
+  function projectedSphere(f: Frame, count = 20000): number[][] {
+    const m = f.clipFromCamera, out: number[][] = [];
+    for (let i = 0; i < count; i++) {
+      const z = 1 - (2 * (i + 0.5)) / count, rho = Math.sqrt(1 - z * z), phi = i * 2.399963229728653;
+      const d = [rho * Math.cos(phi), rho * Math.sin(phi), z];
+      const p = [0, 1, 2].map((k) => (f.center[k] + f.radius * d[k]) / f.scale);
+      const clip = [0, 1, 3].map((r) => m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+      out.push([clip[0] / clip[2], clip[1] / clip[2]]);
+    }
+    return out;
+  }
+  const observer = { eye: [5, 3, -2] as [number, number, number], target: [0.5, 0, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number] };
+  const offCentre = { center: [0.3, -0.2, 0.1], radius: 0.7 };
+  const cases: Array<[string, Frame]> = [
+    ['on the axis', cameraFrame(scene([0, 0, 4]), defaultRenderOptions, unitSphere, 16 / 9)],
+    ['off-centre, seen obliquely', cameraFrame(scene([2.5, 1.5, 2]), defaultRenderOptions, offCentre, 4 / 3)],
+    ['close to the eye, wide', cameraFrame(scene([0, 0, 1.3]), { ...defaultRenderOptions, fovY: 1.6 }, unitSphere, 1)],
+    ['scaled far away', cameraFrame(scene([0, 0, 4e6], [1e5, 0, 0, 0, 0, 1e5, 0, 0, 0, 0, 1e5, 0, 3e5, 0, 0, 1]), defaultRenderOptions, unitSphere, 2)],
+    ['from an observer', observerFrame(cameraFrame(scene([0, 0, 4]), defaultRenderOptions, offCentre, 1.5), observer, defaultRenderOptions.fovY, 1.5)],
+  ];
+  for (const [name, f] of cases) {
+    it(`holds every point of the projected sphere and touches it on all four sides: ${name}`, () => {
+      const b = sphereScreenBounds(f);
+      expect(b).not.toBeNull();
+      const [x0, x1, y0, y1] = b!;
+      const pts = projectedSphere(f);
+      const tol = 1e-9 * Math.max(1, Math.abs(x0), Math.abs(x1), Math.abs(y0), Math.abs(y1));
+      const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
+      const [px0, px1, py0, py1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+      expect(px0).toBeGreaterThanOrEqual(x0 - tol);
+      expect(px1).toBeLessThanOrEqual(x1 + tol);
+      expect(py0).toBeGreaterThanOrEqual(y0 - tol);
+      expect(py1).toBeLessThanOrEqual(y1 + tol);
+      // tight: the lattice comes within 2 % of the width of every side
+      const w = x1 - x0, h = y1 - y0;
+      expect(px0 - x0).toBeLessThan(0.02 * w);
+      expect(x1 - px1).toBeLessThan(0.02 * w);
+      expect(py0 - y0).toBeLessThan(0.02 * h);
+      expect(y1 - py1).toBeLessThan(0.02 * h);
+    });
+  }
+  it('is null where the sphere reaches the eye (no finite bound), and never NaN', () => {
+    const f = cameraFrame(scene([0, 0, 4]), defaultRenderOptions, unitSphere, 1.5);
+    expect(sphereScreenBounds({ ...f, center: [0, 0, -0.5] })).toBeNull();
+    expect(sphereScreenBounds({ ...f, center: [0, 0, -1] })).toBeNull();
+    expect(sphereScreenBounds({ ...f, center: [0, 0, 3] })).toBeNull();
+    expect(sphereScreenBounds({ ...f, radius: NaN })).toBeNull();
+    expect(sphereScreenBounds({ ...f, radius: 0 })).toEqual(expect.arrayContaining([expect.any(Number)]));
   });
 });
