@@ -27,7 +27,7 @@ import { uploadMeshUniforms, type GpuInputs } from './mesh-uniforms';
 import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
-import { genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
+import { deferredVariant, genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
 import { deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy } from './deferred';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
@@ -443,8 +443,13 @@ export class Renderer {
           this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
           if (!gbuffer) {
-            this.warmer.enqueue(generic);
-            for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
+            // this scene's deferred pass first, then the fallback, then what a student may ask for next (both passes)
+            const next = [spec.defines, generic, ...neighbourVariants(this.scene, o)];
+            for (const d of next) {
+              if (d !== spec.defines) this.warmer.enqueue(d);
+              const deferred = deferredVariant(d, o);
+              if (deferred) this.warmer.enqueue(deferred);
+            }
           }
           return { program: p, lights: spec.lights, generic: false };
         }
@@ -481,17 +486,18 @@ export class Renderer {
 
   /**
    * The programs of a deferred draw of this frame's mesh, or null where it draws forward: read-backs,
-   * other shadings than per-fragment Phong, the generic program, and with 'auto' fewer than
-   * deferredMinLights lights, a target over deferredMaxPixels, or a lighting pass not warm yet
-   * (it warms meanwhile; forward draws the same pixels).
+   * other shadings than per-fragment Phong, and with 'auto' fewer than deferredMinLights lights, a
+   * target over deferredMaxPixels, or a lighting pass not warm yet (it warms meanwhile; one pass draws
+   * the same pixels).
    */
   private deferredPrograms(chosen: Chosen): { gbuffer: Program; lighting: Program } | null {
     const o = this.options;
-    if (this.frameTarget === undefined || chosen.generic || o.shading !== 'phong' || o.lightingPass === 'forward') return null;
+    if (this.frameTarget === undefined) return null;
+    const defines = deferredVariant(chosen.program.defines, o);
+    if (!defines) return null;
     const auto = o.lightingPass === 'auto';
     if (auto && (chosen.lights.length < deferredMinLights || this.targetWidth * this.targetHeight > deferredMaxPixels)) return null;
     if (!this.gbuffer.usable(this.gl)) return null;
-    const defines = { ...chosen.program.defines, DEFERRED: 1 };
     if (auto && o.program !== 'specialised' && !this.warmer.isWarm(defines)) {
       this.warmer.enqueue(defines);
       return null;
@@ -534,7 +540,7 @@ export class Renderer {
     // the mesh's depth (gl_FragDepth) is needed only by the hedgehog drawn over it; without the test nothing is written
     if (this.options.hedgehog) gl.enable(gl.DEPTH_TEST);
     else gl.disable(gl.DEPTH_TEST);
-    this.uploaded = uploadMeshUniforms(gl, lighting, this.scene, this.options, chosen.lights, false, frame);
+    this.uploaded = uploadMeshUniforms(gl, lighting, this.scene, this.options, chosen.lights, chosen.generic, frame);
     gl.uniform1i(lighting.uniforms.get('u_gPosition') ?? null, 0);
     gl.uniform1i(lighting.uniforms.get('u_gNormal') ?? null, 1);
     this.gbuffer.bindTextures(gl, t);

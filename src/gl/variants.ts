@@ -11,6 +11,7 @@ import type { Scene, SceneLight } from '../scene/types';
 import type { Program, ProgramCache } from './program';
 import type { RenderOptions, ShadingMethod } from './render-options';
 import { definesKey, type Defines } from './shader-source';
+import { deferredMinLights } from './deferred';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
 import proxyVert from '../../shaders/proxy.vert.glsl?raw';
@@ -81,6 +82,17 @@ export function genericVariant(options: RenderOptions, gbuffer = false): Defines
   const d: Record<string, string | number | boolean> = { GENERIC: 1, SHADING: shadingIndex[options.shading] };
   if (gbuffer) d.GBUFFER = 1;
   return d;
+}
+
+/**
+ * The deferred lighting pass (deferred.ts) of a variant, where the options would draw it so: per-fragment
+ * Phong, not the accuracy read-back's G-buffer variant, and with 'auto' from deferredMinLights lights on
+ * (the generic program's light count is a uniform: it has its deferred pass for every scene). Null: one pass.
+ */
+export function deferredVariant(defines: Defines, options: Pick<RenderOptions, 'lightingPass'>): Defines | null {
+  if (options.lightingPass === 'forward' || defines.SHADING !== 2 || 'GBUFFER' in defines || 'DEFERRED' in defines) return null;
+  if (!('GENERIC' in defines) && options.lightingPass === 'auto' && Number(defines.NUM_LIGHTS) < deferredMinLights) return null;
+  return { ...defines, DEFERRED: 1 };
 }
 
 /** The mesh program of a define set: a deferred lighting pass (DEFERRED) runs over a polyhedron around the mesh (deferred.ts), the others over the mesh. */
@@ -165,7 +177,12 @@ export class VariantWarmer {
    */
   queueGeneric(options: RenderOptions): void {
     const shadings = this.host.programs.parallel ? (['phong', 'gouraud', 'flat'] as const) : [options.shading];
-    for (const shading of shadings) this.enqueue(genericVariant({ ...options, shading }));
+    for (const shading of shadings) {
+      const generic = genericVariant({ ...options, shading });
+      this.enqueue(generic);
+      const deferred = deferredVariant(generic, options);
+      if (deferred) this.enqueue(deferred);
+    }
   }
 
   enqueue(defines: Defines): void {

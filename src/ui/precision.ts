@@ -57,7 +57,8 @@ export function measureLesson(): LessonMeasurement {
   canvas.width = size;
   canvas.height = size;
   const { scene, fovY } = lessonScene();
-  const renderer = new Renderer(canvas, scene, { shading: 'phong', terms: 'full', gizmos: false, fovY, program: 'specialised' });
+  // one pass: a small canvas read back once, where the deferred pass would only add programs to compile
+  const renderer = new Renderer(canvas, scene, { shading: 'phong', terms: 'full', gizmos: false, fovY, program: 'specialised', lightingPass: 'forward' });
   try {
     renderer.setMesh(uvSphere(64, 32));
     const one = (specularPower: 'stable' | 'naive') => {

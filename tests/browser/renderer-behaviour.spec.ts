@@ -139,6 +139,7 @@ test.describe('renderer behaviour', () => {
         { name: 'naive power, specular term only', scene: makeScene({ lights: 3, n: 0.5 }), options: { specularPower: 'naive', terms: 'specular' } },
         { name: 'compared with Gouraud', scene: makeScene({ lights: 3, n: 40 }), options: { compare: 'gouraud' } },
         { name: 'split normals', scene: squashed(makeScene({ lights: 3, n: 40 })), options: { splitNormals: true } },
+        { name: 'the generic program', scene: makeScene({ lights: 4, n: 60, specular: 'gated' }), options: { program: 'generic', renormalize: false, overexposure: true } },
         { name: 'observer with inset, gizmos and hedgehog', scene: makeScene({ lights: 3, n: 40 }), options: { gizmos: true, hedgehog: true }, observer: true },
       ];
       return cases.map((c) => {
@@ -175,27 +176,37 @@ test.describe('renderer behaviour', () => {
     }
   });
 
-  test('auto lighting draws deferred from one light on, ambient alone forward, and the deferred program is warmed first', async ({ page }) => {
+  test('auto lighting draws deferred from one light on, ambient alone in one pass; the deferred passes of the likely next scenes are warmed when idle', async ({ page }) => {
     const r = await page.evaluate(async () => {
-      type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; stats: { deferredDraws: number }; lastVariant: { deferred: boolean; generic: boolean } };
+      type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; lastVariant: { deferred: boolean; generic: boolean; defines: Record<string, unknown> } };
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown } } }).harness;
       const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
       const renderer = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 0 }), { gizmos: false });
       renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
       const idle = async () => { for (let i = 0; i < 600 && renderer.pending; i++) await new Promise((res) => setTimeout(res, 20)); };
-      renderer.draw();
-      const ambient = renderer.lastVariant.deferred;
+      const frame = (lights: number) => {
+        renderer.setScene(makeScene({ lights }));
+        renderer.draw();
+        const v = renderer.lastVariant;
+        return { lights: v.defines.NUM_LIGHTS, deferred: v.deferred, generic: v.generic };
+      };
+      const ambient = frame(0);
       await idle();
-      renderer.setScene(makeScene({ lights: 1 }));
-      renderer.draw();
-      // not warm yet: this frame is forward (the same pixels), the deferred pass warms when idle
-      const first = renderer.lastVariant.deferred;
+      frame(2);
       await idle();
-      renderer.draw();
-      const warm = renderer.lastVariant.deferred;
-      return { ambient, first, warm, draws: renderer.stats.deferredDraws };
+      // one light more is a neighbour: its deferred pass was warmed while the page was idle
+      const neighbour = frame(3);
+      await idle();
+      // eight lights are not: the generic program draws (deferred too, its pass covers every light count) while the variant warms
+      const jump = frame(8);
+      await idle();
+      const warmed = frame(8);
+      return { ambient, neighbour, jump, warmed };
     });
-    expect(r).toEqual({ ambient: false, first: false, warm: true, draws: 1 });
+    expect(r.ambient).toEqual({ lights: 0, deferred: false, generic: false });
+    expect(r.neighbour).toEqual({ lights: 3, deferred: true, generic: false });
+    expect(r.jump).toEqual({ lights: undefined, deferred: true, generic: true });
+    expect(r.warmed).toEqual({ lights: 8, deferred: true, generic: false });
   });
 
   test('no draw call at all while nothing changes for 2 s; one change draws one frame', async ({ page }) => {

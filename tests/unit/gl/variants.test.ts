@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { mirrors } from '../../../src/gl/frame';
-import { genericVariant, neighbourVariants, specialisedVariant } from '../../../src/gl/variants';
+import { deferredVariant, genericVariant, neighbourVariants, specialisedVariant } from '../../../src/gl/variants';
 import { definesKey } from '../../../src/gl/shader-source';
 import { defaultRenderOptions } from '../../../src/gl/render-options';
 import { validateScene } from '../../../src/scene/validate';
@@ -89,5 +89,27 @@ describe('specialisedVariant: the program holds only what the scene needs', () =
     const reversed = Object.fromEntries(Object.entries(d).reverse());
     expect(definesKey(reversed)).toBe(definesKey(d));
     expect(new Set(next.map(definesKey)).size).toBe(next.length);
+  });
+});
+
+describe('deferredVariant: which variants have a deferred lighting pass', () => {
+  const o = defaultRenderOptions;
+  const phong = (lights: number) => ({ SHADING: 2, NUM_LIGHTS: lights, HAS_AMBIENT: 1 });
+
+  it('per-fragment Phong with lights, and the generic program whatever its light count', () => {
+    expect(deferredVariant(phong(1), o)).toEqual({ ...phong(1), DEFERRED: 1 });
+    expect(deferredVariant(phong(16), o)).toEqual({ ...phong(16), DEFERRED: 1 });
+    expect(deferredVariant(genericVariant(o), o)).toEqual({ ...genericVariant(o), DEFERRED: 1 });
+  });
+
+  it('none for ambient alone (auto), flat and Gouraud, the read-back G-buffer, a deferred variant, or lightingPass forward', () => {
+    expect(deferredVariant(phong(0), o)).toBeNull();
+    expect(deferredVariant(phong(0), { lightingPass: 'deferred' })).toEqual({ ...phong(0), DEFERRED: 1 });
+    expect(deferredVariant({ ...phong(2), SHADING: 1 }, o)).toBeNull();
+    expect(deferredVariant({ ...phong(2), SHADING: 0 }, o)).toBeNull();
+    expect(deferredVariant({ ...phong(2), GBUFFER: 1 }, o)).toBeNull();
+    expect(deferredVariant({ ...phong(2), DEFERRED: 1 }, o)).toBeNull();
+    expect(deferredVariant(phong(2), { lightingPass: 'forward' })).toBeNull();
+    expect(deferredVariant(genericVariant(o), { lightingPass: 'forward' })).toBeNull();
   });
 });
