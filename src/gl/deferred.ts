@@ -12,8 +12,9 @@
  * software rasteriser (SwiftShader) the lighting pass costs as much on a
  * pixel without mesh as on one with it (neither `discard` nor a branch skips
  * the work), so both passes are confined to the rectangle the mesh's bounding
- * sphere covers on screen (the renderer's meshRect), and the lighting runs
- * over a polyhedron around that sphere (proxy.vert), not the whole rectangle.
+ * sphere and its bounding box cover on screen (the renderer's meshRect), and
+ * the lighting runs over a polyhedron around that sphere or over the box,
+ * whichever covers less (proxy.vert), not the whole rectangle.
  */
 import { icoSphere } from '../mesh/sphere';
 import type { MeshSphere } from './frame';
@@ -131,44 +132,56 @@ export function circumscribedPolyhedron(margin = 1.01): { positions: Float64Arra
 
 const unitPolyhedron = circumscribedPolyhedron();
 
-/**
- * The lighting pass's geometry for one mesh: the polyhedron around its bounding sphere, in the mesh's
- * object coordinates (the mesh's Model·View moves it as it moves the mesh, so a non-uniform scaling
- * turns both into the same ellipsoid), and one triangle over the whole viewport for where the
- * polyhedron reaches the eye's plane.
- */
-export class LightingProxy {
-  /** the polyhedron's vertices, object coordinates, for the renderer's w > 0 test */
-  readonly positions: Float64Array;
+/** The 12 triangles of a box's 8 corners (corner i has max x where bit 0 is set, max y bit 1, max z bit 2), wound outward. */
+const boxIndices = (() => {
+  const quads = [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]];
+  const corner = (i: number) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1];
+  const out: number[] = [];
+  for (const [a, b, c, d] of quads) {
+    const [pa, pb, pc] = [a, b, c].map(corner);
+    const u = pb.map((x, k) => x - pa[k]), v = pc.map((x, k) => x - pa[k]);
+    const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    const mid = [a, b, c, d].map(corner).reduce((m, q) => m.map((x, k) => x + q[k] / 4), [0, 0, 0]);
+    const outward = n[0] * mid[0] + n[1] * mid[1] + n[2] * mid[2] > 0;
+    out.push(...(outward ? [a, b, c, a, c, d] : [a, c, b, a, d, c]));
+  }
+  return Uint16Array.from(out);
+})();
+
+/** A convex shape around the mesh in its object coordinates, drawn by the lighting pass (its front faces cover its outline once). */
+export class ConvexProxy {
   private vao: WebGLVertexArrayObject | null = null;
   private buffers: WebGLBuffer[] = [];
-  private screen: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
 
-  constructor(sphere: MeshSphere) {
-    const { positions } = unitPolyhedron;
-    this.positions = new Float64Array(positions.length);
-    for (let i = 0; i < positions.length; i++) this.positions[i] = sphere.center[i % 3] + sphere.radius * positions[i];
-  }
+  constructor(readonly positions: Float64Array, readonly indices: Uint16Array) {}
 
   /**
-   * Whether every vertex lies in front of the eye under this model-view and projection (column-major,
-   * as uploaded): w > 0, so that clipping cannot cut the polyhedron open.
+   * The rectangle of normalised device coordinates its vertices cover under this model-view and
+   * projection (column-major, as uploaded), [xMin, xMax, yMin, yMax] (a convex shape lies inside
+   * its vertices' hull), or null where a vertex is not in front of the eye (w ≤ 0): then clipping
+   * could cut it open, and it is not drawn.
    */
-  inFront(modelView: ArrayLike<number>, projection: ArrayLike<number>): boolean {
+  ndcBounds(modelView: ArrayLike<number>, projection: ArrayLike<number>): [number, number, number, number] | null {
     const mv = modelView, pr = projection, p = this.positions;
+    const b: [number, number, number, number] = [Infinity, -Infinity, Infinity, -Infinity];
+    const e = [0, 0, 0, 0];
     for (let i = 0; i < p.length; i += 3) {
-      let w = 0;
-      for (let k = 0; k < 4; k++) {
-        const e = k < 3 ? mv[k] * p[i] + mv[4 + k] * p[i + 1] + mv[8 + k] * p[i + 2] + mv[12 + k] : mv[3] * p[i] + mv[7] * p[i + 1] + mv[11] * p[i + 2] + mv[15];
-        w += pr[3 + 4 * k] * e;
-      }
-      if (!(w > 0)) return false;
+      for (let k = 0; k < 4; k++) e[k] = mv[k] * p[i] + mv[4 + k] * p[i + 1] + mv[8 + k] * p[i + 2] + mv[12 + k];
+      const clip = (r: number) => pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3];
+      const w = clip(3);
+      if (!(w > 0)) return null;
+      const x = clip(0) / w, y = clip(1) / w;
+      if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
+      b[0] = Math.min(b[0], x);
+      b[1] = Math.max(b[1], x);
+      b[2] = Math.min(b[2], y);
+      b[3] = Math.max(b[3], y);
     }
-    return true;
+    return b;
   }
 
-  /** Draws the polyhedron (the caller culls its back faces). */
-  drawPolyhedron(gl: WebGL2RenderingContext): void {
+  /** Draws it (the caller culls the back faces). */
+  draw(gl: WebGL2RenderingContext): void {
     if (!this.vao) {
       this.vao = gl.createVertexArray()!;
       gl.bindVertexArray(this.vao);
@@ -178,11 +191,59 @@ export class LightingProxy {
       gl.enableVertexAttribArray(0);
       gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
-      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, unitPolyhedron.indices, gl.STATIC_DRAW);
+      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, this.indices, gl.STATIC_DRAW);
       this.buffers = [vb, ib];
     } else gl.bindVertexArray(this.vao);
-    gl.drawElements(gl.TRIANGLES, unitPolyhedron.indices.length, gl.UNSIGNED_SHORT, 0);
+    gl.drawElements(gl.TRIANGLES, this.indices.length, gl.UNSIGNED_SHORT, 0);
     gl.bindVertexArray(null);
+  }
+
+  release(gl: WebGL2RenderingContext): void {
+    if (this.vao) gl.deleteVertexArray(this.vao);
+    for (const b of this.buffers) gl.deleteBuffer(b);
+    this.forget();
+  }
+
+  forget(): void {
+    this.vao = null;
+    this.buffers = [];
+  }
+}
+
+/** NDC rectangle area; 0 for null. */
+const area = (b: readonly number[] | null) => (b ? Math.max(0, b[1] - b[0]) * Math.max(0, b[3] - b[2]) : 0);
+
+/**
+ * The lighting pass's geometry for one mesh, in the mesh's object coordinates (the mesh's Model·View
+ * moves it as it moves the mesh, so a non-uniform scaling turns both into the same shape): the
+ * polyhedron around the bounding sphere and the bounding box, each widened by 1 % of the radius for
+ * float32's rounding, and one triangle over the whole viewport for where neither lies in front of the eye.
+ */
+export class LightingProxy {
+  readonly hull: ConvexProxy;
+  readonly box: ConvexProxy;
+  private screen: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
+
+  constructor(sphere: MeshSphere, box: { min: readonly number[]; max: readonly number[] }) {
+    const unit = unitPolyhedron.positions, hull = new Float64Array(unit.length);
+    for (let i = 0; i < unit.length; i++) hull[i] = sphere.center[i % 3] + sphere.radius * unit[i];
+    this.hull = new ConvexProxy(hull, unitPolyhedron.indices);
+    const pad = 0.01 * sphere.radius, corners = new Float64Array(24);
+    for (let i = 0; i < 8; i++) {
+      for (let k = 0; k < 3; k++) corners[3 * i + k] = i & (1 << k) ? box.max[k] + pad : box.min[k] - pad;
+    }
+    this.box = new ConvexProxy(corners, boxIndices);
+  }
+
+  /**
+   * The shape with less of the screen to light: the box where its rectangle is smaller than 0.8 of the
+   * polyhedron's (the polyhedron's outline is an ellipse, about π/4 of its rectangle; a box's, a hexagon
+   * that fills more of its own); null where neither lies in front of the eye.
+   */
+  choose(modelView: ArrayLike<number>, projection: ArrayLike<number>): ConvexProxy | null {
+    const h = this.hull.ndcBounds(modelView, projection), b = this.box.ndcBounds(modelView, projection);
+    if (b && (!h || area(b) < 0.8 * area(h))) return this.box;
+    return h ? this.hull : null;
   }
 
   /** Draws one triangle over the viewport (the caller sets identity matrices and no culling). */
@@ -202,19 +263,19 @@ export class LightingProxy {
   }
 
   release(gl: WebGL2RenderingContext): void {
-    if (this.vao) gl.deleteVertexArray(this.vao);
-    for (const b of this.buffers) gl.deleteBuffer(b);
+    this.hull.release(gl);
+    this.box.release(gl);
     if (this.screen) {
       gl.deleteVertexArray(this.screen.vao);
       gl.deleteBuffer(this.screen.buffer);
     }
-    this.forget();
+    this.screen = null;
   }
 
   /** After a context loss: the objects are gone with the context. */
   forget(): void {
-    this.vao = null;
-    this.buffers = [];
+    this.hull.forget();
+    this.box.forget();
     this.screen = null;
   }
 }

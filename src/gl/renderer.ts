@@ -15,7 +15,7 @@
  * calls into the module that holds its concern.
  */
 import type { Mesh } from '../mesh/types';
-import { boundingSphere, isClosed } from '../mesh/types';
+import { boundingSphere, bounds, isClosed } from '../mesh/types';
 import type { SceneLight } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
 import { drawGeometry, MeshBuffers } from './geometry';
@@ -180,7 +180,7 @@ export class Renderer {
     this.meshSphere = { center: b.center, radius: Math.max(1e-30, b.radius) };
     this.meshClosed = mesh.closed ?? isClosed(mesh);
     this.proxy?.release(this.gl);
-    this.proxy = new LightingProxy(this.meshSphere);
+    this.proxy = new LightingProxy(this.meshSphere, bounds(mesh.positions));
     this.requestDraw();
   }
 
@@ -330,15 +330,16 @@ export class Renderer {
   }
 
   /**
-   * The pixels the mesh can cover in this draw: its bounding sphere's rectangle on screen (frame.ts,
-   * widened by 2 pixels for float32's rounding of the vertices) inside the viewport and the scissor box;
-   * the viewport's or the box's rectangle where the sphere reaches the eye; null where nothing is left.
+   * The pixels the mesh can cover in this draw: the rectangles on screen of its bounding sphere
+   * (frame.ts) and of its bounding box, widened by 2 pixels for float32's rounding of the vertices,
+   * inside the viewport and the scissor box (where one reaches the eye, the others); null where
+   * nothing is left.
    */
   private meshRect(frame: Frame): Rect | null {
     const v = this.viewportRect;
     let r: Rect = this.scissorRect ?? v;
-    const b = sphereScreenBounds(frame);
-    if (b) {
+    for (const b of [sphereScreenBounds(frame), this.proxy?.box.ndcBounds(frame.modelView, frame.projection) ?? null]) {
+      if (!b) continue;
       const x0 = Math.floor(v.x + ((b[0] + 1) / 2) * v.width) - 2, x1 = Math.ceil(v.x + ((b[1] + 1) / 2) * v.width) + 2;
       const y0 = Math.floor(v.y + ((b[2] + 1) / 2) * v.height) - 2, y1 = Math.ceil(v.y + ((b[3] + 1) / 2) * v.height) + 2;
       const left = Math.max(r.x, x0), bottom = Math.max(r.y, y0);
@@ -443,13 +444,15 @@ export class Renderer {
           this.warmer.markWarm(spec.defines);
           this.note(p, spec.defines, false, spec.lights.length);
           if (!gbuffer) {
-            // this scene's deferred pass first, then the fallback, then what a student may ask for next (both passes)
-            const next = [spec.defines, generic, ...neighbourVariants(this.scene, o)];
-            for (const d of next) {
-              if (d !== spec.defines) this.warmer.enqueue(d);
+            // this scene's deferred pass first, then the fallback in both passes, then what a student may ask
+            // for next in one pass (the same pixels; its deferred pass warms once it is drawn: a compile each
+            // on a software renderer is too much to do for every neighbour)
+            for (const d of [spec.defines, generic]) {
               const deferred = deferredVariant(d, o);
               if (deferred) this.warmer.enqueue(deferred);
             }
+            this.warmer.enqueue(generic);
+            for (const d of neighbourVariants(this.scene, o)) this.warmer.enqueue(d);
           }
           return { program: p, lights: spec.lights, generic: false };
         }
@@ -545,11 +548,12 @@ export class Renderer {
     gl.uniform1i(lighting.uniforms.get('u_gNormal') ?? null, 1);
     this.gbuffer.bindTextures(gl, t);
     const proxy = this.proxy!;
-    if (proxy.inFront(frame.modelView, frame.projection)) {
+    const shape = proxy.choose(frame.modelView, frame.projection);
+    if (shape) {
       // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
       gl.enable(gl.CULL_FACE);
       gl.cullFace(gl.BACK);
-      proxy.drawPolyhedron(gl);
+      shape.draw(gl);
     } else {
       const identity = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
       gl.uniformMatrix4fv(lighting.uniforms.get('u_modelView') ?? null, false, identity);

@@ -176,7 +176,7 @@ test.describe('renderer behaviour', () => {
     }
   });
 
-  test('auto lighting draws deferred from one light on, ambient alone in one pass; the deferred passes of the likely next scenes are warmed when idle', async ({ page }) => {
+  test('auto lighting draws deferred from one light on, ambient alone in one pass; a cold scene is drawn in one pass or by the generic program until its deferred pass is warm', async ({ page }) => {
     const r = await page.evaluate(async () => {
       type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; lastVariant: { deferred: boolean; generic: boolean; defines: Record<string, unknown> } };
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown } } }).harness;
@@ -184,29 +184,24 @@ test.describe('renderer behaviour', () => {
       const renderer = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 0 }), { gizmos: false });
       renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
       const idle = async () => { for (let i = 0; i < 600 && renderer.pending; i++) await new Promise((res) => setTimeout(res, 20)); };
-      const frame = (lights: number) => {
+      const frame = async (lights: number) => {
+        await idle();
         renderer.setScene(makeScene({ lights }));
         renderer.draw();
         const v = renderer.lastVariant;
         return { lights: v.defines.NUM_LIGHTS, deferred: v.deferred, generic: v.generic };
       };
-      const ambient = frame(0);
-      await idle();
-      frame(2);
-      await idle();
-      // one light more is a neighbour: its deferred pass was warmed while the page was idle
-      const neighbour = frame(3);
-      await idle();
-      // eight lights are not: the generic program draws (deferred too, its pass covers every light count) while the variant warms
-      const jump = frame(8);
-      await idle();
-      const warmed = frame(8);
-      return { ambient, neighbour, jump, warmed };
+      return [await frame(0), await frame(2), await frame(2), await frame(3), await frame(3)];
     });
-    expect(r.ambient).toEqual({ lights: 0, deferred: false, generic: false });
-    expect(r.neighbour).toEqual({ lights: 3, deferred: true, generic: false });
-    expect(r.jump).toEqual({ lights: undefined, deferred: true, generic: true });
-    expect(r.warmed).toEqual({ lights: 8, deferred: true, generic: false });
+    expect(r).toEqual([
+      { lights: 0, deferred: false, generic: false },
+      // two lights are no neighbour of none: the generic program, deferred (its pass covers every light count)
+      { lights: undefined, deferred: true, generic: true },
+      { lights: 2, deferred: true, generic: false },
+      // three are: their one-pass variant was warmed, their deferred pass warms after this frame (the same pixels)
+      { lights: 3, deferred: false, generic: false },
+      { lights: 3, deferred: true, generic: false },
+    ]);
   });
 
   test('no draw call at all while nothing changes for 2 s; one change draws one frame', async ({ page }) => {

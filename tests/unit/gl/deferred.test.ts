@@ -47,37 +47,64 @@ describe('circumscribedPolyhedron', () => {
   });
 });
 
-describe('LightingProxy.inFront', () => {
+describe('LightingProxy', () => {
   const scene = (eye: [number, number, number]): RenderScene => ({
     ambient: [0.1, 0.1, 0.1], material: { ka: [1, 1, 1], kd: [1, 1, 1], ks: [1, 1, 1], n: 32 },
     lights: [], camera: { eye, target: [0, 0, 0], up: [0, 1, 0] }, model: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
     options: { specular: 'lecture', reflect: 'lecture' },
   });
   const sphere = { center: [0.2, 0, 0], radius: 1 };
-  const proxy = new LightingProxy(sphere);
+  // a sphere mesh: its box is the cube around its sphere
+  const round = new LightingProxy(sphere, { min: [-0.8, -1, -1], max: [1.2, 1, 1] });
+  // a flat, wide mesh (like the teapot): its box covers far less of the screen than its sphere
+  const flat = new LightingProxy(sphere, { min: [-0.8, -0.2, -0.3], max: [1.2, 0.2, 0.3] });
 
-  it('holds the mesh sphere: every vertex at least the radius from its centre', () => {
-    for (let i = 0; i < proxy.positions.length; i += 3) {
-      const d = Math.hypot(proxy.positions[i] - 0.2, proxy.positions[i + 1], proxy.positions[i + 2]);
-      expect(d).toBeGreaterThanOrEqual(1.01);
-    }
+  it("holds the mesh: the polyhedron's vertices outside the sphere, the box 1 % of the radius outside the bounds", () => {
+    const p = round.hull.positions;
+    for (let i = 0; i < p.length; i += 3) expect(Math.hypot(p[i] - 0.2, p[i + 1], p[i + 2])).toBeGreaterThanOrEqual(1.01);
+    const b = flat.box.positions;
+    const xs = [0, 3, 6, 9, 12, 15, 18, 21].map((i) => b[i]), ys = xs.map((_, j) => b[3 * j + 1]);
+    const got = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+    [-0.81, 1.21, -0.21, 0.21].forEach((x, i) => expect(got[i]).toBeCloseTo(x, 12));
   });
 
-  it('is true for a mesh well in front of the camera, false when the eye is at or inside the polyhedron', () => {
+  it("the box is closed and wound outward: every face's normal points away from its centre, every edge in both directions once", () => {
+    const { positions: p, indices } = flat.box;
+    const c = [0.2, 0, 0];
+    const edges = new Set<string>();
+    for (let f = 0; f < indices.length; f += 3) {
+      const [a, b, d] = [indices[f], indices[f + 1], indices[f + 2]].map((i) => [p[3 * i], p[3 * i + 1], p[3 * i + 2]]);
+      const u = b.map((x, k) => x - a[k]), v = d.map((x, k) => x - a[k]);
+      const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+      expect(n[0] * (a[0] - c[0]) + n[1] * (a[1] - c[1]) + n[2] * (a[2] - c[2])).toBeGreaterThan(0);
+      for (let e = 0; e < 3; e++) edges.add(`${indices[f + e]}>${indices[f + ((e + 1) % 3)]}`);
+    }
+    for (const e of edges) expect(edges.has(e.split('>').reverse().join('>'))).toBe(true);
+    expect(indices.length).toBe(36);
+  });
+
+  it('bounds every vertex on screen, or none where one is not in front of the eye', () => {
     const far = cameraFrame(scene([0, 0, 5]), defaultRenderOptions, sphere, 1.5);
-    expect(proxy.inFront(far.modelView, far.projection)).toBe(true);
+    const b = round.hull.ndcBounds(far.modelView, far.projection);
+    expect(b).not.toBeNull();
+    expect(b![0]).toBeLessThan(b![1]);
+    expect(b![2]).toBeLessThan(b![3]);
     const inside = cameraFrame(scene([0.2, 0, 0.5]), defaultRenderOptions, sphere, 1.5);
-    expect(proxy.inFront(inside.modelView, inside.projection)).toBe(false);
+    expect(round.hull.ndcBounds(inside.modelView, inside.projection)).toBeNull();
     // just outside the sphere but inside the polyhedron's corners
     const corner = cameraFrame(scene([0.2, 0, 1.02]), defaultRenderOptions, sphere, 1.5);
-    expect(proxy.inFront(corner.modelView, corner.projection)).toBe(false);
+    expect(round.hull.ndcBounds(corner.modelView, corner.projection)).toBeNull();
   });
 
-  it('follows the observer: the polyhedron seen from outside, from an observer inside it', () => {
-    const f = cameraFrame(scene([0, 0, 5]), defaultRenderOptions, sphere, 1.5);
+  it('chooses the box for a flat mesh, the polyhedron for a round one, neither with the eye inside; from an observer too', () => {
+    const f = cameraFrame(scene([0, 0.4, 3.2]), defaultRenderOptions, sphere, 16 / 9);
+    expect(flat.choose(f.modelView, f.projection)).toBe(flat.box);
+    expect(round.choose(f.modelView, f.projection)).toBe(round.hull);
+    const inside = cameraFrame(scene([0.2, 0, 0.1]), defaultRenderOptions, sphere, 1.5);
+    expect(round.choose(inside.modelView, inside.projection)).toBeNull();
     const outside = observerFrame(f, { eye: [4, 3, 2], target: [0, 0, 0], up: [0, 1, 0] }, defaultRenderOptions.fovY, 1.5);
-    const inside = observerFrame(f, { eye: [0.3, 0.1, 0], target: [0, 0, -5], up: [0, 1, 0] }, defaultRenderOptions.fovY, 1.5);
-    expect(proxy.inFront(outside.modelView, outside.projection)).toBe(true);
-    expect(proxy.inFront(inside.modelView, inside.projection)).toBe(false);
+    const within = observerFrame(f, { eye: [0.3, 0.1, 0], target: [0, 0, -5], up: [0, 1, 0] }, defaultRenderOptions.fovY, 1.5);
+    expect(round.choose(outside.modelView, outside.projection)).not.toBeNull();
+    expect(round.choose(within.modelView, within.projection)).toBeNull();
   });
 });
