@@ -10,6 +10,7 @@ import { normalize, type Vec3 } from '../math/vec3';
 import { worldVectors, type ViewCamera } from '../scene/observer';
 import { formatNumber, t } from './i18n';
 import { LabelPlacer } from './labels';
+import { patchChildren } from './patch';
 import { enabledIndex, type AppState, type Store } from './state';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -46,8 +47,40 @@ export function throughCamera(r: AppState['render']): boolean {
   return r.viewpoint === 'camera' || r.compare !== 'none' || r.splitNormals;
 }
 
+/** Markup parsed once and cloned into every frame's drawing (lazily: the module loads before any document is needed). */
+const parsed = new Map<string, SVGElement>();
+function svgFrom(tag: 'defs' | 'g', html: string): SVGElement {
+  let t = parsed.get(html);
+  if (!t) {
+    t = document.createElementNS(SVG, tag);
+    t.innerHTML = html;
+    parsed.set(html, t);
+  }
+  return t.cloneNode(true) as SVGElement;
+}
+/** the arrowhead's marker */
+const markerDefs = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
+/** the scene camera's eye, drawn at the origin and moved by a transform */
+const eyeGlyph = '<circle r="13"></circle><path class="eye-lid" d="M-10,0 Q0,-10 10,0 Q0,10 -10,0 Z"></path><circle class="eye-pupil" r="3.5"></circle>';
+
 export class Overlay3D {
-  constructor(private svg: SVGSVGElement, private host: OverlayHost) {}
+  /**
+   * Each frame is drawn into this detached element and then copied into the page's overlay in
+   * place (patch.ts): the page keeps its elements while the arrows move, so a drag restyles and
+   * repaints a few attributes instead of building the overlay anew every frame.
+   */
+  private draft = document.createElementNS(SVG, 'svg');
+  /** where each draggable handle is in this frame, in CSS pixels */
+  private handleAt = new Map<'N' | 'L' | 'eye', [number, number]>();
+
+  constructor(private svg: SVGSVGElement, private host: OverlayHost) {
+    // one listener for every handle: the elements stay from frame to frame, their positions do not
+    svg.addEventListener('pointerdown', (e) => {
+      const handle = (e.target as Element).closest?.('[data-handle]')?.getAttribute('data-handle') as 'N' | 'L' | 'eye' | undefined;
+      const at = handle ? this.handleAt.get(handle) : undefined;
+      if (handle && at) this.host.beginHandleDrag(e, handle, at);
+    });
+  }
 
   /** Length of the drawn vectors, in world units: a fixed share of the view's height at the point's depth. */
   private arrowLength(s: AppState, P: Vec3, cssHeight: number): number {
@@ -61,15 +94,14 @@ export class Overlay3D {
   /** Draws the overlay for the current state; returns the arrows' length in world units. */
   draw(): number {
     const s = this.host.store.state;
-    const svg = this.svg;
+    const svg = this.draft;
     // the size once, from the view (no layout): every size read after the overlay's own changes
     // (clientHeight, clientWidth) made the browser lay the page out again, several times a frame
     const r = this.host.canvasSize();
-    svg.replaceChildren();
-    svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
-    const defs = document.createElementNS(SVG, 'defs');
-    defs.innerHTML = '<marker id="arrowhead" viewBox="0 0 10 10" refX="8" refY="5" markerUnits="userSpaceOnUse" markerWidth="16" markerHeight="16" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="context-stroke"/></marker>';
-    svg.append(defs);
+    svg.replaceChildren(svgFrom('defs', markerDefs));
+    this.handleAt.clear();
+    const viewBox = `0 0 ${r.width} ${r.height}`;
+    if (this.svg.getAttribute('viewBox') !== viewBox) this.svg.setAttribute('viewBox', viewBox);
     const presenter = document.body.classList.contains('presenter');
     const labels = new LabelPlacer(r.width, r.height, presenter ? 26 : 17);
     const observer = !throughCamera(s.render);
@@ -114,6 +146,7 @@ export class Overlay3D {
     }
     if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
     this.drawInsetFrame(s, r.width);
+    patchChildren(this.svg, [...svg.childNodes]);
     return len;
   }
 
@@ -148,7 +181,7 @@ export class Overlay3D {
 
   /** One arrow from the point to its tip: a halo, the arrow, its label, and a handle at the tip of N and the selected L. */
   private drawArrow(a: Arrow, p0: [number, number], tip: [number, number] | null, labels: LabelPlacer): void {
-    const svg = this.svg;
+    const svg = this.draft;
     if (!tip) return;
     // a dark halo under each arrow keeps it readable on the highlight without hiding it
     for (const cls of ['arrow-halo', 'arrow']) {
@@ -174,14 +207,15 @@ export class Overlay3D {
       h.setAttribute('r', '9');
       h.classList.add('tip-handle', a.cls);
       h.dataset.vector = a.handle;
-      h.addEventListener('pointerdown', (e) => this.host.beginHandleDrag(e, a.handle!, tip));
+      h.dataset.handle = a.handle;
+      this.handleAt.set(a.handle, tip);
       svg.append(h);
     }
   }
 
   /** The side-by-side views: what each half shows, in words (not colour alone), a divider, and the largest difference. */
   private drawCaptions(s: AppState, r: { width: number; height: number }): void {
-    const svg = this.svg;
+    const svg = this.draft;
     if (s.render.compare !== 'none' && !s.render.splitNormals) {
       const left = s.render.shading === 'flat' ? 'Flat' : s.render.shading === 'gouraud' ? 'Gouraud' : 'Phong';
       const leftName = s.render.compare === 'blinn' ? (s.render.reflectionModel === 'blinn' ? 'Blinn-Phong' : 'Phong (R·V)') : left;
@@ -205,7 +239,7 @@ export class Overlay3D {
 
   /** The frame and caption of the camera's own image, inset in the lower right. */
   private drawInsetFrame(s: AppState, cssWidth: number): void {
-    const svg = this.svg;
+    const svg = this.draft;
     const inset = this.host.insetRect(cssWidth);
     if (inset) {
       const frame = document.createElementNS(SVG, 'rect');
@@ -232,7 +266,7 @@ export class Overlay3D {
       label.setAttribute('text-anchor', anchor);
       label.classList.add('split-label');
       label.textContent = text;
-      this.svg.append(label);
+      this.draft.append(label);
     }
     const divider = document.createElementNS(SVG, 'line');
     divider.setAttribute('x1', String(r.width / 2));
@@ -240,12 +274,12 @@ export class Overlay3D {
     divider.setAttribute('y1', '0');
     divider.setAttribute('y2', String(r.height));
     divider.classList.add('split-divider');
-    this.svg.append(divider);
+    this.draft.append(divider);
   }
 
   /** The scene's camera as an object: an eye with a small view frustum, a dashed line to the point, draggable. */
   private drawEye(s: AppState, proj: (p: ArrayLike<number>) => [number, number] | null, len: number, P: Vec3): [number, number] | null {
-    const svg = this.svg;
+    const svg = this.draft;
     const { eye, target, up } = s.camera;
     const e = proj(eye);
     const p = proj(P);
@@ -271,11 +305,11 @@ export class Overlay3D {
       svg.append(path);
     }
     if (!e) return null;
-    const g = document.createElementNS(SVG, 'g');
+    const g = svgFrom('g', eyeGlyph);
     g.classList.add('eye-handle', 'sym-V');
+    g.dataset.handle = 'eye';
     g.setAttribute('transform', `translate(${e[0]},${e[1]})`);
-    g.innerHTML = '<circle r="13"></circle><path class="eye-lid" d="M-10,0 Q0,-10 10,0 Q0,10 -10,0 Z"></path><circle class="eye-pupil" r="3.5"></circle>';
-    g.addEventListener('pointerdown', (ev) => this.host.beginHandleDrag(ev, 'eye', e));
+    this.handleAt.set('eye', e);
     svg.append(g);
     return e;
   }
@@ -311,8 +345,8 @@ export class Overlay3D {
       line.setAttribute('stroke', colours[i]);
       line.setAttribute('stroke-width', '2.5');
       line.classList.add('axis-line');
-      this.svg.append(line);
-      labels.place(this.svg, names[i], 'axis-label', o, tip);
+      this.draft.append(line);
+      labels.place(this.draft, names[i], 'axis-label', o, tip);
     });
   }
 

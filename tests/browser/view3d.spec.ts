@@ -324,3 +324,57 @@ test('a light drag lays the page out about once a frame, and the overlay keeps t
     expect(vh).toBeCloseTo(r.canvas[1], 1);
   }
 });
+
+test('dragging a tip moves the overlay\'s own elements: the page keeps them from frame to frame', async ({ page }) => {
+  // the overlay was built anew every frame (and the page laid out and painted a new SVG); now each
+  // frame is copied into the elements already there, so a drag only changes attributes
+  await choosePreset(page, 'sphere');
+  const tip = page.locator('.view3d-overlay .tip-handle[data-vector="L"]');
+  const tb = (await tip.boundingBox())!;
+  await page.evaluate(() => {
+    const w = window as unknown as { overlayLog: { added: number; attributes: number; grabbed: Element | null } };
+    const svg = document.querySelector('.view3d-overlay')!;
+    w.overlayLog = { added: 0, attributes: 0, grabbed: svg.querySelector('.tip-handle[data-vector="L"]') };
+    new MutationObserver((records) => {
+      for (const r of records) {
+        if (r.type === 'childList') w.overlayLog.added += r.addedNodes.length;
+        else if (r.type === 'attributes') w.overlayLog.attributes++;
+      }
+    }).observe(svg, { subtree: true, childList: true, attributes: true, characterData: true });
+  });
+  const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
+  const before = await appState(page);
+  const f0 = await frames();
+  await page.mouse.move(tb.x + tb.width / 2, tb.y + tb.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 12; i++) {
+    await page.mouse.move(tb.x + tb.width / 2 - 3 * i, tb.y + tb.height / 2 + 2 * i);
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok(null))));
+  }
+  await page.mouse.up();
+  await settle(page);
+  const drawn = (await frames()) - f0;
+  const log = await page.evaluate(() => {
+    const w = window as unknown as { overlayLog: { added: number; attributes: number; grabbed: Element | null } };
+    return { added: w.overlayLog.added, attributes: w.overlayLog.attributes, same: w.overlayLog.grabbed === document.querySelector('.view3d-overlay .tip-handle[data-vector="L"]'), connected: w.overlayLog.grabbed?.isConnected };
+  });
+  expect((await appState(page)).lights[0].position).not.toEqual(before.lights[0].position);
+  expect(drawn).toBeGreaterThanOrEqual(8);
+  // the arrows moved: their coordinates changed in place
+  expect(log.attributes).toBeGreaterThan(4 * drawn);
+  // the grabbed handle is the element the drag began on, still in the page
+  expect(log.same).toBe(true);
+  expect(log.connected).toBe(true);
+  // a label may come or go as the arrows cross each other, never the whole drawing each frame
+  const perFrame = await page.evaluate(() => document.querySelector('.view3d-overlay')!.querySelectorAll('*').length);
+  expect(log.added).toBeLessThan(perFrame);
+  // and the drag still works after the copy: a second drag from the moved handle moves the light again
+  const tb2 = (await tip.boundingBox())!;
+  const mid = await appState(page);
+  await page.mouse.move(tb2.x + tb2.width / 2, tb2.y + tb2.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(tb2.x + 20, tb2.y - 20, { steps: 4 });
+  await page.mouse.up();
+  await settle(page);
+  expect((await appState(page)).lights[0].position).not.toEqual(mid.lights[0].position);
+});
