@@ -67,7 +67,7 @@ function analysis(run: Run): string {
     if (parts.length) deferred.push(`the ${mesh} ${parts.join(', ')}`);
   }
   if (deferred.length) lines.push(`- Per-fragment Phong is drawn deferred (\`src/gl/deferred.ts\`): the mesh into a G-buffer of the interpolated P and N, then the lighting once per pixel, over a polyhedron around the mesh's bounding sphere or over its bounding box, whichever covers less of the screen. A rasteriser shades 2×2 quads, and the benchmark's triangles cover a few pixels each, so one pass runs the light loop several times per visible pixel (and for the teapot's hidden back faces too). Deferred against one pass (the rows *phong-forward*), per round in the same rounds: ${deferred.join('; ')}. Both give the same pixels (\`tests/browser/renderer-behaviour.spec.ts\` compares them in 16 scenes).`);
-  lines.push('- What would get there where a target is still open: on a GPU the same programs; on this machine, fewer lit pixels per light (culling lights whose f_att·I is below 1/512 at the pixel, a tighter outline than the bounding sphere for the lighting pass), mediump where 8-bit output allows it, or the power from a lookup table — each at a cost in the accuracy the tests assert, except the outline.');
+  lines.push('- What would get there where a target is still open: on a GPU the same programs; on this machine, fewer lit pixels per light (culling lights whose f_att·I is below 1/512 at the pixel), a cheaper G-buffer pass (it costs about 1.3 fills: at one light it is most of the frame), mediump where 8-bit output allows it, or the power from a lookup table — each at a cost in the accuracy the tests assert. Tried and not kept: branches that skip work per pixel (see *Where the frame goes*).');
   return lines.join('\n');
 }
 
