@@ -38,14 +38,39 @@ export class LabelPlacer {
 
   /**
    * Adds a label for an arrow from `from` to `tip` (or for a mark at `tip`
-   * when `from` is null) at the first free spot; returns the text element.
+   * when `from` is null) at the first free spot inside the view; returns the
+   * text element. Given several texts (a long and a short form), the first
+   * that finds a free spot is drawn, else the last one at its best spot.
    */
-  place(svg: SVGElement, text: string, cls: string, from: [number, number] | null, tip: [number, number], fontSize = this.fontSize): SVGTextElement {
+  place(svg: SVGElement, text: string | readonly string[], cls: string, from: [number, number] | null, tip: [number, number], fontSize = this.fontSize): SVGTextElement {
+    const texts = typeof text === 'string' ? [text] : text;
+    let spot = this.spot(texts[0], from, tip, fontSize);
+    let drawn = texts[0];
+    for (let k = 1; k < texts.length && !spot.free; k++) {
+      spot = this.spot(texts[k], from, tip, fontSize);
+      drawn = texts[k];
+    }
+    const { box } = spot;
+    const f = fontSize;
+    this.taken.push(box);
+    const el = document.createElementNS(SVG, 'text');
+    el.setAttribute('x', String(box.x + 3));
+    el.setAttribute('y', String(box.y + f * 0.85 + 2));
+    // inline, so no style sheet can make the label smaller than the box it was given
+    el.style.fontSize = `${f}px`;
+    el.setAttribute('class', cls);
+    el.textContent = drawn;
+    svg.append(el);
+    return el;
+  }
+
+  /** The box a label would take, and whether it lies inside the view on nothing taken. */
+  private spot(text: string, from: [number, number] | null, tip: [number, number], f: number): { box: Box; free: boolean } {
     const dx = from ? tip[0] - from[0] : 1, dy = from ? tip[1] - from[1] : -1;
     const len = Math.hypot(dx, dy) || 1;
     const ux = dx / len, uy = dy / len;
-    const { width, height } = this.boxOf(text, 0, 0, fontSize);
-    const f = fontSize;
+    const { width, height } = this.boxOf(text, 0, 0, f);
+    const isFree = (box: Box) => !this.taken.some((b) => overlaps(b, box, 1));
     // centres to try: beyond the tip, then turned to either side, then further out
     const candidates: Array<[number, number]> = [];
     for (const dist of [0.9 * f, 1.6 * f, 2.4 * f, 3.4 * f, 4.6 * f, 6 * f]) {
@@ -55,28 +80,62 @@ export class LabelPlacer {
         candidates.push([tip[0] + vx * (dist + width / 2 * Math.abs(vx)), tip[1] + vy * (dist + height / 2 * Math.abs(vy))]);
       }
     }
-    let chosen: Box | null = null;
     let fallback: Box | null = null;
     for (const [cx, cy] of candidates) {
       const box = { x: cx - width / 2, y: cy - height / 2, width, height };
       const inside = box.x >= 0 && box.y >= 0 && box.x + width <= this.width && box.y + height <= this.height;
-      const free = !this.taken.some((b) => overlaps(b, box, 1));
-      if (free && inside) {
-        chosen = box;
-        break;
-      }
+      const free = isFree(box);
+      if (free && inside) return { box, free };
       if (free && !fallback) fallback = box;
     }
-    const box = chosen ?? fallback ?? { x: tip[0] + ux * f - width / 2, y: tip[1] + uy * f - height / 2, width, height };
-    this.taken.push(box);
-    const el = document.createElementNS(SVG, 'text');
-    el.setAttribute('x', String(box.x + 3));
-    el.setAttribute('y', String(box.y + f * 0.85 + 2));
-    // inline, so no style sheet can make the label smaller than the box it was given
-    el.style.fontSize = `${f}px`;
-    el.setAttribute('class', cls);
-    el.textContent = text;
-    svg.append(el);
-    return el;
+    // none both free and inside: the same spots shifted into the view (a label near the edge
+    // moves in rather than out of sight), the first of them that is free, else the nearest one
+    // (a label over an arrow, on its halo, still reads; one outside the view does not)
+    if (width <= this.width && height <= this.height) {
+      const shifted = candidates.map(([cx, cy]) => ({ x: Math.min(this.width - width, Math.max(0, cx - width / 2)), y: Math.min(this.height - height, Math.max(0, cy - height / 2)), width, height }));
+      const free = shifted.find(isFree);
+      return free ? { box: free, free: true } : { box: shifted[0], free: false };
+    }
+    // wider than the view: a free spot partly outside, else beyond the tip; neither counts as free
+    return { box: fallback ?? { x: tip[0] + ux * f - width / 2, y: tip[1] + uy * f - height / 2, width, height }, free: false };
   }
+}
+
+/**
+ * The caption that fits a width: the first of `texts` that fits at
+ * `fontSize`, else the last (the shortest) at a smaller size down to 9 px;
+ * null where not even that fits (a caption left out rather than one cut off).
+ * Widths are estimated like the labels' boxes (bold sans, about 0.62 em a
+ * character: generous, so a fitted caption never runs out of its width).
+ */
+export function fitCaption(texts: readonly string[], width: number, fontSize: number): { text: string; fontSize: number } | null {
+  const perChar = 0.62;
+  for (const text of texts) if (fontSize * perChar * [...text].length <= width) return { text, fontSize };
+  const last = texts[texts.length - 1];
+  if (last === undefined) return null;
+  const px = Math.floor(width / (perChar * Math.max(1, [...last].length)));
+  return px >= 9 ? { text: last, fontSize: Math.min(px, fontSize) } : null;
+}
+
+/**
+ * Where a mark outside the view is shown at its edge: the point at which the
+ * line from `from` (inside the view) towards `to` leaves the view shrunk by
+ * `margin`, and the unit direction of that line. Null when `to` lies inside
+ * the shrunk view (the mark itself is visible), coincides with `from` or is
+ * not finite (no direction to point in).
+ */
+export function edgePoint(from: [number, number], to: [number, number], width: number, height: number, margin: number): { at: [number, number]; dir: [number, number] } | null {
+  const x0 = margin, y0 = margin, x1 = width - margin, y1 = height - margin;
+  if (to[0] >= x0 && to[0] <= x1 && to[1] >= y0 && to[1] <= y1) return null;
+  const dx = to[0] - from[0], dy = to[1] - from[1];
+  const len = Math.hypot(dx, dy);
+  if (!(len > 0) || !Number.isFinite(len) || x1 <= x0 || y1 <= y0) return null;
+  // the start clamped into the shrunk view, then the largest step along the line that stays in it
+  const fx = Math.min(x1, Math.max(x0, from[0])), fy = Math.min(y1, Math.max(y0, from[1]));
+  let t = Infinity;
+  if (dx > 0) t = Math.min(t, (x1 - fx) / dx);
+  if (dx < 0) t = Math.min(t, (x0 - fx) / dx);
+  if (dy > 0) t = Math.min(t, (y1 - fy) / dy);
+  if (dy < 0) t = Math.min(t, (y0 - fy) / dy);
+  return { at: [fx + dx * t, fy + dy * t], dir: [dx / len, dy / len] };
 }

@@ -9,7 +9,7 @@ import { cameraAxes, viewMatrix } from '../scene/camera-space';
 import { normalize, type Vec3 } from '../math/vec3';
 import { worldVectors, type ViewCamera } from '../scene/observer';
 import { formatNumber, t } from './i18n';
-import { LabelPlacer } from './labels';
+import { edgePoint, fitCaption, LabelPlacer } from './labels';
 import { patchChildren } from './patch';
 import { enabledIndex, type AppState, type Store } from './state';
 
@@ -118,6 +118,10 @@ export class Overlay3D {
     if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
     const gizmoAt = s.lights.map((l) => (s.render.gizmos && l.enabled ? proj(l.position) : null));
     for (const q of gizmoAt) if (q) labels.block(q[0], q[1], 8);
+    // a light outside the view is shown at the edge, in its direction from the view's centre
+    const centre: [number, number] = [r.width / 2, r.height / 2];
+    const edgeAt = gizmoAt.map((q) => (q ? edgePoint(centre, q, r.width, r.height, EDGE_MARGIN) : null));
+    for (const e of edgeAt) if (e) labels.block(e.at[0] - e.dir[0] * 5, e.at[1] - e.dir[1] * 5, 8);
     if (p0) {
       labels.block(p0[0], p0[1], 9);
       const tips = arrows.map((a) => (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0 ? null : proj([P[0] + a.dir[0] * a.length, P[1] + a.dir[1] * a.length, P[2] + a.dir[2] * a.length])));
@@ -140,11 +144,23 @@ export class Overlay3D {
     if (s.render.gizmos) {
       gizmoAt.forEach((q, i) => {
         if (!q) return;
-        const text = labels.place(svg, String(i + 1), `light-label${i === s.selectedLight ? ' selected' : ''}`, null, q);
-        text?.setAttribute('data-light', String(i));
+        const selected = i === s.selectedLight ? ' selected' : '';
+        const edge = edgeAt[i];
+        let text: SVGTextElement;
+        if (edge) {
+          // an arrowhead at the edge points at the light, its number inside the view beside it
+          const [x, y] = edge.at, [ux, uy] = edge.dir;
+          const mark = document.createElementNS(SVG, 'polygon');
+          mark.setAttribute('points', [[x, y], [x - ux * 11 - uy * 6, y - uy * 11 + ux * 6], [x - ux * 11 + uy * 6, y - uy * 11 - ux * 6]].map((p) => p.join(',')).join(' '));
+          mark.setAttribute('class', `light-offscreen${selected}`);
+          mark.dataset.light = String(i);
+          svg.append(mark);
+          text = labels.place(svg, String(i + 1), `light-label offscreen${selected}`, [x + ux * 10, y + uy * 10], [x - ux * 11, y - uy * 11]);
+        } else text = labels.place(svg, String(i + 1), `light-label${selected}`, null, q);
+        text.setAttribute('data-light', String(i));
       });
     }
-    if (eyeAt) labels.place(svg, t(s.lang, 'view3d.eyeLabel'), 'eye-label', null, eyeAt);
+    if (eyeAt) labels.place(svg, [t(s.lang, 'view3d.eyeLabel'), t(s.lang, 'view3d.eyeLabelShort')], 'eye-label', null, eyeAt);
     this.drawInsetFrame(s, r.width);
     patchChildren(this.svg, [...svg.childNodes]);
     return len;
@@ -248,12 +264,19 @@ export class Overlay3D {
       frame.setAttribute('width', String(inset.width));
       frame.setAttribute('height', String(inset.height));
       frame.classList.add('inset-frame');
-      const caption = document.createElementNS(SVG, 'text');
-      caption.setAttribute('x', String(inset.x + 6));
-      caption.setAttribute('y', String(inset.y + 16));
-      caption.classList.add('inset-label');
-      caption.textContent = t(s.lang, 'view3d.insetLabel');
-      svg.append(frame, caption);
+      svg.append(frame);
+      const presenter = document.body.classList.contains('presenter');
+      const fit = fitCaption([t(s.lang, 'view3d.insetLabel'), t(s.lang, 'view3d.insetLabelShort')], inset.width - 2 * INSET_CAPTION_MARGIN, presenter ? 22 : 13);
+      if (fit) {
+        const caption = document.createElementNS(SVG, 'text');
+        caption.setAttribute('x', String(inset.x + INSET_CAPTION_MARGIN));
+        caption.setAttribute('y', String(inset.y + fit.fontSize * 1.2));
+        caption.classList.add('inset-label');
+        // inline, like the arrow labels: the size the caption was fitted at is the size drawn
+        caption.style.fontSize = `${fit.fontSize}px`;
+        caption.textContent = fit.text;
+        svg.append(caption);
+      }
     }
   }
 
@@ -351,3 +374,9 @@ export class Overlay3D {
   }
 
 }
+
+/** Distance from the view's edge of the marks for lights outside it, CSS pixels. */
+const EDGE_MARGIN = 4;
+
+/** Space between the inset's frame and its caption, CSS pixels. */
+const INSET_CAPTION_MARGIN = 6;

@@ -49,6 +49,31 @@ for (const [name, width, height] of sizes) {
       return { w: c.width, cw: c.clientWidth, dpr: devicePixelRatio };
     });
     expect(canvasSize.w).toBe(Math.round(canvasSize.cw * Math.min(2, canvasSize.dpr)));
+    // the 3D view's words stay inside what they name: the camera inset's caption inside its frame
+    // (at 390 px it used to run out of it, cut to "Bild der Kame"), every label inside the view
+    const overlay = await page.evaluate(() => {
+      const svg = document.querySelector<SVGSVGElement>('.view3d-overlay')!;
+      const box = (el: SVGGraphicsElement) => {
+        const b = el.getBBox();
+        return { left: b.x, top: b.y, right: b.x + b.width, bottom: b.y + b.height };
+      };
+      const frame = svg.querySelector<SVGRectElement>('.inset-frame');
+      const caption = svg.querySelector<SVGTextElement>('.inset-label');
+      return {
+        view: { width: svg.viewBox.baseVal.width, height: svg.viewBox.baseVal.height },
+        frame: frame && box(frame),
+        caption: caption && { ...box(caption), text: caption.textContent },
+        labels: [...svg.querySelectorAll<SVGTextElement>('text')].map((el) => ({ ...box(el), text: el.textContent })),
+      };
+    });
+    expect(overlay.frame, 'the observer view shows the camera inset').not.toBeNull();
+    const inside = (a: { left: number; top: number; right: number; bottom: number }, b: { left: number; top: number; right: number; bottom: number }) =>
+      a.left >= b.left - 0.5 && a.top >= b.top - 0.5 && a.right <= b.right + 0.5 && a.bottom <= b.bottom + 0.5;
+    if (overlay.caption) expect(inside(overlay.caption, overlay.frame!), `inset caption "${overlay.caption.text}" inside the inset ${JSON.stringify(overlay.frame)}: ${JSON.stringify(overlay.caption)}`).toBe(true);
+    if (width >= 390) expect(overlay.caption?.text, 'a caption names the inset').toMatch(/Kamera/);
+    if (width >= 1280) expect(overlay.caption?.text).toBe('Bild der Kamera');
+    const viewBox = { left: 0, top: 0, right: overlay.view.width, bottom: overlay.view.height };
+    for (const label of overlay.labels) expect(inside(label, viewBox), `3D label "${label.text}" inside the view`).toBe(true);
     // text stays readable: nothing smaller than 12 px in the panels
     const smallest = await page.evaluate(() => {
       let min = Infinity;

@@ -1,6 +1,6 @@
 // @vitest-environment node
 import { describe, expect, it } from 'vitest';
-import { LabelPlacer, overlaps, type Box } from '../../../src/ui/labels';
+import { edgePoint, fitCaption, LabelPlacer, overlaps, type Box } from '../../../src/ui/labels';
 
 /** A minimal SVG stand-in: the placer only creates text elements and sets attributes. */
 function fakeSvg() {
@@ -44,5 +44,98 @@ describe('LabelPlacer', () => {
     expect(y).toBeGreaterThan(60);
     expect(Math.abs(x - 3 + 0.5 * placer.boxOf('N', 0, 0).width - 200)).toBeLessThan(2);
     expect(children[0].style.fontSize).toBe('20px');
+  });
+  it('moves a long label at the edge into the view rather than out of it, still clear of the marks', () => {
+    const { svg, children } = fakeSvg();
+    // a view not much wider than the label and a mark at its left edge: no spot tried near the
+    // mark is inside, some shifted into the view are free
+    const placer = new LabelPlacer(164, 260, 17);
+    placer.block(4, 120, 15);
+    placer.blockLine([4, 120], [100, 120]);
+    placer.place(svg, 'Kamera (Auge)', 'eye-label', null, [4, 120]);
+    const box = placer.taken[placer.taken.length - 1];
+    expect(Number(children[0].attrs.x)).toBe(box.x + 3);
+    expect(box.x).toBeGreaterThanOrEqual(0);
+    expect(box.x + box.width).toBeLessThanOrEqual(164);
+    expect(box.y).toBeGreaterThanOrEqual(0);
+    expect(box.y + box.height).toBeLessThanOrEqual(260);
+    expect(placer.taken.slice(0, -1).some((b) => overlaps(b, box))).toBe(false);
+  });
+  it('draws the short form of a label where the long one finds no free spot inside the view', () => {
+    const { svg, children } = fakeSvg();
+    const placer = new LabelPlacer(100, 200, 17);
+    placer.place(svg, ['Kamera (Auge)', 'Auge'], 'eye-label', null, [50, 100]);
+    expect(children[0].textContent).toBe('Auge');
+    const wide = new LabelPlacer(300, 200, 17);
+    wide.place(svg, ['Kamera (Auge)', 'Auge'], 'eye-label', null, [50, 100]);
+    expect(children[1].textContent).toBe('Kamera (Auge)');
+  });
+  it('keeps a label inside a view so crowded that no spot is free', () => {
+    const { svg } = fakeSvg();
+    const placer = new LabelPlacer(180, 260, 17);
+    for (let y = 5; y < 260; y += 10) placer.blockLine([0, y], [180, y]);
+    placer.place(svg, 'Kamera (Auge)', 'eye-label', null, [12, 120]);
+    const box = placer.taken[placer.taken.length - 1];
+    expect(box.x).toBeGreaterThanOrEqual(0);
+    expect(box.x + box.width).toBeLessThanOrEqual(180);
+    expect(box.y).toBeGreaterThanOrEqual(0);
+    expect(box.y + box.height).toBeLessThanOrEqual(260);
+  });
+});
+
+describe('fitCaption', () => {
+  const texts = ['Bild der Kamera', 'Kamera'];
+  it('keeps the full caption where it fits, the short one where only that fits', () => {
+    expect(fitCaption(texts, 200, 13)).toEqual({ text: 'Bild der Kamera', fontSize: 13 });
+    // 15 characters at 13 px need about 121 px, 6 need about 48
+    expect(fitCaption(texts, 100, 13)).toEqual({ text: 'Kamera', fontSize: 13 });
+  });
+  it('shrinks the short caption where even that does not fit, and drops it below 9 px', () => {
+    const small = fitCaption(texts, 40, 13)!;
+    expect(small.text).toBe('Kamera');
+    expect(small.fontSize).toBeLessThan(13);
+    expect(small.fontSize).toBeGreaterThanOrEqual(9);
+    expect(small.fontSize * 0.62 * 6).toBeLessThanOrEqual(40);
+    expect(fitCaption(texts, 30, 13)).toBeNull();
+    expect(fitCaption(texts, -5, 13)).toBeNull();
+    expect(fitCaption([], 100, 13)).toBeNull();
+  });
+  it('never gives a caption estimated wider than its width', () => {
+    for (let w = 0; w < 300; w += 7) for (const px of [13, 22]) {
+      const fit = fitCaption(texts, w, px);
+      if (fit) expect(fit.fontSize * 0.62 * [...fit.text].length).toBeLessThanOrEqual(w);
+    }
+  });
+});
+
+describe('edgePoint', () => {
+  it('is null for a mark inside the view', () => {
+    expect(edgePoint([50, 50], [90, 10], 100, 100, 4)).toBeNull();
+  });
+  it('puts a mark beyond an edge on that edge, on the line from the centre towards it', () => {
+    const e = edgePoint([50, 50], [250, 50], 100, 100, 4)!;
+    expect(e.at).toEqual([96, 50]);
+    expect(e.dir).toEqual([1, 0]);
+    const up = edgePoint([50, 50], [50, -500], 100, 100, 4)!;
+    expect(up.at).toEqual([50, 4]);
+    // a corner direction leaves through the nearer edge, and the point lies on the line
+    const c = edgePoint([50, 50], [350, -100], 100, 100, 4)!;
+    expect(c.at[0]).toBeCloseTo(96);
+    expect(c.at[1]).toBeCloseTo(50 - 46 / 2);
+    expect(c.dir[0] * (c.at[1] - 50) - c.dir[1] * (c.at[0] - 50)).toBeCloseTo(0);
+  });
+  it('stays inside the view for any far mark, and is never NaN', () => {
+    for (const to of [[1e30, 3], [-1e30, -1e30], [50, 1e300]] as Array<[number, number]>) {
+      const e = edgePoint([50, 50], to, 100, 100, 4);
+      expect(e).not.toBeNull();
+      for (const v of e!.at) {
+        expect(Number.isFinite(v)).toBe(true);
+        expect(v).toBeGreaterThanOrEqual(4 - 1e-9);
+        expect(v).toBeLessThanOrEqual(96 + 1e-9);
+      }
+    }
+    expect(edgePoint([50, 50], [NaN, 0], 100, 100, 4)).toBeNull();
+    expect(edgePoint([50, 50], [Infinity, 0], 100, 100, 4)).toBeNull();
+    expect(edgePoint([50, 50], [500, 0], 6, 6, 4)).toBeNull();
   });
 });
