@@ -28,6 +28,8 @@ export const deferredMaxPixels = 1 << 20;
 
 export class GBufferTargets {
   private targets: FloatTargets | null = null;
+  /** how many G-buffers were made (tests: reduced and full frames share one) */
+  creations = 0;
   /** false once EXT_color_buffer_float turned out to be missing, or the targets incomplete */
   private available: boolean | null = null;
 
@@ -39,8 +41,9 @@ export class GBufferTargets {
 
   /**
    * Targets at least this large (pixel (x, y) of the frame is pixel (x, y) of the G-buffer, so a larger one
-   * serves as well): made on first use, remade when too small or more than four times too large, so that
-   * an interaction's reduced frames and its full-quality frame share one G-buffer. Null where they cannot be made.
+   * serves as well): made on first use, remade when too small or more than four times too large. The
+   * renderer asks for at least the canvas's size, so that an interaction's reduced frames (drawn into a
+   * corner) and its full frame share one. Null where they cannot be made.
    */
   ensure(gl: WebGL2RenderingContext, width: number, height: number): FloatTargets | null {
     if (!this.usable(gl)) return null;
@@ -48,6 +51,7 @@ export class GBufferTargets {
     if (t && (t.width < width || t.height < height || t.width * t.height > 4 * width * height)) this.release(gl);
     if (!this.targets) {
       try {
+        this.creations++;
         this.targets = createFloatTargets(gl, width, height, 2);
       } catch {
         this.available = false;

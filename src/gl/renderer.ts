@@ -348,6 +348,11 @@ export class Renderer {
     return r.width > 0 && r.height > 0 ? r : null;
   }
 
+  /** G-buffers made so far (tests) */
+  get gbufferCreations(): number {
+    return this.gbuffer.creations;
+  }
+
   /** frames whose inset came from the kept copy (tests) */
   get insetReuses(): number {
     return this.insetImage.reuses;
@@ -519,7 +524,10 @@ export class Renderer {
   /** The mesh into the G-buffer, then the lighting once per covered pixel into the frame's target (deferred.ts). */
   private drawDeferred(chosen: Chosen, frame: Frame, gbufferProgram: Program, lighting: Program): void {
     const gl = this.gl;
-    const t = this.gbuffer.ensure(gl, this.targetWidth, this.targetHeight);
+    // at least the canvas's size, also for a reduced frame: an interaction's reduced frames and its full
+    // frame share one G-buffer (sized by the reduced target, which for an odd canvas is a little under a
+    // quarter of it, each reduced frame and the full one after it made the G-buffer anew: 2 ms a frame)
+    const t = this.gbuffer.ensure(gl, Math.max(this.targetWidth, this.canvas.width), Math.max(this.targetHeight, this.canvas.height));
     if (!t) {
       // the targets could not be made: forward from now on
       this.drawMesh(chosen, frame);

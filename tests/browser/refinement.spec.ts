@@ -22,6 +22,11 @@ test('a drag draws reduced frames when full ones are too slow, then one full fra
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   const x = box.x + 20, y = box.y + box.height - 30;
   const s0 = await stats(page);
+  const gbuffer = () => page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { gbufferCreations: number; stats: { deferredDraws: number }; canvas: HTMLCanvasElement } } } }).phongLab.view.renderer;
+    return { made: r.gbufferCreations, draws: r.stats.deferredDraws, width: r.canvas.width, height: r.canvas.height };
+  });
+  const g0 = await gbuffer();
   await page.mouse.move(x, y);
   await page.mouse.down();
   for (let i = 1; i <= 25; i++) await page.mouse.move(x + i * 6, y - i * 2);
@@ -32,6 +37,11 @@ test('a drag draws reduced frames when full ones are too slow, then one full fra
   const rested = await stats(page);
   expect(rested.frames, 'a full frame after the pause').toBeGreaterThan(during.frames);
   expect(rested.reducedFrames).toBe(during.reducedFrames);
+  // the reduced frames and the full one drew deferred into one G-buffer, made once for the page
+  // (sized by the reduced frames, each of them and the full frame after them made it anew)
+  const g1 = await gbuffer();
+  expect(g1.draws, 'the default scene draws deferred').toBeGreaterThan(g0.draws);
+  expect(g1.made, `G-buffers made by the page up to the end of the drag (canvas ${g1.width}×${g1.height})`).toBe(1);
   const whileHeld = await canvasDigest(page);
   await page.mouse.up();
   await settle(page);
