@@ -72,6 +72,11 @@ export class Overlay3D {
   private draft = document.createElementNS(SVG, 'svg');
   /** where each draggable handle is in this frame, in CSS pixels */
   private handleAt = new Map<'N' | 'L' | 'eye', [number, number]>();
+  /** what the drawn overlay was drawn from, and its arrows' length: a frame that changed none of it keeps the overlay */
+  private drawnFrom = '';
+  private drawnLength = 0;
+  /** how many times the overlay was built (tests: a frame that changed nothing it shows builds nothing) */
+  builds = 0;
 
   constructor(private svg: SVGSVGElement, private host: OverlayHost) {
     // one listener for every handle: the elements stay from frame to frame, their positions do not
@@ -98,11 +103,18 @@ export class Overlay3D {
     // the size once, from the view (no layout): every size read after the overlay's own changes
     // (clientHeight, clientWidth) made the browser lay the page out again, several times a frame
     const r = this.host.canvasSize();
+    const presenter = document.body.classList.contains('presenter');
+    // everything the overlay is drawn from: the material (k_d, n, the intensities, …) is not among it,
+    // so a slider held on one of them redraws the mesh but leaves the overlay as it is
+    const from = JSON.stringify([s.camera, s.observer, s.model, s.point, s.selectedLight, s.lang, s.render,
+      s.lights.map((l) => [l.position, l.enabled]), presenter, r.width, r.height, this.host.canvas.width,
+      this.host.canvas.height, this.host.renderer?.options.fovY, this.host.insetRect(r.width), this.host.compareDiff]);
+    if (from === this.drawnFrom) return this.drawnLength;
+    this.builds++;
     svg.replaceChildren(svgFrom('defs', markerDefs));
     this.handleAt.clear();
     const viewBox = `0 0 ${r.width} ${r.height}`;
     if (this.svg.getAttribute('viewBox') !== viewBox) this.svg.setAttribute('viewBox', viewBox);
-    const presenter = document.body.classList.contains('presenter');
     const labels = new LabelPlacer(r.width, r.height, presenter ? 26 : 17);
     const observer = !throughCamera(s.render);
     const proj = (p: ArrayLike<number>) => this.host.project(p, r);
@@ -163,6 +175,8 @@ export class Overlay3D {
     if (eyeAt) labels.place(svg, [t(s.lang, 'view3d.eyeLabel'), t(s.lang, 'view3d.eyeLabelShort')], 'eye-label', null, eyeAt);
     this.drawInsetFrame(s, r.width);
     patchChildren(this.svg, [...svg.childNodes]);
+    this.drawnFrom = from;
+    this.drawnLength = len;
     return len;
   }
 

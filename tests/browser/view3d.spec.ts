@@ -378,3 +378,35 @@ test('dragging a tip moves the overlay\'s own elements: the page keeps them from
   await settle(page);
   expect((await appState(page)).lights[0].position).not.toEqual(mid.lights[0].position);
 });
+
+test('a slider held on the material (n) draws the mesh anew but leaves the overlay untouched; moving the light does not', async ({ page }) => {
+  // the overlay shows vectors, the eye and the lights, none of which n changes: it was drawn again after every frame
+  await choosePreset(page, 'sphere');
+  await page.evaluate(() => {
+    const w = window as unknown as { overlayMutations: number };
+    w.overlayMutations = 0;
+    new MutationObserver((records) => { w.overlayMutations += records.length; })
+      .observe(document.querySelector('.view3d-overlay')!, { subtree: true, childList: true, attributes: true, characterData: true });
+  });
+  const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
+  const mutations = () => page.evaluate(() => (window as unknown as { overlayMutations: number }).overlayMutations);
+  const builds = () => page.evaluate(() => (window as unknown as { phongLab: { view: { overlayView: { builds: number } } } }).phongLab.view.overlayView.builds);
+  const b0 = await builds();
+  const f0 = await frames();
+  const n0 = (await appState(page)).material.n;
+  const slider = page.locator('#controls input[type="range"][data-param="n"]');
+  await slider.focus();
+  for (let i = 0; i < 8; i++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  expect((await appState(page)).material.n).toBeGreaterThan(n0);
+  expect((await frames()) - f0, 'the mesh was drawn with the new n').toBeGreaterThan(0);
+  expect(await mutations(), 'overlay changes while n was held').toBe(0);
+  expect(await builds(), 'overlay built while n was held').toBe(b0);
+  // a light moved by its number field moves its arrows: the overlay follows
+  const x = page.locator('#controls input[data-param="pos-0-value"]');
+  await x.fill('1.5');
+  await x.press('Enter');
+  await settle(page);
+  expect(await mutations(), 'overlay changes after the light moved').toBeGreaterThan(0);
+  expect(await builds()).toBeGreaterThan(b0);
+});
