@@ -15,7 +15,7 @@ import { renderTable } from './table';
 import { enabledIndex, presetState, sceneOf, Store, type AppState } from './state';
 import { View3D } from './view3d';
 import { Stepper } from './stepper';
-import { NormalLab } from './normal-lab';
+import type { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
 import { renderSettings } from './render-settings';
 import { symbolStyles } from './symbols';
@@ -40,7 +40,8 @@ export interface App {
   /** the float64 solution for the selected point, as last shown */
   solution: () => SolvedPoint | null;
   stepper: Stepper;
-  normalLab: NormalLab;
+  /** the normal lab, once its chunk has loaded (with the exercise, right after the first screen) */
+  normalLab: NormalLab | null;
   presenter: Presenter;
   /** the shader lab, once its code (CodeMirror and the grader) has loaded: on demand, not with the first screen */
   shaderLab: ShaderLab | null;
@@ -71,7 +72,7 @@ export function startApp(doc: Document): App {
   reportDamagedLink(opening, store, show);
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
-  const { view, lab, stepper, normalLab } = startViews(doc, store, show, interaction);
+  const { view, lab, stepper } = startViews(doc, store, show, interaction);
   const onDemand = new OnDemand(doc, store, show);
   const presenter = startPresenter(doc, store, stepper);
   bindPermalink(doc, store, show);
@@ -86,7 +87,6 @@ export function startApp(doc: Document): App {
     translatePage(doc, s, axesSelect);
     presetMenu.fill(s.lang);
     messages.apply(s.lang);
-    normalLab.render(s.lang);
     onDemand.apply(s.lang);
     presenter.apply(s.lang);
   };
@@ -109,9 +109,10 @@ export function startApp(doc: Document): App {
   });
   refresh();
   const app: App = {
-    store, view, lab, solution: () => live.solved, stepper, normalLab, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
+    store, view, lab, solution: () => live.solved, stepper, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
     get shaderLab() { return onDemand.shaderLab; },
     get exercise() { return onDemand.exercise; },
+    get normalLab() { return onDemand.normalLab; },
     offline: null, fileImport: null,
   };
   bindSceneFiles(doc, store, messages, view, (files) => { app.fileImport = files; });
@@ -160,8 +161,8 @@ function keepScene(store: Store, opening: Opening, messages: Messages): void {
   window.addEventListener('unhandledrejection', (e) => boundary(String(e.reason)));
 }
 
-/** The views that follow the state: the 3D view, the 2D lab, the controls, the stepper and the normal lab. */
-function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D; lab: Lab2D; stepper: Stepper; normalLab: NormalLab } {
+/** The views that follow the state: the 3D view, the 2D lab, the controls and the stepper. */
+function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D; lab: Lab2D; stepper: Stepper } {
   const $ = (id: string) => doc.getElementById(id)!;
   const view = new View3D($('view3d'), store, show);
   if (view.renderer) {
@@ -173,7 +174,7 @@ function startViews(doc: Document, store: Store, show: Messages['show'], interac
   new Controls($('controls'), store, show);
   new Controls($('model-controls'), store, show, [{ title: 'stepper.model', params: modelParams }]);
   new Controls($('normal-controls'), store, show, [{ title: 'normals.mode', params: normalModeParams }]);
-  return { view, lab, stepper: new Stepper($('stepper'), store), normalLab: new NormalLab($('normal-lab'), show) };
+  return { view, lab, stepper: new Stepper($('stepper'), store) };
 }
 
 /** The language toggle (remembered). The equation follows its column's width by itself (renderEquation). */

@@ -1,6 +1,6 @@
 /**
  * The panels that are not needed for the first screen, each a chunk of its
- * own: the exercise and the quiz (loaded right after the first screen), the
+ * own: the exercise, the quiz and the normal lab (loaded right after the first screen), the
  * numerics lesson (when first opened: it measures on the GPU) and the shader
  * lab (CodeMirror and the grader: when its panel comes near, when a link asks
  * for it, or when the page is idle).
@@ -8,6 +8,7 @@
 import type { ExercisePanel, QuizPanel } from './exercise-panel';
 import { t, type Language, type MessageKey, type MessageText } from './i18n';
 import type { MessageKind } from './messages';
+import type { NormalLab } from './normal-lab';
 import type { PrecisionLesson } from './precision';
 import type { ShaderLab } from './shader-lab';
 import type { Store } from './state';
@@ -17,6 +18,7 @@ type Show = (text: MessageText, kind: MessageKind) => void;
 export class OnDemand {
   exercise: ExercisePanel | null = null;
   quiz: QuizPanel | null = null;
+  normalLab: NormalLab | null = null;
   precision: PrecisionLesson | null = null;
   shaderLab: ShaderLab | null = null;
   private shaderLabLoading: Promise<ShaderLab> | null = null;
@@ -38,7 +40,11 @@ export class OnDemand {
 
   private loadExercise(): void {
     const store = this.store;
-    void import('./exercise-panel').then(({ ExercisePanel: Exercise, QuizPanel: Quiz }) => {
+    // both before either is shown: the exercise, once there, tells tests and the page that the panels are in
+    void Promise.all([import('./exercise-panel'), import('./normal-lab')]).then(([{ ExercisePanel: Exercise, QuizPanel: Quiz }, { NormalLab: Normals }]) => {
+      const normals = new Normals(this.$('normal-lab'), this.show);
+      normals.render(store.state.lang);
+      this.normalLab = normals;
       const ex = new Exercise(this.$('exercise'), store, this.show, () => store.update((d) => { d.task = ex.taskId; }));
       ex.taskId = store.state.task;
       ex.setTask(store.state.task);
@@ -96,6 +102,7 @@ export class OnDemand {
     this.exercise?.render(lang);
     this.precision?.setLanguage(lang);
     this.quiz?.render(lang);
+    this.normalLab?.render(lang);
     this.shaderLab?.render(lang);
   }
 }

@@ -138,8 +138,10 @@ test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab
   expect(entry, 'the entry script').toBeTruthy();
   const code = readFileSync(join(outDir, entry!));
   expect(gzipSync(code, { level: 9 }).length).toBeLessThanOrEqual(150 * 1024);
-  // CodeMirror is not in it (its editor class names are)
+  // CodeMirror is not in it (its editor class names are), nor the normal lab (a chunk loaded with the exercise)
   expect(code.toString('utf8')).not.toContain('cm-gutters');
+  expect(code.toString('utf8')).not.toContain('normal-figure');
+  expect(readdirSync(join(outDir, 'assets')).some((f) => f.startsWith('normal-lab') && f.endsWith('.js'))).toBe(true);
   const labChunk = readdirSync(join(outDir, 'assets')).find((f) => f.startsWith('shader-lab') && f.endsWith('.js'));
   expect(labChunk).toBeTruthy();
   // a cold page opened on a stage link loads the lab and compiles that stage
