@@ -23,6 +23,11 @@ export class LabelPlacer {
     this.taken.push({ x: x - radius, y: y - radius, width: 2 * radius, height: 2 * radius });
   }
 
+  /** Keeps a rectangle free of labels (the camera's inset). */
+  blockRect(box: Box): void {
+    this.taken.push({ ...box });
+  }
+
   /** Keeps the shaft of an arrow free of labels (sampled as small marks along the line). */
   blockLine(a: [number, number], b: [number, number], radius = 3): void {
     const n = Math.min(60, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / (2 * radius)));
@@ -122,9 +127,11 @@ export function fitCaption(texts: readonly string[], width: number, fontSize: nu
  * line from `from` (inside the view) towards `to` leaves the view shrunk by
  * `margin`, and the unit direction of that line. Null when `to` lies inside
  * the shrunk view (the mark itself is visible), coincides with `from` or is
- * not finite (no direction to point in).
+ * not finite (no direction to point in). A point that would fall on `avoid`
+ * (the camera's inset, with the margin around it) is moved back along the
+ * line to where the line enters it.
  */
-export function edgePoint(from: [number, number], to: [number, number], width: number, height: number, margin: number): { at: [number, number]; dir: [number, number] } | null {
+export function edgePoint(from: [number, number], to: [number, number], width: number, height: number, margin: number, avoid: Box | null = null): { at: [number, number]; dir: [number, number] } | null {
   const x0 = margin, y0 = margin, x1 = width - margin, y1 = height - margin;
   if (to[0] >= x0 && to[0] <= x1 && to[1] >= y0 && to[1] <= y1) return null;
   const dx = to[0] - from[0], dy = to[1] - from[1];
@@ -137,5 +144,20 @@ export function edgePoint(from: [number, number], to: [number, number], width: n
   if (dx < 0) t = Math.min(t, (x0 - fx) / dx);
   if (dy > 0) t = Math.min(t, (y1 - fy) / dy);
   if (dy < 0) t = Math.min(t, (y0 - fy) / dy);
-  return { at: [fx + dx * t, fy + dy * t], dir: [dx / len, dy / len] };
+  const at: [number, number] = [fx + dx * t, fy + dy * t];
+  // a point that would lie on `avoid` (the camera's inset) is pulled back to where the line enters it
+  if (avoid) {
+    const a = { x: avoid.x - margin, y: avoid.y - margin, width: avoid.width + 2 * margin, height: avoid.height + 2 * margin };
+    const inside = (p: [number, number]) => p[0] >= a.x && p[0] <= a.x + a.width && p[1] >= a.y && p[1] <= a.y + a.height;
+    if (inside(at) && !inside([fx, fy])) {
+      // the line's entry into the box: the largest of the slabs' entry parameters
+      let enter = 0;
+      for (const [d, p, lo, hi] of [[dx, fx, a.x, a.x + a.width], [dy, fy, a.y, a.y + a.height]] as const) {
+        if (d !== 0) enter = Math.max(enter, Math.min((lo - p) / d, (hi - p) / d));
+      }
+      at[0] = fx + dx * enter;
+      at[1] = fy + dy * enter;
+    }
+  }
+  return { at, dir: [dx / len, dy / len] };
 }

@@ -126,14 +126,20 @@ export class Overlay3D {
     const arrows = this.arrows(s, w, enabled, len);
     const p0 = proj(P);
     // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
+    // no label on the camera's inset: it is an image of its own, with its own caption
+    const inset = this.host.insetRect(r.width);
+    if (inset) labels.blockRect(inset);
     const eyeAt = observer ? this.drawEye(s, proj, len, P) : null;
     if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
     const gizmoAt = s.lights.map((l) => (s.render.gizmos && l.enabled ? proj(l.position) : null));
     for (const q of gizmoAt) if (q) labels.block(q[0], q[1], 8);
-    // a light outside the view is shown at the edge, in its direction from the view's centre
+    // a light or the eye outside the view is shown at the edge, in its direction from the view's centre
     const centre: [number, number] = [r.width / 2, r.height / 2];
-    const edgeAt = gizmoAt.map((q) => (q ? edgePoint(centre, q, r.width, r.height, EDGE_MARGIN) : null));
-    for (const e of edgeAt) if (e) labels.block(e.at[0] - e.dir[0] * 5, e.at[1] - e.dir[1] * 5, 8);
+    // (not on the camera's inset, nor so close to it that the arrowhead reaches into it)
+    const avoid = inset && { x: inset.x - 12, y: inset.y - 12, width: inset.width + 24, height: inset.height + 24 };
+    const edgeAt = gizmoAt.map((q) => (q ? edgePoint(centre, q, r.width, r.height, EDGE_MARGIN, avoid) : null));
+    const eyeEdge = eyeAt ? edgePoint(centre, eyeAt, r.width, r.height, EDGE_MARGIN, avoid) : null;
+    for (const e of [...edgeAt, eyeEdge]) if (e) labels.block(e.at[0] - e.dir[0] * 5, e.at[1] - e.dir[1] * 5, 8);
     if (p0) {
       labels.block(p0[0], p0[1], 9);
       const tips = arrows.map((a) => (a.dir[0] === 0 && a.dir[1] === 0 && a.dir[2] === 0 ? null : proj([P[0] + a.dir[0] * a.length, P[1] + a.dir[1] * a.length, P[2] + a.dir[2] * a.length])));
@@ -161,23 +167,38 @@ export class Overlay3D {
         let text: SVGTextElement;
         if (edge) {
           // an arrowhead at the edge points at the light, its number inside the view beside it
-          const [x, y] = edge.at, [ux, uy] = edge.dir;
-          const mark = document.createElementNS(SVG, 'polygon');
-          mark.setAttribute('points', [[x, y], [x - ux * 11 - uy * 6, y - uy * 11 + ux * 6], [x - ux * 11 + uy * 6, y - uy * 11 - ux * 6]].map((p) => p.join(',')).join(' '));
-          mark.setAttribute('class', `light-offscreen${selected}`);
-          mark.dataset.light = String(i);
-          svg.append(mark);
-          text = labels.place(svg, String(i + 1), `light-label offscreen${selected}`, [x + ux * 10, y + uy * 10], [x - ux * 11, y - uy * 11]);
+          this.drawEdgeMark(edge, `light-offscreen${selected}`).dataset.light = String(i);
+          text = this.placeAtEdge(labels, edge, String(i + 1), `light-label offscreen${selected}`);
         } else text = labels.place(svg, String(i + 1), `light-label${selected}`, null, q);
         text.setAttribute('data-light', String(i));
       });
     }
-    if (eyeAt) labels.place(svg, [t(s.lang, 'view3d.eyeLabel'), t(s.lang, 'view3d.eyeLabelShort')], 'eye-label', null, eyeAt);
+    const eyeTexts = [t(s.lang, 'view3d.eyeLabel'), t(s.lang, 'view3d.eyeLabelShort')];
+    if (eyeEdge) {
+      this.drawEdgeMark(eyeEdge, 'eye-offscreen sym-V');
+      this.placeAtEdge(labels, eyeEdge, eyeTexts, 'eye-label offscreen');
+    } else if (eyeAt) labels.place(svg, eyeTexts, 'eye-label', null, eyeAt);
     this.drawInsetFrame(s, r.width);
     patchChildren(this.svg, [...svg.childNodes]);
     this.drawnFrom = from;
     this.drawnLength = len;
     return len;
+  }
+
+  /** An arrowhead at the view's edge pointing at a mark outside it. */
+  private drawEdgeMark(edge: { at: [number, number]; dir: [number, number] }, cls: string): SVGPolygonElement {
+    const [x, y] = edge.at, [ux, uy] = edge.dir;
+    const mark = document.createElementNS(SVG, 'polygon');
+    mark.setAttribute('points', [[x, y], [x - ux * 11 - uy * 6, y - uy * 11 + ux * 6], [x - ux * 11 + uy * 6, y - uy * 11 - ux * 6]].map((p) => p.join(',')).join(' '));
+    mark.setAttribute('class', cls);
+    this.draft.append(mark);
+    return mark;
+  }
+
+  /** The label of a mark outside the view, inside it beside the arrowhead at its edge. */
+  private placeAtEdge(labels: LabelPlacer, edge: { at: [number, number]; dir: [number, number] }, text: string | readonly string[], cls: string): SVGTextElement {
+    const [x, y] = edge.at, [ux, uy] = edge.dir;
+    return labels.place(this.draft, text, cls, [x + ux * 10, y + uy * 10], [x - ux * 11, y - uy * 11]);
   }
 
   /** N, V, then L_i and R_i of every enabled light (and H of the selected one in Blinn-Phong), with their drawn lengths. */

@@ -14,6 +14,7 @@ interface Drawn {
   arrows: Array<{ name: string; length: number; tip: [number, number] }>;
   labels: Array<{ text: string; box: { x: number; y: number; width: number; height: number }; fontSize: number }>;
   point: [number, number] | null;
+  inset: { x: number; y: number; width: number; height: number } | null;
 }
 
 async function drawn(page: Page): Promise<Drawn> {
@@ -29,7 +30,9 @@ async function drawn(page: Page): Promise<Drawn> {
       return { text: t.textContent ?? '', box: { x: r.left - origin.left, y: r.top - origin.top, width: r.width, height: r.height }, fontSize: parseFloat(getComputedStyle(t).fontSize) };
     });
     const dot = svg.querySelector('.picked-point');
-    return { arrows, labels, point: dot ? [Number(dot.getAttribute('cx')), Number(dot.getAttribute('cy'))] : null };
+    const frame = svg.querySelector('.inset-frame')?.getBoundingClientRect();
+    const inset = frame ? { x: frame.left - origin.left, y: frame.top - origin.top, width: frame.width, height: frame.height } : null;
+    return { arrows, labels, point: dot ? [Number(dot.getAttribute('cx')), Number(dot.getAttribute('cy'))] : null, inset };
   });
 }
 
@@ -55,6 +58,7 @@ for (const [width, height] of sizes) {
       for (const a of d.arrows) expect(a.length, `${name}: arrow ${a.name} is long enough to read`).toBeGreaterThan(24);
       for (const l of d.labels) expect(l.fontSize, `${name}: label ${l.text}`).toBeGreaterThanOrEqual(16);
       for (let i = 0; i < d.labels.length; i++) {
+        if (d.inset) expect(overlap(d.labels[i].box, d.inset), `${name}: label "${d.labels[i].text}" lies on the camera's inset`).toBe(false);
         for (let j = i + 1; j < d.labels.length; j++) {
           expect(overlap(d.labels[i].box, d.labels[j].box), `${name}: labels "${d.labels[i].text}" and "${d.labels[j].text}" overlap`).toBe(false);
         }
@@ -215,4 +219,49 @@ test('off screen the 3D view is not drawn during a drag elsewhere, even when the
   await settle(page);
   const pending = await page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { pending: boolean } } } }).phongLab.view.renderer.pending);
   expect(pending).toBe(false);
+});
+
+test('zoomed in until the scene\'s eye leaves the view, an arrowhead at the edge points at it, its label inside the view', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const overlay = () => page.evaluate(() => {
+    const svg = document.querySelector<SVGSVGElement>('.view3d-overlay')!;
+    const vb = svg.viewBox.baseVal;
+    const mark = svg.querySelector<SVGPolygonElement>('.eye-offscreen');
+    const label = svg.querySelector<SVGTextElement>('.eye-label');
+    const lb = label?.getBBox();
+    const f = svg.querySelector<SVGRectElement>('.inset-frame')?.getBBox();
+    return {
+      inset: f ? [f.x, f.y, f.x + f.width, f.y + f.height] : null,
+      view: [vb.width, vb.height],
+      mark: mark ? mark.getAttribute('points')!.split(' ').map((p) => p.split(',').map(Number)) : null,
+      label: label && lb ? { text: label.textContent, box: [lb.x, lb.y, lb.x + lb.width, lb.y + lb.height] } : null,
+    };
+  });
+  const before = await overlay();
+  expect(before.mark, 'the eye is in view at first: no edge mark').toBeNull();
+  expect(before.label?.text).toBe('Kamera (Auge)');
+  const b = (await page.locator('.view3d-canvas').boundingBox())!;
+  await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+  for (let i = 0; i < 20 && !(await overlay()).mark; i++) {
+    await page.mouse.wheel(0, -240);
+    await settle(page);
+  }
+  const after = await overlay();
+  expect(after.mark, 'an arrowhead for the eye at the edge').not.toBeNull();
+  const [w, h] = after.view;
+  for (const [x, y] of after.mark!) {
+    expect(x).toBeGreaterThanOrEqual(0);
+    expect(x).toBeLessThanOrEqual(w);
+    expect(y).toBeGreaterThanOrEqual(0);
+    expect(y).toBeLessThanOrEqual(h);
+  }
+  // neither the arrowhead nor the label lies on the camera's inset
+  const [ix0, iy0, ix1, iy1] = after.inset!;
+  const tip = after.mark![0];
+  expect(tip[0] > ix0 && tip[0] < ix1 && tip[1] > iy0 && tip[1] < iy1, `eye mark ${tip.map(Math.round)} on the inset`).toBe(false);
+  expect(after.label?.text).toMatch(/Auge/);
+  const [x0, y0, x1, y1] = after.label!.box;
+  expect(x0 >= -0.5 && y0 >= -0.5 && x1 <= w + 0.5 && y1 <= h + 0.5, `eye label ${after.label!.box.map(Math.round)} inside ${w}×${h}`).toBe(true);
+  expect(x0 < ix1 && ix0 < x1 && y0 < iy1 && iy0 < y1, `eye label ${after.label!.box.map(Math.round)} on the inset`).toBe(false);
 });

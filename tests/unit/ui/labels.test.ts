@@ -124,6 +124,21 @@ describe('edgePoint', () => {
     expect(c.at[1]).toBeCloseTo(50 - 46 / 2);
     expect(c.dir[0] * (c.at[1] - 50) - c.dir[1] * (c.at[0] - 50)).toBeCloseTo(0);
   });
+  it('moves a point that would fall on the inset back to where its line enters the inset', () => {
+    const inset = { x: 60, y: 60, width: 40, height: 40 };
+    const e = edgePoint([50, 50], [300, 300], 100, 100, 4, inset)!;
+    // the diagonal enters the inset, grown by the margin, at (56, 56)
+    expect(e.at[0]).toBeCloseTo(56);
+    expect(e.at[1]).toBeCloseTo(56);
+    expect(e.dir[0]).toBeCloseTo(Math.SQRT1_2);
+    // also from the strip between the inset and the view's edge (the inset reaches to 2 px of it)
+    const low = { x: 60, y: 60, width: 38, height: 38 };
+    const s = edgePoint([50, 50], [150, 500], 100, 100, 4, low)!;
+    expect(s.at[0]).toBeCloseTo(56);
+    expect(s.at[1]).toBeCloseTo(77);
+    // a line that misses the inset keeps its point on the edge
+    expect(edgePoint([50, 50], [-300, 50], 100, 100, 4, inset)!.at).toEqual([4, 50]);
+  });
   it('stays inside the view for any far mark, and is never NaN', () => {
     for (const to of [[1e30, 3], [-1e30, -1e30], [50, 1e300]] as Array<[number, number]>) {
       const e = edgePoint([50, 50], to, 100, 100, 4);
