@@ -137,8 +137,15 @@ export class Overlay3D {
     const centre: [number, number] = [r.width / 2, r.height / 2];
     // (not on the camera's inset, nor so close to it that the arrowhead reaches into it)
     const avoid = inset && { x: inset.x - 12, y: inset.y - 12, width: inset.width + 24, height: inset.height + 24 };
-    const edgeAt = gizmoAt.map((q) => (q ? edgePoint(centre, q, r.width, r.height, EDGE_MARGIN, avoid) : null));
-    const eyeEdge = eyeAt ? edgePoint(centre, eyeAt, r.width, r.height, EDGE_MARGIN, avoid) : null;
+    // a mark behind the viewpoint has no projection: its arrowhead points the way to turn towards it
+    const view = viewMatrix(mat4Identity(), this.host.displayCamera(s));
+    const behind = (world: ArrayLike<number>) => {
+      const c = transformPoint([0, 0, 0], view, [world[0], world[1], world[2]]);
+      const l = Math.hypot(c[0], c[1]);
+      return l > 0 && Number.isFinite(l) ? edgePoint(centre, [centre[0] + (c[0] / l) * 1e4, centre[1] - (c[1] / l) * 1e4], r.width, r.height, EDGE_MARGIN, avoid) : null;
+    };
+    const edgeAt = gizmoAt.map((q, i) => (q ? edgePoint(centre, q, r.width, r.height, EDGE_MARGIN, avoid) : s.render.gizmos && s.lights[i].enabled ? behind(s.lights[i].position) : null));
+    const eyeEdge = eyeAt ? edgePoint(centre, eyeAt, r.width, r.height, EDGE_MARGIN, avoid) : observer ? behind(s.camera.eye) : null;
     for (const e of [...edgeAt, eyeEdge]) if (e) labels.block(e.at[0] - e.dir[0] * 5, e.at[1] - e.dir[1] * 5, 8);
     if (p0) {
       labels.block(p0[0], p0[1], 9);
@@ -161,15 +168,15 @@ export class Overlay3D {
     // light labels beside the gizmos (numbers, so colour is not the only cue)
     if (s.render.gizmos) {
       gizmoAt.forEach((q, i) => {
-        if (!q) return;
-        const selected = i === s.selectedLight ? ' selected' : '';
         const edge = edgeAt[i];
+        if (!q && !edge) return;
+        const selected = i === s.selectedLight ? ' selected' : '';
         let text: SVGTextElement;
         if (edge) {
           // an arrowhead at the edge points at the light, its number inside the view beside it
           this.drawEdgeMark(edge, `light-offscreen${selected}`).dataset.light = String(i);
           text = this.placeAtEdge(labels, edge, String(i + 1), `light-label offscreen${selected}`);
-        } else text = labels.place(svg, String(i + 1), `light-label${selected}`, null, q);
+        } else text = labels.place(svg, String(i + 1), `light-label${selected}`, null, q!);
         text.setAttribute('data-light', String(i));
       });
     }

@@ -265,3 +265,43 @@ test('zoomed in until the scene\'s eye leaves the view, an arrowhead at the edge
   expect(x0 >= -0.5 && y0 >= -0.5 && x1 <= w + 0.5 && y1 <= h + 0.5, `eye label ${after.label!.box.map(Math.round)} inside ${w}×${h}`).toBe(true);
   expect(x0 < ix1 && ix0 < x1 && y0 < iy1 && iy0 < y1, `eye label ${after.label!.box.map(Math.round)} on the inset`).toBe(false);
 });
+
+test('the scene\'s eye behind the observer is shown by an arrowhead at the edge, pointing the way to turn', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  // the observer halfway between the point and the scene's eye, a little aside, looking at the point:
+  // the eye is behind it, so it has no projection
+  await page.evaluate(() => {
+    type Cam = { eye: number[]; target: number[]; up: number[] };
+    const store = (window as unknown as { phongLab: { store: { update(f: (d: { camera: Cam; observer: Cam }) => void): void } } }).phongLab.store;
+    store.update((d) => {
+      const t = d.camera.target, e = d.camera.eye;
+      d.observer = { eye: [0, 1, 2].map((k) => t[k] + 0.5 * (e[k] - t[k]) + [0.4, 0.25, 0][k]), target: [...t], up: [...d.camera.up] };
+    });
+  });
+  await settle(page);
+  const d = await page.evaluate(() => {
+    const svg = document.querySelector<SVGSVGElement>('.view3d-overlay')!;
+    const mark = svg.querySelector<SVGPolygonElement>('.eye-offscreen');
+    const label = svg.querySelector<SVGTextElement>('.eye-label');
+    const b = label?.getBBox();
+    return {
+      view: [svg.viewBox.baseVal.width, svg.viewBox.baseVal.height],
+      handle: svg.querySelector('.eye-handle') !== null,
+      mark: mark ? mark.getAttribute('points')!.split(' ').map((p) => p.split(',').map(Number)) : null,
+      label: b ? [b.x, b.y, b.x + b.width, b.y + b.height] : null,
+    };
+  });
+  expect(d.handle, 'the eye itself is not drawn: it is behind the observer').toBe(false);
+  expect(d.mark, 'an arrowhead for the eye').not.toBeNull();
+  const [w, h] = d.view;
+  for (const [x, y] of d.mark!) expect(x >= 0 && x <= w && y >= 0 && y <= h, `mark corner ${x},${y} inside ${w}×${h}`).toBe(true);
+  // the observer was moved to +x and +y of the line to the eye (the default camera looks along −z, so that is right
+  // and up in the observer's view): the eye lies behind, to the left and below
+  const tip = d.mark![0];
+  expect(tip[0]).toBeLessThan(w / 2);
+  expect(tip[1]).toBeGreaterThan(h / 2);
+  expect(d.label).not.toBeNull();
+  const [x0, y0, x1, y1] = d.label!;
+  expect(x0 >= -0.5 && y0 >= -0.5 && x1 <= w + 0.5 && y1 <= h + 0.5).toBe(true);
+});
