@@ -104,11 +104,12 @@ export class Overlay3D {
     // (clientHeight, clientWidth) made the browser lay the page out again, several times a frame
     const r = this.host.canvasSize();
     const presenter = document.body.classList.contains('presenter');
+    const inset = this.host.insetRect(r.width);
     // everything the overlay is drawn from: the material (k_d, n, the intensities, …) is not among it,
     // so a slider held on one of them redraws the mesh but leaves the overlay as it is
     const from = JSON.stringify([s.camera, s.observer, s.model, s.point, s.selectedLight, s.lang, s.render,
       s.lights.map((l) => [l.position, l.enabled]), presenter, r.width, r.height, this.host.canvas.width,
-      this.host.canvas.height, this.host.renderer?.options.fovY, this.host.insetRect(r.width), this.host.compareDiff]);
+      this.host.canvas.height, this.host.renderer?.options.fovY, inset, this.host.compareDiff]);
     if (from === this.drawnFrom) return this.drawnLength;
     this.builds++;
     svg.replaceChildren(svgFrom('defs', markerDefs));
@@ -127,7 +128,6 @@ export class Overlay3D {
     const p0 = proj(P);
     // every mark is blocked before any label is placed: the eye, the light gizmos, arrowheads and shafts
     // no label on the camera's inset: it is an image of its own, with its own caption
-    const inset = this.host.insetRect(r.width);
     if (inset) labels.blockRect(inset);
     const eyeAt = observer ? this.drawEye(s, proj, len, P) : null;
     if (eyeAt) labels.block(eyeAt[0], eyeAt[1], 15);
@@ -185,7 +185,7 @@ export class Overlay3D {
       this.drawEdgeMark(eyeEdge, 'eye-offscreen sym-V');
       this.placeAtEdge(labels, eyeEdge, eyeTexts, 'eye-label offscreen');
     } else if (eyeAt) labels.place(svg, eyeTexts, 'eye-label', null, eyeAt);
-    this.drawInsetFrame(s, r.width);
+    if (inset) this.drawInsetFrame(s, inset, presenter);
     patchChildren(this.svg, [...svg.childNodes]);
     this.drawnFrom = from;
     this.drawnLength = len;
@@ -296,29 +296,25 @@ export class Overlay3D {
   }
 
   /** The frame and caption of the camera's own image, inset in the lower right. */
-  private drawInsetFrame(s: AppState, cssWidth: number): void {
+  private drawInsetFrame(s: AppState, inset: { x: number; y: number; width: number; height: number }, presenter: boolean): void {
     const svg = this.draft;
-    const inset = this.host.insetRect(cssWidth);
-    if (inset) {
-      const frame = document.createElementNS(SVG, 'rect');
-      frame.setAttribute('x', String(inset.x));
-      frame.setAttribute('y', String(inset.y));
-      frame.setAttribute('width', String(inset.width));
-      frame.setAttribute('height', String(inset.height));
-      frame.classList.add('inset-frame');
-      svg.append(frame);
-      const presenter = document.body.classList.contains('presenter');
-      const fit = fitCaption([t(s.lang, 'view3d.insetLabel'), t(s.lang, 'view3d.insetLabelShort')], inset.width - 2 * INSET_CAPTION_MARGIN, presenter ? 22 : 13);
-      if (fit) {
-        const caption = document.createElementNS(SVG, 'text');
-        caption.setAttribute('x', String(inset.x + INSET_CAPTION_MARGIN));
-        caption.setAttribute('y', String(inset.y + fit.fontSize * 1.2));
-        caption.classList.add('inset-label');
-        // inline, like the arrow labels: the size the caption was fitted at is the size drawn
-        caption.style.fontSize = `${fit.fontSize}px`;
-        caption.textContent = fit.text;
-        svg.append(caption);
-      }
+    const frame = document.createElementNS(SVG, 'rect');
+    frame.setAttribute('x', String(inset.x));
+    frame.setAttribute('y', String(inset.y));
+    frame.setAttribute('width', String(inset.width));
+    frame.setAttribute('height', String(inset.height));
+    frame.classList.add('inset-frame');
+    svg.append(frame);
+    const fit = fitCaption([t(s.lang, 'view3d.insetLabel'), t(s.lang, 'view3d.insetLabelShort')], inset.width - 2 * INSET_CAPTION_MARGIN, presenter ? 22 : 13);
+    if (fit) {
+      const caption = document.createElementNS(SVG, 'text');
+      caption.setAttribute('x', String(inset.x + INSET_CAPTION_MARGIN));
+      caption.setAttribute('y', String(inset.y + fit.fontSize * 1.2));
+      caption.classList.add('inset-label');
+      // inline, like the arrow labels: the size the caption was fitted at is the size drawn
+      caption.style.fontSize = `${fit.fontSize}px`;
+      caption.textContent = fit.text;
+      svg.append(caption);
     }
   }
 
