@@ -21,7 +21,7 @@ import type { ViewCamera } from '../scene/observer';
 import { drawGeometry, MeshBuffers } from './geometry';
 import { ProgramCache, type Program } from './program';
 import { fitsFloat32 } from './conditioning';
-import type { Defines } from './shader-source';
+import { definesKey, type Defines } from './shader-source';
 import { cameraFrame, eyeOutside, insetRectangle, mirrors, observerFrame, sphereScreenBounds, type Frame, type MeshSphere } from './frame';
 import { uploadMeshUniforms, type GpuInputs } from './mesh-uniforms';
 import { drawGizmos, drawHedgehog } from './overlays';
@@ -96,8 +96,6 @@ export class Renderer {
   private showInset = true;
   /** the lighting uniforms of the last mesh drawn (GBuffer.inputs) */
   private uploaded: GpuInputs | null = null;
-  /** whether this frame is drawn reduced, and the size of what it draws into (the canvas, or the reduced target) */
-  private reducedNow = false;
   /** the framebuffer this frame draws into, while a frame of the view is drawn (undefined otherwise: read-backs draw forward) */
   private frameTarget: WebGLFramebuffer | null | undefined = undefined;
   /** the deferred lighting's G-buffer, and the geometry its lighting pass runs over (made with the mesh) */
@@ -122,10 +120,17 @@ export class Renderer {
       gl,
       get programs() { return renderer.programs; },
       get contextGone() { return renderer.contextGone; },
-      warmed: (wasNeeded) => {
+      warmed: (wasNeeded, defines) => {
         this.stats.warmups++;
+        if (!wasNeeded) return;
+        const last = this.lastVariant;
         // the frame drawn with the generic program can now use the specialised one
-        if (wasNeeded && this.lastVariant?.generic && this.options.program === 'auto') this.requestDraw();
+        if (last?.generic && this.options.program === 'auto') this.requestDraw();
+        // the frame drawn in one pass can now be drawn deferred (the same pixels): drawn now, while the
+        // page is idle, because a driver may build the pass's pipeline only at its first real draw (the
+        // warm-up's 1×1 draw does not match the canvas's state; SwiftShader: about 250 ms), which
+        // would otherwise fall into the first frame of the student's next drag
+        else if (last && !last.deferred && last.lightCount >= deferredMinLights && definesKey(defines) === definesKey(deferredVariant(last.defines, this.options) ?? {})) this.requestDraw();
       },
     });
     const lostHandler = (e: Event) => {
@@ -221,12 +226,11 @@ export class Renderer {
     this.targetHeight = Math.max(1, Math.floor(this.canvas.height / k));
     const lowRes = reduced ? this.refinement.target(gl, this.targetWidth, this.targetHeight) : null;
     gl.bindFramebuffer(gl.FRAMEBUFFER, lowRes ? lowRes.fbo : null);
-    this.reducedNow = reduced;
     this.frameTarget = lowRes ? lowRes.fbo : null;
+    let chosen: Chosen | null = null;
     try {
-      this.drawScene(this.frameTarget);
+      chosen = this.drawScene(this.frameTarget, !lowRes);
     } finally {
-      this.reducedNow = false;
       this.frameTarget = undefined;
     }
     if (lowRes) {
@@ -239,6 +243,18 @@ export class Renderer {
       this.refinement.scheduleFull();
       this.targetWidth = this.canvas.width;
       this.targetHeight = this.canvas.height;
+      // the inset at full resolution over it, from the kept copy while the scene's camera and the scene
+      // stay (an orbit): a frame's cost here is per mesh draw, not per pixel, and a reduced inset would
+      // cost a second mesh draw in every reduced frame where the full frames copy it
+      if (chosen) {
+        this.frameTarget = null;
+        try {
+          this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
+          this.drawInset(chosen, null);
+        } finally {
+          this.frameTarget = undefined;
+        }
+      }
     }
     requestAnimationFrame(() => {
       this.stats.lastFrameMs = performance.now() - started;
@@ -248,8 +264,11 @@ export class Renderer {
     });
   }
 
-  /** Everything of one frame, into `target` (bound, targetWidth × targetHeight). */
-  private drawScene(target: WebGLFramebuffer | null): void {
+  /**
+   * Everything of one frame, into `target` (bound, targetWidth × targetHeight), the inset only `withInset`;
+   * the program it drew with, null where it drew no mesh.
+   */
+  private drawScene(target: WebGLFramebuffer | null, withInset: boolean): Chosen | null {
     const gl = this.gl;
     const chosen = this.chooseProgram(false);
     this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
@@ -266,11 +285,12 @@ export class Renderer {
       // in pixels of the target: a reduced frame draws them smaller, so they are scaled up to the same size
       const gizmoPx = 14 * Math.min(2, window.devicePixelRatio || 1) * (this.targetWidth / this.canvas.width);
       if (this.options.gizmos) drawGizmos(gl, this.programs, frame, this.scene.lights, gizmoPx);
-      this.drawInset(chosen, target);
+      if (withInset) this.drawInset(chosen, target);
       if (chosen.generic) this.stats.genericFrames++;
     }
     this.stats.frames++;
     this.onFrame?.();
+    return this.outOfRange ? null : chosen;
   }
 
   /**
@@ -302,8 +322,7 @@ export class Renderer {
     const gl = this.gl;
     const inset = this.insetRect(this.targetWidth, this.targetHeight);
     if (!inset) return;
-    // reduced frames neither use nor keep the copy
-    const key = this.reducedNow ? '' : `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
+    const key = `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
     if (this.insetImage.restore(gl, key, inset, target)) return;
     this.setScissor(inset);
     this.setViewport(inset);

@@ -129,7 +129,7 @@ export interface WarmHost {
   /** the context is lost or being lost: nothing is compiled or drawn */
   readonly contextGone: boolean;
   /** a variant finished warming; `wasNeeded` when it was not warm before */
-  warmed(wasNeeded: boolean): void;
+  warmed(wasNeeded: boolean, defines: Defines): void;
 }
 
 /**
@@ -257,6 +257,6 @@ export class VariantWarmer {
     const key = definesKey(defines);
     const wasNeeded = !this.warmed.has(key);
     this.warmed.add(key);
-    this.host.warmed(wasNeeded);
+    this.host.warmed(wasNeeded, defines);
   }
 }

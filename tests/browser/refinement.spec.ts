@@ -85,6 +85,7 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
       r.refinement.refineDelayMs = 2000;
     }, budget);
     const before = (await stats(page)).reducedFrames;
+    const reuses0 = await page.evaluate(() => (window as unknown as Win).phongLab.view.renderer.insetReuses);
     await page.mouse.move(box.x + 20, box.y + box.height - 30);
     await page.mouse.down();
     for (let i = 1; i <= 12; i++) await page.mouse.move(box.x + 20 + i * 5, box.y + box.height - 30);
@@ -95,15 +96,26 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
     }))));
     await page.mouse.up();
     await settle(page);
-    // against the full frame of the same state after the drag: how many pixels differ
-    const differing = await page.evaluate(() => {
+    const reusesDuring = (await page.evaluate(() => (window as unknown as Win).phongLab.view.renderer.insetReuses)) - reuses0;
+    // against the full frame of the same state after the drag: how many pixels differ, in all and in the camera's inset
+    const { differing, insetPixels, insetDiffering } = await page.evaluate(() => {
       const mid = (window as unknown as { __mid: Uint8Array }).__mid;
-      const now = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array } } } }).phongLab.view.renderer.readCanvas();
-      let n = 0;
-      for (let i = 0; i < now.length; i += 4) if (now[i] !== mid[i] || now[i + 1] !== mid[i + 1] || now[i + 2] !== mid[i + 2]) n++;
-      return n;
+      const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement; insetRect(): { x: number; y: number; width: number; height: number } | null } } } }).phongLab.view.renderer;
+      const now = r.readCanvas();
+      const w = r.canvas.width, inset = r.insetRect()!;
+      let n = 0, inInset = 0, insetN = 0;
+      for (let i = 0; i < now.length; i += 4) {
+        const x = (i / 4) % w, y = Math.floor(i / 4 / w);
+        const inside = x >= inset.x && x < inset.x + inset.width && y >= inset.y && y < inset.y + inset.height;
+        if (inside) inInset++;
+        if (now[i] !== mid[i] || now[i + 1] !== mid[i + 1] || now[i + 2] !== mid[i + 2]) {
+          n++;
+          if (inside) insetN++;
+        }
+      }
+      return { differing: n, insetPixels: inInset, insetDiffering: insetN };
     });
-    return { reduced: (await stats(page)).reducedFrames - before, differing };
+    return { reduced: (await stats(page)).reducedFrames - before, differing, insetPixels, insetDiffering, reusesDuring };
   };
   const never = await drag(1e9);
   expect(never.reduced, 'full frames under the budget: none reduced').toBe(0);
@@ -112,6 +124,11 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   expect(always.reduced).toBeGreaterThan(0);
   // edges and the highlight at half resolution: a visible share of the pixels changes when the full frame comes
   expect(always.differing, 'the reduced frame differs from the full one').toBeGreaterThan(500);
+  // but not in the camera's inset: a reduced frame puts it over the upscaled view at full resolution, from the
+  // copy kept by the full frames while an orbit leaves the scene's camera where it is (no second mesh draw)
+  expect(always.insetPixels, 'the default scene shows the inset').toBeGreaterThan(5000);
+  expect(always.insetDiffering, 'inset pixels of the reduced frame that differ from the full frame').toBe(0);
+  expect(always.reusesDuring, 'reduced frames that copied the inset').toBeGreaterThanOrEqual(always.reduced);
 });
 
 test('an orbit drag reuses the camera inset instead of drawing the mesh again, and its pixels are those of a fresh draw', async ({ page }) => {

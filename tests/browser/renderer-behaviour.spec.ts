@@ -191,15 +191,31 @@ test.describe('renderer behaviour', () => {
         const v = renderer.lastVariant;
         return { lights: v.defines.NUM_LIGHTS, deferred: v.deferred, generic: v.generic };
       };
-      return [await frame(0), await frame(2), await frame(2), await frame(3), await frame(3)];
+      const frames = [await frame(0), await frame(2), await frame(2), await frame(3)];
+      // no input after that: once the deferred pass of three lights is warm, the renderer draws the frame again
+      // with it by itself (the same pixels), while the page is idle, rather than in the first frame of a drag
+      const drawn: boolean[] = [];
+      (renderer as unknown as { onFrame: () => void }).onFrame = () => drawn.push(renderer.lastVariant.deferred);
+      await idle();
+      const v = renderer.lastVariant;
+      frames.push({ lights: v.defines.NUM_LIGHTS, deferred: v.deferred, generic: v.generic });
+      // and then nothing more
+      const settled = drawn.length;
+      await new Promise((res) => setTimeout(res, 500));
+      return { frames, drawn, later: drawn.length - settled };
     });
-    expect(r).toEqual([
+    // (the frame setScene asked for may come before the deferred pass is warm: one frame in one pass first)
+    expect(r.drawn.filter((d) => d), 'frames drawn deferred by the renderer itself, without a draw asked for').toEqual([true]);
+    expect(r.drawn.at(-1)).toBe(true);
+    expect(r.later, 'frames once idle').toBe(0);
+    expect(r.frames).toEqual([
       { lights: 0, deferred: false, generic: false },
       // two lights are no neighbour of none: the generic program, deferred (its pass covers every light count)
       { lights: undefined, deferred: true, generic: true },
       { lights: 2, deferred: true, generic: false },
       // three are: their one-pass variant was warmed, their deferred pass warms after this frame (the same pixels)
       { lights: 3, deferred: false, generic: false },
+      // and is then drawn without being asked
       { lights: 3, deferred: true, generic: false },
     ]);
   });
