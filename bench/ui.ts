@@ -14,6 +14,8 @@
  * tests run; WebGL is SwiftShader in both).
  * Writes bench/results/ui.json and the "Interaction" section of docs/performance.md
  * (bench/ui-report.ts; `--report-only` writes the section again from ui.json without measuring).
+ * `--scene teapot` and `--interaction "light drag"` (comma lists) measure only those cells and print
+ * them without writing anything.
  */
 import { chromium, type Page } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
@@ -54,8 +56,12 @@ function serve(dir: string): Promise<{ server: Server; url: string }> {
 
 interface Sample { frames: number[]; longest: number; scriptPerFrame: number }
 
-const scenes = [['default', 'sphere'], ['teapot', 'shinyThree'], ['five lights', 'fiveLights']] as const;
-const interactions = interactionNames;
+const allScenes = [['default', 'sphere'], ['teapot', 'shinyThree'], ['five lights', 'fiveLights']] as const;
+/** `--scene teapot,default` and `--interaction "light drag"`: a first look at some cells; writes no report */
+const sceneFilter = arg('--scene')?.split(','), interactionFilter = arg('--interaction')?.split(',');
+const scenes = allScenes.filter(([name]) => !sceneFilter || sceneFilter.includes(name));
+const interactions = interactionNames.filter((what) => !interactionFilter || interactionFilter.includes(what));
+if (!scenes.length || !interactions.length) throw new Error(`--scene takes ${allScenes.map(([n]) => n).join(', ')}; --interaction takes ${interactionNames.join(', ')}`);
 type Interaction = (typeof interactions)[number];
 
 async function settle(page: Page): Promise<void> {
@@ -67,6 +73,13 @@ async function settle(page: Page): Promise<void> {
   // the shader lab loads and compiles when the page is idle: not inside a measured interaction
   await page.locator('.lab-editor .cm-editor').waitFor({ timeout: 60_000 });
   await page.waitForTimeout(300);
+  // and the GPU has done what it was given: the warm-up's last draws (on SwiftShader the pipeline of a
+  // program is built at its first draw, 50-250 ms after the page counts as idle) would otherwise be
+  // waited for by the interaction's first frame (measured on 2026-12-22: 75-230 ms left after the wait above)
+  await page.evaluate(() => {
+    const gl = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext } | null } } }).phongLab.view.renderer?.gl;
+    gl?.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  });
 }
 
 /** Runs one interaction; returns false where the build has nothing to interact with (an older build without the eye handle). */
@@ -294,6 +307,10 @@ for (const [wi, w] of browsers.entries()) {
     const all = floors[wi][what].flat(), perRound = floors[wi][what].map((f) => quantile(f, 0.5));
     summary[`floor ${what}${w.name}`] = { p50: quantile(all, 0.5), p95: quantile(all, 0.95), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
   }
+}
+if (sceneFilter || interactionFilter) {
+  console.log(JSON.stringify(summary, null, 1));
+  process.exit(0);
 }
 mkdirSync(join(root, 'bench/results'), { recursive: true });
 const data: UiResults = { date: new Date().toISOString(), rounds, builds: variants.map((b) => b.name), summary, options: { baseline: baselineRev, software } };
