@@ -14,7 +14,7 @@ import { Lab2D } from './lab2d';
 import { renderTable } from './table';
 import { enabledIndex, presetState, sceneOf, Store, type AppState } from './state';
 import { View3D } from './view3d';
-import { Stepper } from './stepper';
+import type { Stepper } from './stepper';
 import type { NormalLab } from './normal-lab';
 import { modelParams, normalModeParams } from './params';
 import { renderSettings } from './render-settings';
@@ -39,7 +39,8 @@ export interface App {
   lab: Lab2D;
   /** the float64 solution for the selected point, as last shown */
   solution: () => SolvedPoint | null;
-  stepper: Stepper;
+  /** the implementation stepper: a chunk loaded with the exercise, right after the first screen */
+  readonly stepper: Stepper | null;
   /** the normal lab, once its chunk has loaded (with the exercise, right after the first screen) */
   normalLab: NormalLab | null;
   presenter: Presenter;
@@ -72,9 +73,13 @@ export function startApp(doc: Document): App {
   reportDamagedLink(opening, store, show);
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
-  const { view, lab, stepper } = startViews(doc, store, show, interaction);
-  const onDemand = new OnDemand(doc, store, show);
-  const presenter = startPresenter(doc, store, stepper);
+  const { view, lab } = startViews(doc, store, show, interaction);
+  const presenter = startPresenter(doc, store);
+  // PageDown walks the stepper's eight steps before presenter mode moves on; its numbers follow the selected point like the other panels
+  const onDemand = new OnDemand(doc, store, show, (stepper) => {
+    presenter.subSteps.implementation = stepper;
+    live.addStepper($('stepper'), stepper);
+  });
   bindPermalink(doc, store, show);
   const axesSelect = $('axes') as HTMLSelectElement;
   axesSelect.addEventListener('change', () => store.update((d) => { d.render.axes = axesSelect.value as AppState['render']['axes']; }));
@@ -91,7 +96,7 @@ export function startApp(doc: Document): App {
     presenter.apply(s.lang);
   };
   bindLanguage(doc, store);
-  const live = new LiveNumbers(doc, lab, stepper, interaction);
+  const live = new LiveNumbers(doc, lab, interaction);
   let frame = 0;
   const refresh = () => {
     frame = 0;
@@ -109,9 +114,10 @@ export function startApp(doc: Document): App {
   });
   refresh();
   const app: App = {
-    store, view, lab, solution: () => live.solved, stepper, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
+    store, view, lab, solution: () => live.solved, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
     get shaderLab() { return onDemand.shaderLab; },
     get exercise() { return onDemand.exercise; },
+    get stepper() { return onDemand.stepper; },
     get normalLab() { return onDemand.normalLab; },
     offline: null, fileImport: null,
   };
@@ -161,8 +167,8 @@ function keepScene(store: Store, opening: Opening, messages: Messages): void {
   window.addEventListener('unhandledrejection', (e) => boundary(String(e.reason)));
 }
 
-/** The views that follow the state: the 3D view, the 2D lab, the controls and the stepper. */
-function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D; lab: Lab2D; stepper: Stepper } {
+/** The views that follow the state: the 3D view, the 2D lab and the controls. */
+function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D; lab: Lab2D } {
   const $ = (id: string) => doc.getElementById(id)!;
   const view = new View3D($('view3d'), store, show);
   if (view.renderer) {
@@ -174,7 +180,7 @@ function startViews(doc: Document, store: Store, show: Messages['show'], interac
   new Controls($('controls'), store, show);
   new Controls($('model-controls'), store, show, [{ title: 'stepper.model', params: modelParams }]);
   new Controls($('normal-controls'), store, show, [{ title: 'normals.mode', params: normalModeParams }]);
-  return { view, lab, stepper: new Stepper($('stepper'), store) };
+  return { view, lab };
 }
 
 /** The language toggle (remembered). The equation follows its column's width by itself (renderEquation). */
@@ -199,7 +205,7 @@ class LiveNumbers {
   private solvedFor: AppState | null = null;
   readonly panels: LazyPanels;
 
-  constructor(doc: Document, lab: Lab2D, stepper: Stepper, interaction: Interaction) {
+  constructor(doc: Document, lab: Lab2D, interaction: Interaction) {
     const $ = (id: string) => doc.getElementById(id)!;
     this.panels = new LazyPanels(150, (fn) => interaction.whenOver(fn));
     const live = $('live-equation');
@@ -220,7 +226,12 @@ class LiveNumbers {
     });
     this.panels.add({ element: $('table'), render: () => { if (this.solved && this.solvedFor) renderTable($('table'), this.solvedFor, this.solved); } });
     this.panels.add({ element: $('lab2d'), render: () => { if (this.solvedFor) lab.render(this.solvedFor, this.solved); } });
-    this.panels.add({ element: $('stepper'), render: () => { if (this.solvedFor) stepper.render(this.solvedFor); } });
+  }
+
+  /** The stepper, once its chunk is there: a panel like the others, drawn now if it is on screen. */
+  addStepper(element: HTMLElement, stepper: Stepper): void {
+    this.panels.add({ element, render: () => { if (this.solvedFor) stepper.render(this.solvedFor); } });
+    this.panels.flush();
   }
 
   /** The numbers of the picture: Blinn-Phong's N·H and the normals × M pitfall follow the mode. */
@@ -258,12 +269,10 @@ function translatePage(doc: Document, s: AppState, axesSelect: HTMLSelectElement
 }
 
 /** Presenter mode, with the steps and parts that PageDown walks inside the panels. */
-function startPresenter(doc: Document, store: Store, stepper: Stepper): Presenter {
+function startPresenter(doc: Document, store: Store): Presenter {
   const $ = (id: string) => doc.getElementById(id)!;
   const presenter = new Presenter(doc, () => renderEquation($('equation'), store.state.lang));
   $('presenter-toggle').addEventListener('click', () => presenter.toggle());
-  // PageDown walks the stepper's eight steps before presenter mode moves on
-  presenter.subSteps.implementation = stepper;
   // and the parts of the equation (the formula, then its terms with the numbers) and of the normal transformation (figure, T·N, (T^T)^-1·N)
   presenter.subSteps.equation = partSteps($('equation-panel'), 4);
   presenter.subSteps.normals = partSteps($('normals'), 3);

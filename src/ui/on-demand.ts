@@ -1,6 +1,6 @@
 /**
  * The panels that are not needed for the first screen, each a chunk of its
- * own: the exercise, the quiz and the normal lab (loaded right after the first screen), the
+ * own: the exercise, the quiz, the normal lab and the implementation stepper (loaded right after the first screen), the
  * numerics lesson (when first opened: it measures on the GPU) and the shader
  * lab (CodeMirror and the grader: when its panel comes near, when a link asks
  * for it, or when the page is idle).
@@ -11,6 +11,7 @@ import type { MessageKind } from './messages';
 import type { NormalLab } from './normal-lab';
 import type { PrecisionLesson } from './precision';
 import type { ShaderLab } from './shader-lab';
+import type { Stepper } from './stepper';
 import type { Store } from './state';
 
 type Show = (text: MessageText, kind: MessageKind) => void;
@@ -21,10 +22,12 @@ export class OnDemand {
   normalLab: NormalLab | null = null;
   precision: PrecisionLesson | null = null;
   shaderLab: ShaderLab | null = null;
+  stepper: Stepper | null = null;
   private shaderLabLoading: Promise<ShaderLab> | null = null;
   private readonly $: (id: string) => HTMLElement;
 
-  constructor(doc: Document, private readonly store: Store, private readonly show: Show) {
+  /** `stepperLoaded` wires the stepper into the page (presenter mode, the live numbers) before the exercise counts as there */
+  constructor(doc: Document, private readonly store: Store, private readonly show: Show, private readonly stepperLoaded: (stepper: Stepper) => void) {
     this.$ = (id) => doc.getElementById(id)!;
     this.loadExercise();
     const details = this.$('precision-details') as HTMLDetailsElement;
@@ -41,7 +44,10 @@ export class OnDemand {
   private loadExercise(): void {
     const store = this.store;
     // both before either is shown: the exercise, once there, tells tests and the page that the panels are in
-    void Promise.all([import('./exercise-panel'), import('./normal-lab')]).then(([{ ExercisePanel: Exercise, QuizPanel: Quiz }, { NormalLab: Normals }]) => {
+    void Promise.all([import('./exercise-panel'), import('./normal-lab'), import('./stepper')]).then(([{ ExercisePanel: Exercise, QuizPanel: Quiz }, { NormalLab: Normals }, { Stepper: Steps }]) => {
+      const stepper = new Steps(this.$('stepper'), store);
+      this.stepper = stepper;
+      this.stepperLoaded(stepper);
       const normals = new Normals(this.$('normal-lab'), this.show);
       normals.render(store.state.lang);
       this.normalLab = normals;
