@@ -227,9 +227,9 @@ export class Renderer {
     const lowRes = reduced ? this.refinement.target(gl, this.targetWidth, this.targetHeight) : null;
     gl.bindFramebuffer(gl.FRAMEBUFFER, lowRes ? lowRes.fbo : null);
     this.frameTarget = lowRes ? lowRes.fbo : null;
-    let chosen: Chosen | null = null;
+    let drawn: { chosen: Chosen; insetLater: boolean } | null = null;
     try {
-      chosen = this.drawScene(this.frameTarget, !lowRes);
+      drawn = this.drawScene(this.frameTarget, !!lowRes);
     } finally {
       this.frameTarget = undefined;
     }
@@ -243,14 +243,12 @@ export class Renderer {
       this.refinement.scheduleFull();
       this.targetWidth = this.canvas.width;
       this.targetHeight = this.canvas.height;
-      // the inset at full resolution over it, from the kept copy while the scene's camera and the scene
-      // stay (an orbit): a frame's cost here is per mesh draw, not per pixel, and a reduced inset would
-      // cost a second mesh draw in every reduced frame where the full frames copy it
-      if (chosen) {
+      if (drawn?.insetLater) {
+        // the kept inset, copied at full resolution over the upscaled view
         this.frameTarget = null;
         try {
           this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
-          this.drawInset(chosen, null);
+          this.drawInset(drawn.chosen, null, true);
         } finally {
           this.frameTarget = undefined;
         }
@@ -265,10 +263,13 @@ export class Renderer {
   }
 
   /**
-   * Everything of one frame, into `target` (bound, targetWidth × targetHeight), the inset only `withInset`;
-   * the program it drew with, null where it drew no mesh.
+   * Everything of one frame, into `target` (bound, targetWidth × targetHeight); the program it drew with,
+   * null where it drew no mesh. A `reduced` frame draws the camera's inset at its resolution only where the
+   * full frames' kept copy does not fit (a light or the scene's camera moved); where it fits (an orbit), the
+   * copy is put over the upscaled frame afterwards (`insetLater`): a frame's cost here is per mesh draw more
+   * than per pixel, and drawing the inset anew would be a second mesh draw in every reduced frame.
    */
-  private drawScene(target: WebGLFramebuffer | null, withInset: boolean): Chosen | null {
+  private drawScene(target: WebGLFramebuffer | null, reduced: boolean): { chosen: Chosen; insetLater: boolean } | null {
     const gl = this.gl;
     const chosen = this.chooseProgram(false);
     this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
@@ -278,6 +279,7 @@ export class Renderer {
     const frame = this.viewFrame(this.targetWidth / this.targetHeight);
     // what conditioning cannot bring into float32 would make every pixel NaN: draw nothing rather than garbage
     this.outOfRange = !fitsFloat32([...frame.modelView, ...frame.projection, ...frame.normalMatrix]);
+    let insetLater = false;
     if (!this.outOfRange) {
       if (this.options.compare !== 'none' || this.options.splitNormals) this.drawHalves(chosen, frame);
       else this.drawMesh(chosen, frame);
@@ -285,12 +287,14 @@ export class Renderer {
       // in pixels of the target: a reduced frame draws them smaller, so they are scaled up to the same size
       const gizmoPx = 14 * Math.min(2, window.devicePixelRatio || 1) * (this.targetWidth / this.canvas.width);
       if (this.options.gizmos) drawGizmos(gl, this.programs, frame, this.scene.lights, gizmoPx);
-      if (withInset) this.drawInset(chosen, target);
+      const full = reduced ? this.insetRect(this.canvas.width, this.canvas.height) : null;
+      insetLater = !!full && this.insetImage.holds(this.insetKey(chosen, full));
+      if (!insetLater) this.drawInset(chosen, target, !reduced);
       if (chosen.generic) this.stats.genericFrames++;
     }
     this.stats.frames++;
     this.onFrame?.();
-    return this.outOfRange ? null : chosen;
+    return this.outOfRange ? null : { chosen, insetLater };
   }
 
   /**
@@ -318,11 +322,12 @@ export class Renderer {
   }
 
   /** The image as the scene's camera sees it, inset from the observer's view: the numbers' own viewpoint, always on screen. */
-  private drawInset(chosen: Chosen, target: WebGLFramebuffer | null): void {
+  private drawInset(chosen: Chosen, target: WebGLFramebuffer | null, keep: boolean): void {
     const gl = this.gl;
     const inset = this.insetRect(this.targetWidth, this.targetHeight);
     if (!inset) return;
-    const key = `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
+    // a reduced frame's inset (keep false) neither uses nor keeps the copy, which is at full resolution
+    const key = keep ? this.insetKey(chosen, inset) : '';
     if (this.insetImage.restore(gl, key, inset, target)) return;
     this.setScissor(inset);
     this.setViewport(inset);
@@ -332,6 +337,11 @@ export class Renderer {
     this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
     // kept for the next frame that only moves the observer
     if (key) this.insetImage.keep(gl, key, inset);
+  }
+
+  /** What the inset's image depends on: its size, the mesh, the program, the scene and the options (not the observer). */
+  private insetKey(chosen: Chosen, inset: Rect): string {
+    return `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
   }
 
   private setViewport(r: Rect): void {

@@ -55,6 +55,11 @@ export class KeptImage {
     return true;
   }
 
+  /** Whether a copy is kept under `key`. */
+  holds(key: string): boolean {
+    return !!key && this.kept?.key === key;
+  }
+
   /** Keeps `rect` of the canvas under `key`. */
   keep(gl: WebGL2RenderingContext, key: string, rect: Rect): void {
     if (this.kept && (this.kept.width !== rect.width || this.kept.height !== rect.height)) this.release(gl);

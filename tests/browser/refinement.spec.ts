@@ -158,3 +158,42 @@ test('an orbit drag reuses the camera inset instead of drawing the mesh again, a
   await settle(page);
   expect(await reuses()).toBe(before);
 });
+
+test('a light dragged during reduced frames: the inset follows the light (the kept copy, which shows the old light, is not used)', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await page.evaluate(() => {
+    const r = (window as unknown as Win).phongLab.view.renderer;
+    r.refinement.frameBudgetMs = -1;
+    r.refinement.adaptiveReduction = false;
+    r.refinement.refineDelayMs = 2000;
+  });
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  // the light's dot, where it is on the canvas (the default scene has it in view)
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[0].position);
+  });
+  expect(at, 'the light is on the canvas').not.toBeNull();
+  // the inset's pixels, read from the canvas two frames from now
+  const inset = () => page.evaluate(() => new Promise<number[]>((ok) => requestAnimationFrame(() => requestAnimationFrame(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement; insetRect(): { x: number; y: number; width: number; height: number } | null } } } }).phongLab.view.renderer;
+    const px = r.readCanvas(), w = r.canvas.width, q = r.insetRect()!;
+    const out: number[] = [];
+    for (let y = q.y; y < q.y + q.height; y++) for (let x = q.x; x < q.x + q.width; x++) out.push(px[(y * w + x) * 4], px[(y * w + x) * 4 + 1], px[(y * w + x) * 4 + 2]);
+    ok(out);
+  }))));
+  const s0 = await stats(page);
+  const still = await inset();
+  await page.mouse.move(box.x + at![0], box.y + at![1]);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + at![0] - i * 5, box.y + at![1] + i * 4);
+  const moving = await inset();
+  await page.mouse.up();
+  await settle(page);
+  expect((await stats(page)).reducedFrames - s0.reducedFrames, 'reduced frames during the drag').toBeGreaterThan(0);
+  let differing = 0;
+  for (let i = 0; i < still.length; i += 3) if (still[i] !== moving[i] || still[i + 1] !== moving[i + 1] || still[i + 2] !== moving[i + 2]) differing++;
+  // a stale copy would leave every pixel as it was
+  expect(differing, 'inset pixels that changed while the light moved').toBeGreaterThan(200);
+});
