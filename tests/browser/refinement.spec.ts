@@ -10,15 +10,21 @@ import { canvasDigest, linkFollows, settle } from './helpers';
 type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; refineDelayMs: number; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
 
-test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
+/** Opens the app with every interaction frame reduced (SwiftShader here may or may not be over the budget). */
+async function openReduced(page: Page, refineDelayMs?: number): Promise<void> {
   await page.goto('/');
   await settle(page);
-  // SwiftShader here may or may not be over the budget: every full frame counts as too slow for this test
-  await page.evaluate(() => {
+  await page.evaluate((delay) => {
     const r = (window as unknown as Win).phongLab.view.renderer;
     r.refinement.frameBudgetMs = -1;
     r.refinement.adaptiveReduction = false;
-  });
+    if (delay !== undefined) r.refinement.refineDelayMs = delay;
+  }, refineDelayMs);
+}
+
+test('a drag draws reduced frames when full ones are too slow, then one full frame equal to a fresh page\'s; idle draws nothing', async ({ page, browser }) => {
+  // every full frame counts as too slow for this test
+  await openReduced(page);
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   const x = box.x + 20, y = box.y + box.height - 30;
   const s0 = await stats(page);
@@ -160,14 +166,8 @@ test('an orbit drag reuses the camera inset instead of drawing the mesh again, a
 });
 
 test('a light dragged during reduced frames: the inset follows the light (the kept copy, which shows the old light, is not used)', async ({ page }) => {
-  await page.goto('/');
-  await settle(page);
-  await page.evaluate(() => {
-    const r = (window as unknown as Win).phongLab.view.renderer;
-    r.refinement.frameBudgetMs = -1;
-    r.refinement.adaptiveReduction = false;
-    r.refinement.refineDelayMs = 2000;
-  });
+  // the full frame long after the read during the drag
+  await openReduced(page, 2000);
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
   // the light's dot, where it is on the canvas (the default scene has it in view)
   const at = await page.evaluate(() => {
