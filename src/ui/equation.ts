@@ -96,6 +96,11 @@ export function num(x: number, lang: Language, digits = 3): string {
   return `\\htmlClass{lv}{\\text{${formatNumber(x, lang, digits).replace('-', '\u2212')}}}`;
 }
 
+/** A light's number as a live number (see num), for the subscripts of the live lines. */
+function liveIndex(lightNumber: number): string {
+  return `\\htmlClass{lv}{\\text{${lightNumber}}}`;
+}
+
 /**
  * The equation with the current numbers for one light (index k among the
  * enabled lights) and the sum over all, as TeX lines. "@@" marks where a
@@ -110,7 +115,8 @@ export function liveEquationTeX(state: AppState, p: SolvedPoint, k: number, ligh
   const term = p.lights[k];
   const light = state.lights.filter((l) => l.enabled)[k];
   if (term && light) {
-    const i = String(lightNumber);
+    // the light's number is live too: selecting another light (the first frame of a drag) patches digits, typesets nothing
+    const i = liveIndex(lightNumber);
     const [c1, c2, c3] = light.attenuation;
     lines.push(
       `${S.fatt(i)} = \\min\\!\\Big(1${sep} \\frac{1}{${num(c1, lang)} + ${num(c2, lang)} \\cdot ${num(term.d, lang)} + ${num(c3, lang)} \\cdot ${num(term.d, lang)}^2}\\Big) = ${num(term.fatt, lang)}`,

@@ -1,6 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
 import { solveScene } from '../../src/scene/solve';
+import { formatNumber } from '../../src/ui/i18n';
 import { sceneOf } from '../../src/ui/state';
 import { appState, choosePreset, settle, shown } from './helpers';
 
@@ -331,6 +332,39 @@ test('the table is updated in place while the lights stay the same, and rebuilt 
   await page.locator('#controls .light-actions button').first().click();
   await settle(page);
   await expect(page.locator('table.values tbody tr[data-light]')).toHaveCount(state.lights.length + 1);
+});
+
+test('selecting another light patches the live lines\' digits, light number included, instead of typesetting them again', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  const chip = (i: number) => page.locator(`.light-chip[data-light="${i}"]`);
+  await chip(0).click();
+  await settle(page);
+  await page.evaluate(() => {
+    (window as unknown as { liveBoxes: Element[] }).liveBoxes = [...document.querySelectorAll('#live-equation .live-line .katex')];
+  });
+  await chip(2).click();
+  await settle(page);
+  const state = await appState(page);
+  expect(state.selectedLight).toBe(2);
+  // the same typeset boxes as before
+  const same = await page.evaluate(() => {
+    const before = (window as unknown as { liveBoxes: Element[] }).liveBoxes;
+    const now = [...document.querySelectorAll('#live-equation .live-line .katex')];
+    return before.length === 5 && now.length === 5 && now.every((k, i) => k === before[i]);
+  });
+  expect(same).toBe(true);
+  // showing light 3's numbers: its subscript in the visible lines and in the MathML, its f_att and N·L
+  const term = solveScene(sceneOf(state)).points[0].lights[2];
+  const lines = page.locator('#live-equation .live-line');
+  const visible = (await lines.nth(1).locator('.katex-html').textContent())!;
+  expect(visible).toContain(formatNumber(term.fatt, 'de'));
+  expect(await lines.nth(1).locator('.katex-mathml annotation').textContent()).toContain('\\text{3}');
+  expect(await lines.nth(1).locator('.katex-mathml msub mtext').first().textContent()).toBe('3');
+  expect((await lines.nth(2).locator('.katex-html').textContent())!).toContain(formatNumber(term.NdotL, 'de').replace('-', '\u2212'));
+  // and back: light 1's subscript again
+  await chip(0).click();
+  await settle(page);
+  expect(await lines.nth(1).locator('.katex-mathml msub mtext').first().textContent()).toBe('1');
 });
 
 test('each arrow key on the logarithmic n slider changes n by at least 1, pressed one at a time', async ({ page }) => {
