@@ -219,7 +219,8 @@ export class Renderer {
     if (this.contextGone || !this.mesh) return;
     const started = performance.now();
     const gl = this.gl;
-    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshGeneration, this.stats.fullFrameMs);
+    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshSize, this.stats.fullFrameMs, !this.insetKept());
+    const kind = this.refinement.measuredKind;
     this.refinement.cancelFull();
     const k = reduced ? this.refinement.reduction : 1;
     this.targetWidth = Math.max(1, Math.floor(this.canvas.width / k));
@@ -257,7 +258,7 @@ export class Renderer {
     requestAnimationFrame(() => {
       this.stats.lastFrameMs = performance.now() - started;
       if (!reduced) this.stats.fullFrameMs = this.stats.lastFrameMs;
-      else this.refinement.measured(this.stats.lastFrameMs);
+      else this.refinement.measured(this.stats.lastFrameMs, kind);
       this.onFrameTime?.(this.stats.lastFrameMs);
     });
   }
@@ -288,7 +289,7 @@ export class Renderer {
       const gizmoPx = 14 * Math.min(2, window.devicePixelRatio || 1) * (this.targetWidth / this.canvas.width);
       if (this.options.gizmos) drawGizmos(gl, this.programs, frame, this.scene.lights, gizmoPx);
       const full = reduced ? this.insetRect(this.canvas.width, this.canvas.height) : null;
-      insetLater = !!full && this.insetImage.holds(this.insetKey(chosen, full));
+      insetLater = !!full && this.insetImage.holds(this.insetKey(chosen.program.key, full));
       if (!insetLater) this.drawInset(chosen, target, !reduced);
       if (chosen.generic) this.stats.genericFrames++;
     }
@@ -327,7 +328,7 @@ export class Renderer {
     const inset = this.insetRect(this.targetWidth, this.targetHeight);
     if (!inset) return;
     // a reduced frame's inset (keep false) neither uses nor keeps the copy, which is at full resolution
-    const key = keep ? this.insetKey(chosen, inset) : '';
+    const key = keep ? this.insetKey(chosen.program.key, inset) : '';
     if (this.insetImage.restore(gl, key, inset, target)) return;
     this.setScissor(inset);
     this.setViewport(inset);
@@ -339,10 +340,25 @@ export class Renderer {
     if (key) this.insetImage.keep(gl, key, inset);
   }
 
-  /** What the inset's image depends on: its size, the mesh, the program, the scene and the options (not the observer). */
-  private insetKey(chosen: Chosen, inset: Rect): string {
-    return `${inset.width}x${inset.height}|${this.meshGeneration}|${chosen.program.key}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
+  /** Whether the kept copy of the inset still shows this frame's inset (the program as the last frame's: a new program is drawn anew anyway). */
+  private insetKept(): boolean {
+    const inset = this.insetRect(this.canvas.width, this.canvas.height);
+    if (!inset) return true;
+    const program = this.programs.inUse;
+    return !!program && this.insetImage.holds(this.insetKey(program, inset));
   }
+
+  /** The mesh's size, which the cost of its frames depends on (a preset chosen again is the same mesh). */
+  private get meshSize(): string {
+    const m = this.mesh?.mesh;
+    return m ? `${m.positions.length}|${m.indices.length}|${this.meshClosed}` : '';
+  }
+
+  /** What the inset's image depends on: its size, the mesh, the program, the scene and the options (not the observer). */
+  private insetKey(program: string, inset: Rect): string {
+    return `${inset.width}x${inset.height}|${this.meshGeneration}|${program}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
+  }
+
 
   private setViewport(r: Rect): void {
     this.viewportRect = { ...r };

@@ -140,25 +140,47 @@ export class Refinement {
    * Whether reduced frames are worth it here, measured: where a frame's cost
    * is not in its pixels (SwiftShader: per draw and per vertex), a reduced
    * frame plus its upscale costs as much as a full one, and reducing stops.
-   * Decided anew when the canvas size or the mesh changes. Tests switch the
-   * measuring off to force reduced frames.
+   * Measured apart for each canvas size and mesh, and for the frames that copy
+   * the camera's kept inset (an orbit: one mesh draw instead of two) and those
+   * that draw it anew (a light, the camera or the material moved: as many mesh
+   * draws as a full frame). Tests switch the measuring off to force reduced frames.
    */
   adaptiveReduction = true;
-  private reducedCost = { sum: 0, count: 0, key: '' };
+  private readonly reducedCost = new Map<string, { sum: number; count: number }>();
+  /** the kind of the last reduced frame, which `measured` is told the cost of */
+  private measuring = '';
+  /** interaction frames in a row, each within `streakGapMs` of the one before: the first of them is drawn at full quality */
+  private streak = 0;
+  private lastInteractionFrame = -Infinity;
+  streakGapMs = 250;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private lowRes: Target | null = null;
 
   /** `drawFull` draws one frame as if nobody interacted. */
   constructor(private readonly drawFull: () => void) {}
 
-  /** Whether the next frame of a canvas this size, for this mesh, is drawn reduced. */
-  shouldReduce(width: number, height: number, meshGeneration: number, fullFrameMs: number): boolean {
-    if (!(this.reduction > 1 && !!this.interacting?.() && fullFrameMs > this.frameBudgetMs && width >= 2 * this.reduction)) return false;
+  /**
+   * Whether the next frame of a canvas this size, for this mesh, is drawn reduced. Called once per
+   * frame. `mesh` names the mesh's size (a preset chosen again gives the same mesh: what was measured
+   * for it holds); `insetAnew` says whether the frame has to draw the camera's inset anew.
+   */
+  shouldReduce(width: number, height: number, mesh: string, fullFrameMs: number, insetAnew = true): boolean {
+    const interacting = !!this.interacting?.();
+    const now = performance.now();
+    this.streak = !interacting ? 0 : now - this.lastInteractionFrame < this.streakGapMs ? this.streak + 1 : 1;
+    if (interacting) this.lastInteractionFrame = now;
+    if (!(this.reduction > 1 && interacting && fullFrameMs > this.frameBudgetMs && width >= 2 * this.reduction)) return false;
     if (!this.adaptiveReduction) return true;
-    const key = `${width}x${height}|${meshGeneration}`;
-    if (this.reducedCost.key !== key) this.reducedCost = { sum: 0, count: 0, key };
+    // a single change (a preset chosen, a key pressed once) would get a reduced frame and then a full
+    // one, two frames for one: the first frame of an interaction is a full one, the reduced start with the second
+    if (this.streak < 2) return false;
+    const key = `${width}x${height}|${mesh}|${insetAnew ? 'inset drawn' : 'inset kept'}`;
+    if (this.reducedCost.size > 32) this.reducedCost.clear();
+    const cost = this.reducedCost.get(key) ?? { sum: 0, count: 0 };
+    this.reducedCost.set(key, cost);
+    this.measuring = key;
     // after three reduced frames: keep reducing only if they took clearly less than a full one
-    return this.reducedCost.count < 3 || this.reducedCost.sum / this.reducedCost.count < 0.8 * fullFrameMs;
+    return cost.count < 3 || cost.sum / cost.count < 0.8 * fullFrameMs;
   }
 
   /** The reduced-resolution target of this size (made on first use, remade when the size changes). */
@@ -167,10 +189,17 @@ export class Refinement {
     return (this.lowRes ??= createTarget(gl, width, height, true));
   }
 
-  /** A reduced frame took `ms`. */
-  measured(ms: number): void {
-    this.reducedCost.sum += ms;
-    this.reducedCost.count++;
+  /** The kind of frame the last reduced one was (for `measured`, which is told its cost a frame later). */
+  get measuredKind(): string {
+    return this.measuring;
+  }
+
+  /** A reduced frame of this kind took `ms`. */
+  measured(ms: number, kind = this.measuring): void {
+    const cost = this.reducedCost.get(kind);
+    if (!cost) return;
+    cost.sum += ms;
+    cost.count++;
   }
 
   /** After a reduced frame: the full-quality frame once the input pauses (the next input's frame re-arms this). */

@@ -197,3 +197,32 @@ test('a light dragged during reduced frames: the inset follows the light (the ke
   // a stale copy would leave every pixel as it was
   expect(differing, 'inset pixels that changed while the light moved').toBeGreaterThan(200);
 });
+
+test('measured, not forced: a single key press gets one full frame, a drag reduced frames from its second frame on', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  // every full frame counts as too slow; the renderer's own measuring of reduced frames stays on
+  await page.evaluate(() => { (window as unknown as Win).phongLab.view.renderer.refinement.frameBudgetMs = -1; });
+  const slider = page.locator('#controls input[type="range"][data-param="n"]');
+  await slider.focus();
+  await settle(page);
+  const s0 = await stats(page);
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const s1 = await stats(page);
+  expect(s1.frames, 'the key press was drawn').toBeGreaterThan(s0.frames);
+  expect(s1.reducedFrames, 'a single change: no reduced frame before its full one').toBe(s0.reducedFrames);
+  // a drag: its first frame is a full one, then reduced ones while it lasts
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const x = box.x + 20, y = box.y + box.height - 30;
+  await page.mouse.move(x, y);
+  // the hover before the press is an input too: the drag starts well after it
+  await page.waitForTimeout(500);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(x + i * 6, y - i * 2);
+  const during = await stats(page);
+  await page.mouse.up();
+  await settle(page);
+  expect(during.reducedFrames, 'reduced frames during the drag').toBeGreaterThan(s1.reducedFrames);
+  expect(during.frames - s1.frames, 'and at least one full frame among them, the first').toBeGreaterThan(during.reducedFrames - s1.reducedFrames);
+});

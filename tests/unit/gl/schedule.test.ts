@@ -37,29 +37,49 @@ describe('QuietWait: what is off screen waits for a pause and the end of the int
 });
 
 describe('Refinement: reduced frames only while interacting, over budget, and where they pay', () => {
-  it('reduces only during an interaction whose full frames are over the budget', () => {
+  it('reduces only during an interaction whose full frames are over the budget, from its second frame on', () => {
     const r = new Refinement(() => {});
     let interacting = false;
     r.interacting = () => interacting;
-    expect(r.shouldReduce(800, 600, 1, 100)).toBe(false);
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(false);
     interacting = true;
-    expect(r.shouldReduce(800, 600, 1, 20)).toBe(false);
-    expect(r.shouldReduce(800, 600, 1, 100)).toBe(true);
+    // the first frame of an interaction: a single change gets one full frame, not a reduced and a full one
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(false);
+    expect(r.shouldReduce(800, 600, 'm', 20)).toBe(false);
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(true);
     // a canvas too small to be halved
-    expect(r.shouldReduce(3, 3, 1, 100)).toBe(false);
+    expect(r.shouldReduce(3, 3, 'm', 100)).toBe(false);
+    // a pause starts a new interaction
+    interacting = false;
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(false);
+    interacting = true;
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(false);
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(true);
   });
 
-  it('stops reducing where three reduced frames were not clearly cheaper than a full one, and measures anew for a new size', () => {
+  it('stops reducing where three reduced frames were not clearly cheaper than a full one, measured apart per size, mesh and inset', () => {
     const r = new Refinement(() => {});
     r.interacting = () => true;
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(false);
     for (let i = 0; i < 3; i++) {
-      expect(r.shouldReduce(800, 600, 1, 100)).toBe(true);
+      expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(true);
       r.measured(95);
     }
-    expect(r.shouldReduce(800, 600, 1, 100)).toBe(false);
-    expect(r.shouldReduce(1024, 600, 1, 100)).toBe(true);
+    expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(false);
+    // another size, another mesh, or frames that copy the kept inset are measured on their own
+    expect(r.shouldReduce(1024, 600, 'm', 100, true)).toBe(true);
+    expect(r.shouldReduce(800, 600, 'other mesh', 100, true)).toBe(true);
+    const kept = r.shouldReduce(800, 600, 'm', 100, false);
+    expect(kept).toBe(true);
+    const kind = r.measuredKind;
+    // a cost told a frame late goes to the frame it belongs to
+    expect(r.shouldReduce(800, 600, 'other mesh', 100, true)).toBe(true);
+    for (let i = 0; i < 3; i++) r.measured(40, kind);
+    expect(r.shouldReduce(800, 600, 'm', 100, false)).toBe(true);
+    // and the frames that draw the inset anew are still not reduced
+    expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(false);
     r.adaptiveReduction = false;
-    expect(r.shouldReduce(800, 600, 1, 100)).toBe(true);
+    expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(true);
   });
 
   it('draws the full frame once the input pauses, as if nobody interacted', () => {
