@@ -359,7 +359,6 @@ export class Renderer {
     return `${inset.width}x${inset.height}|${this.meshGeneration}|${program}|${JSON.stringify(this.scene)}|${JSON.stringify(this.options)}`;
   }
 
-
   private setViewport(r: Rect): void {
     this.viewportRect = { ...r };
     this.gl.viewport(r.x, r.y, r.width, r.height);
