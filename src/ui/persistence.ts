@@ -63,19 +63,27 @@ export function reportDamagedLink(opening: Opening, store: Store, show: (text: M
 /** Keeps the state in the URL and in localStorage, 300 ms after the last change (replaceState adds no history entries). */
 export class Persistence {
   private timer = 0;
+  private lastWrite = -Infinity;
   private readonly protectKept: number;
 
   constructor(private readonly store: Store, opening: Opening) {
     this.protectKept = opening.protectKept;
+    // a change after a quiet spell is written at once (a reload right after a switch keeps it: the
+    // reload's URL is fixed before the page could still write); a stream of changes, a drag, at most
+    // every 300 ms, its last change always
     store.subscribe(() => {
-      clearTimeout(this.timer);
-      this.timer = window.setTimeout(() => this.keep(), 300);
+      if (this.timer) return;
+      const since = performance.now() - this.lastWrite;
+      if (since >= 300) this.keep();
+      else this.timer = window.setTimeout(() => this.keep(), 300 - since);
     });
   }
 
   /** Writes the state now (the error boundary does, before anything else can fail). */
   keep(): void {
     clearTimeout(this.timer);
+    this.timer = 0;
+    this.lastWrite = performance.now();
     const hash = encodeState(this.store.state);
     history.replaceState(null, '', hash);
     if (this.store.replacements === this.protectKept) return;

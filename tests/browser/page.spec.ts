@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { panelsSettled, watchConsole } from './helpers';
+import { panelsSettled, settle, watchConsole } from './helpers';
 
 test('the page loads with the typeset equation, no console error and no foreign request', async ({ page, baseURL }) => {
   const errors: string[] = [];
@@ -55,6 +55,24 @@ test('the language toggle switches to English and back, and is remembered', asyn
   await expect(page.locator('#eq-heading')).toHaveText('The lighting equation');
   await page.getByRole('button', { name: 'Auf Deutsch umschalten' }).click();
   await expect(page.locator('#eq-heading')).toHaveText('Die Beleuchtungsgleichung');
+});
+
+test('a change is kept when the page is reloaded at once after it', async ({ page }) => {
+  type Win = { phongLab: { store: { pending: boolean; state: { material: { n: number } } } } };
+  await page.goto('/');
+  await settle(page);
+  await page.waitForTimeout(400);
+  const n = () => page.evaluate(() => (window as unknown as Win).phongLab.store.state.material.n);
+  const before = await n();
+  await page.locator('[data-param="n"]').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => !(window as unknown as Win).phongLab.store.pending);
+  const changed = await n();
+  expect(changed).not.toBe(before);
+  // at once, with no wait for a delayed write
+  await page.reload();
+  await settle(page);
+  expect(await n()).toBe(changed);
 });
 
 test('every heading is shown once: no caption, legend or title repeats its panel\'s heading', async ({ page }) => {
