@@ -219,7 +219,7 @@ export class Renderer {
     if (this.contextGone || !this.mesh) return;
     const started = performance.now();
     const gl = this.gl;
-    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshSize, this.stats.fullFrameMs, !this.insetKept());
+    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshSize, this.stats.fullFrameMs, () => !this.insetKept());
     const kind = this.refinement.measuredKind;
     this.refinement.cancelFull();
     const k = reduced ? this.refinement.reduction : 1;

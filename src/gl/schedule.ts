@@ -162,9 +162,10 @@ export class Refinement {
   /**
    * Whether the next frame of a canvas this size, for this mesh, is drawn reduced. Called once per
    * frame. `mesh` names the mesh's size (a preset chosen again gives the same mesh: what was measured
-   * for it holds); `insetAnew` says whether the frame has to draw the camera's inset anew.
+   * for it holds); `insetAnew` says whether the frame has to draw the camera's inset anew (a function is
+   * asked only when the answer matters: not while idle, nor when the full frames are fast enough).
    */
-  shouldReduce(width: number, height: number, mesh: string, fullFrameMs: number, insetAnew = true): boolean {
+  shouldReduce(width: number, height: number, mesh: string, fullFrameMs: number, insetAnew: boolean | (() => boolean) = true): boolean {
     const interacting = !!this.interacting?.();
     const now = performance.now();
     this.streak = !interacting ? 0 : now - this.lastInteractionFrame < this.streakGapMs ? this.streak + 1 : 1;
@@ -174,7 +175,8 @@ export class Refinement {
     // a single change (a preset chosen, a key pressed once) would get a reduced frame and then a full
     // one, two frames for one: the first frame of an interaction is a full one, the reduced start with the second
     if (this.streak < 2) return false;
-    const key = `${width}x${height}|${mesh}|${insetAnew ? 'inset drawn' : 'inset kept'}`;
+    const anew = typeof insetAnew === 'function' ? insetAnew() : insetAnew;
+    const key = `${width}x${height}|${mesh}|${anew ? 'inset drawn' : 'inset kept'}`;
     if (this.reducedCost.size > 32) this.reducedCost.clear();
     const cost = this.reducedCost.get(key) ?? { sum: 0, count: 0 };
     this.reducedCost.set(key, cost);

@@ -82,6 +82,23 @@ describe('Refinement: reduced frames only while interacting, over budget, and wh
     expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(true);
   });
 
+  it('asks whether the inset is drawn anew only when the answer decides something', () => {
+    const r = new Refinement(() => {});
+    let interacting = false;
+    r.interacting = () => interacting;
+    let asked = 0;
+    const anew = () => { asked++; return false; };
+    // idle, fast full frames, the first frame of an interaction: the (costly) question is not asked
+    expect(r.shouldReduce(800, 600, 'm', 100, anew)).toBe(false);
+    interacting = true;
+    expect(r.shouldReduce(800, 600, 'm', 10, anew)).toBe(false);
+    expect(asked).toBe(0);
+    // from the second slow frame of an interaction on it is asked, and its answer picks the measured kind
+    expect(r.shouldReduce(800, 600, 'm', 100, anew)).toBe(true);
+    expect(asked).toBe(1);
+    expect(r.measuredKind).toContain('inset kept');
+  });
+
   it('draws the full frame once the input pauses, as if nobody interacted', () => {
     vi.useFakeTimers();
     let seen: boolean | null = null;
