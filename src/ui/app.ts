@@ -32,6 +32,7 @@ import { bindSceneFiles } from './scene-files';
 import { bindLegend } from './legend';
 import { PresetMenu } from './preset-menu';
 import { OnDemand } from './on-demand';
+import { setTextContent } from './patch';
 
 export interface App {
   store: Store;
@@ -215,7 +216,7 @@ class LiveNumbers {
         const s = this.solvedFor, solved = this.solved;
         if (!s || !solved) return;
         const k = enabledIndex(s, s.selectedLight);
-        $('live-heading').textContent = t(s.lang, 'equation.live', { light: k >= 0 ? s.selectedLight + 1 : '–' });
+        setTextContent($('live-heading'), t(s.lang, 'equation.live', { light: k >= 0 ? s.selectedLight + 1 : '–' }));
         renderLive(live, s, solved, k, s.selectedLight + 1);
         if (solved.lights.length === 0) {
           const p = doc.createElement('p');

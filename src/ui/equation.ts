@@ -3,6 +3,7 @@ import type { SolvedPoint } from '../scene/solve';
 import { argumentSeparator, formatNumber, t, type Language } from './i18n';
 import type { AppState } from './state';
 import { symbolTeX } from './symbols';
+import { setTextContent } from './patch';
 
 /** The equation's symbols (symbols.ts), each marked so that every view can highlight the same symbol. */
 const S = {
@@ -158,8 +159,8 @@ export function renderLive(el: HTMLElement, state: AppState, p: SolvedPoint, k: 
   const terms = lines.length === 5 ? ['ambient', 'fatt', 'diffuse', 'specular', 'sum'] : ['ambient', 'sum'];
   const divs = lines.map((tex, i) => {
     const div = keep ? old[i] : document.createElement('div');
-    div.className = 'live-line';
-    div.dataset.term = terms[i];
+    if (div.className !== 'live-line') div.className = 'live-line';
+    if (div.dataset.term !== terms[i]) div.dataset.term = terms[i];
     typesetLive(div, alignedTeX(tex, breakLong));
     return div;
   });
@@ -179,7 +180,7 @@ export function typesetLive(div: HTMLElement, tex: string, options: { throwOnErr
   const before = shown.get(div);
   if (before && before.shape === shape && patchNumbers(div, before.values, values)) {
     const source = div.querySelector('.katex-mathml annotation');
-    if (source) source.textContent = tex;
+    if (source) setTextContent(source, tex);
     before.values = values;
     return;
   }
@@ -196,8 +197,8 @@ function patchNumbers(div: HTMLElement, old: string[], values: string[]): boolea
   for (const m of div.querySelectorAll('.katex-mathml mtext')) if (mtext.length < old.length && m.textContent === old[mtext.length]) mtext.push(m);
   if (mtext.length !== values.length) return false;
   values.forEach((v, i) => {
-    if (boxes[i].textContent !== v) boxes[i].textContent = v;
-    if (mtext[i].textContent !== v) mtext[i].textContent = v;
+    setTextContent(boxes[i], v);
+    setTextContent(mtext[i], v);
   });
   return true;
 }

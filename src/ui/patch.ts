@@ -36,3 +36,15 @@ export function patchChildren(el: Element, children: readonly Node[]): void {
   }
   children.forEach((c, i) => copy(el.childNodes[i], c));
 }
+
+/**
+ * Sets an element's text, changing the data of its one text node where it has one: replacing the node
+ * (what assigning textContent does) makes the browser style and lay out a new node, and the live numbers
+ * change in every frame of a drag.
+ */
+export function setTextContent(el: Node, value: string): void {
+  const t = el.firstChild;
+  if (t && t === el.lastChild && t.nodeType === Node.TEXT_NODE) {
+    if (t.nodeValue !== value) t.nodeValue = value;
+  } else if (el.textContent !== value) el.textContent = value;
+}

@@ -1,4 +1,6 @@
 /** Small helpers for the SVG drawings (the 2D lab and its plots). */
+import { setTextContent } from './patch';
+
 export const SVG = 'http://www.w3.org/2000/svg';
 
 /** An SVG element with these attributes, appended to `parent` when given. */
@@ -12,6 +14,6 @@ export function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<
 /** Sets an attribute (or, with null, the text) only when it differs: an unchanged write still invalidates layout. */
 export function setText(e: Element, attribute: string | null, value: string): void {
   if (attribute === null) {
-    if (e.textContent !== value) e.textContent = value;
+    setTextContent(e, value);
   } else if (e.getAttribute(attribute) !== value) e.setAttribute(attribute, value);
 }

@@ -367,6 +367,29 @@ test('selecting another light patches the live lines\' digits, light number incl
   expect(await lines.nth(1).locator('.katex-mathml msub mtext').first().textContent()).toBe('1');
 });
 
+test('new numbers change the live lines\' text in place: no node added or removed, no attribute written', async ({ page }) => {
+  await choosePreset(page, 'shinyThree');
+  await settle(page);
+  await page.evaluate(() => {
+    const w = window as unknown as { liveMutations: Record<string, number> };
+    w.liveMutations = { childList: 0, attributes: 0, characterData: 0 };
+    new MutationObserver((records) => { for (const r of records) w.liveMutations[r.type]++; })
+      .observe(document.getElementById('live-equation')!, { subtree: true, childList: true, attributes: true, characterData: true });
+  });
+  const specular = page.locator('#live-equation .live-line[data-term="specular"]');
+  const before = (await specular.textContent())!;
+  const slider = page.locator('#controls input[type="range"][data-param="n"]');
+  await slider.focus();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const after = (await specular.textContent())!;
+  expect(after, 'the specular line shows the new n').not.toBe(before);
+  const counts = await page.evaluate(() => (window as unknown as { liveMutations: Record<string, number> }).liveMutations);
+  expect(counts.characterData, 'digits changed as text').toBeGreaterThan(0);
+  expect(counts.childList, 'nodes added or removed').toBe(0);
+  expect(counts.attributes, 'attributes written').toBe(0);
+});
+
 test('each arrow key on the logarithmic n slider changes n by at least 1, pressed one at a time', async ({ page }) => {
   // one slider step is a factor of 1.0093 in n + 1: below n ≈ 50 it rounded back to the same n, and the key was lost
   const slider = page.locator('#controls input[type="range"][data-param="n"]');
