@@ -60,30 +60,40 @@ export function reportDamagedLink(opening: Opening, store: Store, show: (text: M
   } else show(bad, 'error');
 }
 
-/** Keeps the state in the URL and in localStorage, 300 ms after the last change (replaceState adds no history entries). */
+/** Keeps the state in the URL and in localStorage (replaceState adds no history entries). */
 export class Persistence {
   private timer = 0;
-  private lastWrite = -Infinity;
+  private lastChange = -Infinity;
+  /** how many times the state was written (tests) */
+  writes = 0;
   private readonly protectKept: number;
 
   constructor(private readonly store: Store, opening: Opening) {
     this.protectKept = opening.protectKept;
     // a change after a quiet spell is written at once (a reload right after a switch keeps it: the
-    // reload's URL is fixed before the page could still write); a stream of changes, a drag, at most
-    // every 300 ms, its last change always
+    // reload's URL is fixed before the page could still write); a stream of changes, a drag, once it
+    // pauses for quietMs (written during the drag, every write serialised the scene and sent the
+    // browser a new URL every few frames, which the frames of a drag on a busy GPU thread felt)
     store.subscribe(() => {
-      if (this.timer) return;
-      const since = performance.now() - this.lastWrite;
-      if (since >= 300) this.keep();
-      else this.timer = window.setTimeout(() => this.keep(), 300 - since);
+      const now = performance.now();
+      const afterQuiet = now - this.lastChange >= Persistence.quietMs;
+      this.lastChange = now;
+      if (afterQuiet) {
+        this.keep();
+        return;
+      }
+      clearTimeout(this.timer);
+      this.timer = window.setTimeout(() => this.keep(), Persistence.quietMs);
     });
   }
+
+  static readonly quietMs = 300;
 
   /** Writes the state now (the error boundary does, before anything else can fail). */
   keep(): void {
     clearTimeout(this.timer);
     this.timer = 0;
-    this.lastWrite = performance.now();
+    this.writes++;
     const hash = encodeState(this.store.state);
     history.replaceState(null, '', hash);
     if (this.store.replacements === this.protectKept) return;

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { panelsSettled, settle, watchConsole } from './helpers';
+import { linkFollows, panelsSettled, settle, watchConsole } from './helpers';
 
 test('the page loads with the typeset equation, no console error and no foreign request', async ({ page, baseURL }) => {
   const errors: string[] = [];
@@ -73,6 +73,41 @@ test('a change is kept when the page is reloaded at once after it', async ({ pag
   await page.reload();
   await settle(page);
   expect(await n()).toBe(changed);
+});
+
+test('a drag writes the link when it starts and once it pauses, not during it', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  await page.evaluate(() => {
+    const w = window as unknown as { linkWrites: number };
+    w.linkWrites = 0;
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (...args: Parameters<History['replaceState']>) => { w.linkWrites++; replace(...args); };
+  });
+  const writes = () => page.evaluate(() => (window as unknown as { linkWrites: number }).linkWrites);
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[0].position);
+  });
+  expect(at, 'the light is on the canvas').not.toBeNull();
+  const before = JSON.stringify(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position));
+  await page.mouse.move(box.x + at![0], box.y + at![1]);
+  await page.mouse.down();
+  // two seconds of a drag, a step each frame: a write every 300 ms would be six or more
+  const t0 = Date.now();
+  for (let i = 1; Date.now() - t0 < 2000; i++) {
+    await page.mouse.move(box.x + at![0] - (i % 40), box.y + at![1] + (i % 30));
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok(null))));
+  }
+  const during = await writes();
+  await page.mouse.up();
+  await settle(page);
+  await linkFollows(page);
+  const moved = JSON.stringify(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position));
+  expect(moved, 'the light moved').not.toBe(before);
+  expect(during, 'link writes during the drag').toBeLessThanOrEqual(1);
+  expect(await writes(), 'and one after it').toBeLessThanOrEqual(during + 2);
 });
 
 test('every heading is shown once: no caption, legend or title repeats its panel\'s heading', async ({ page }) => {
