@@ -64,8 +64,6 @@ export function reportDamagedLink(opening: Opening, store: Store, show: (text: M
 export class Persistence {
   private timer = 0;
   private lastChange = -Infinity;
-  /** how many times the state was written (tests) */
-  writes = 0;
   private readonly protectKept: number;
 
   constructor(private readonly store: Store, opening: Opening) {
@@ -93,7 +91,6 @@ export class Persistence {
   keep(): void {
     clearTimeout(this.timer);
     this.timer = 0;
-    this.writes++;
     const hash = encodeState(this.store.state);
     history.replaceState(null, '', hash);
     if (this.store.replacements === this.protectKept) return;
