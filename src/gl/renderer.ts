@@ -34,6 +34,7 @@ import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
 import { defaultRenderOptions } from './render-options';
 import { KeptImage } from './target';
+import { GpuTimer } from './gpu-timer';
 export { defaultRenderOptions, type RenderOptions, type ShadingMethod, type TermView, type ReflectionModel } from './render-options';
 export { genericVariant, specialisedVariant, viewedLights, type RenderScene } from './variants';
 export { mirrors } from './frame';
@@ -62,7 +63,7 @@ export class Renderer {
   gl: WebGL2RenderingContext;
   scene: RenderScene;
   options: RenderOptions;
-  stats: RenderStats = { frames: 0, genericFrames: 0, deferredDraws: 0, warmups: 0, lastFrameMs: 0, reducedFrames: 0, fullFrameMs: 0 };
+  stats: RenderStats = { frames: 0, genericFrames: 0, deferredDraws: 0, warmups: 0, lastFrameMs: 0, reducedFrames: 0, fullFrameMs: 0, timedOnGpu: false };
   /** called with each measured frame time */
   onFrameTime: ((ms: number) => void) | null = null;
   /** called after each frame (views that overlay the canvas follow it) */
@@ -78,6 +79,8 @@ export class Renderer {
   readonly refinement = new Refinement(() => this.draw());
   /** the camera inset, kept while only the observer moves */
   readonly insetImage = new KeptImage();
+  /** the GPU time of each frame of the view, where the context can time it: tagged with whether it was reduced, and its kind */
+  private gpuTimer: GpuTimer<{ reduced: boolean; kind: string }>;
 
   private programs: ProgramCache;
   private readonly warmer: VariantWarmer;
@@ -106,6 +109,8 @@ export class Renderer {
   private scissorRect: Rect | null = null;
   private targetWidth = 1;
   private targetHeight = 1;
+  /** whether the frame being drawn drew the inset's mesh (rather than copying its kept image) */
+  private insetDrawn = false;
 
   constructor(canvas: HTMLCanvasElement, scene: RenderScene, options: Partial<RenderOptions> = {}) {
     this.canvas = canvas;
@@ -115,6 +120,7 @@ export class Renderer {
     this.scene = scene;
     this.options = { ...defaultRenderOptions, ...options };
     this.programs = this.newProgramCache();
+    this.gpuTimer = this.newGpuTimer();
     const renderer = this;
     this.warmer = new VariantWarmer({
       gl,
@@ -152,6 +158,23 @@ export class Renderer {
     const programs = new ProgramCache(this.gl);
     programs.onDelete = (p) => this.warmer.forget(p);
     return programs;
+  }
+
+  /** A timer of this context's frames (made anew with a restored context, whose extensions are enabled anew). */
+  private newGpuTimer(): GpuTimer<{ reduced: boolean; kind: string }> {
+    const timer = new GpuTimer<{ reduced: boolean; kind: string }>(this.gl);
+    this.stats.timedOnGpu = this.refinement.timedOnGpu = timer.available;
+    this.stats.fullFrameMs = 0;
+    this.refinement.forgetCosts();
+    return timer;
+  }
+
+  /** The GPU times that came in: a full frame's is the cost of a full frame, a reduced one's is told to the refinement. */
+  private takeGpuTimes(): void {
+    this.gpuTimer.poll((ms, { reduced, kind }) => {
+      if (!reduced) this.stats.fullFrameMs = this.refinement.fullFrame(ms, kind);
+      else this.refinement.measured(ms, kind);
+    });
   }
 
   /** Follows the element's size (device pixel ratio capped at 2). */
@@ -219,6 +242,7 @@ export class Renderer {
     if (this.contextGone || !this.mesh) return;
     const started = performance.now();
     const gl = this.gl;
+    this.takeGpuTimes();
     const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshSize, this.stats.fullFrameMs, () => !this.insetKept());
     const kind = this.refinement.measuredKind;
     this.refinement.cancelFull();
@@ -229,38 +253,48 @@ export class Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, lowRes ? lowRes.fbo : null);
     this.frameTarget = lowRes ? lowRes.fbo : null;
     let drawn: { chosen: Chosen; insetLater: boolean } | null = null;
+    const timed = this.gpuTimer.begin();
+    this.insetDrawn = false;
     try {
       drawn = this.drawScene(this.frameTarget, !!lowRes);
+      if (lowRes) this.upscale(lowRes, drawn);
     } finally {
       this.frameTarget = undefined;
+      if (timed) this.gpuTimer.end({ reduced, kind: this.frameKind(reduced, kind) });
     }
-    if (lowRes) {
-      // scaled up into the canvas; the full-quality frame follows once the input pauses
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, lowRes.fbo);
-      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
-      gl.blitFramebuffer(0, 0, this.targetWidth, this.targetHeight, 0, 0, this.canvas.width, this.canvas.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      this.stats.reducedFrames++;
-      this.refinement.scheduleFull();
-      this.targetWidth = this.canvas.width;
-      this.targetHeight = this.canvas.height;
-      if (drawn?.insetLater) {
-        // the kept inset, copied at full resolution over the upscaled view
-        this.frameTarget = null;
-        try {
-          this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
-          this.drawInset(drawn.chosen, null, true);
-        } finally {
-          this.frameTarget = undefined;
-        }
-      }
-    }
+    const frameKind = this.frameKind(reduced, kind);
     requestAnimationFrame(() => {
       this.stats.lastFrameMs = performance.now() - started;
-      if (!reduced) this.stats.fullFrameMs = this.stats.lastFrameMs;
-      else this.refinement.measured(this.stats.lastFrameMs, kind);
+      if (!this.gpuTimer.available) {
+        if (!reduced) this.stats.fullFrameMs = this.refinement.fullFrame(this.stats.lastFrameMs, frameKind);
+        else this.refinement.measured(this.stats.lastFrameMs, kind);
+      } else this.takeGpuTimes();
       this.onFrameTime?.(this.stats.lastFrameMs);
     });
+  }
+
+  /** The kind a frame's cost is kept for; a full frame's: whether it drew the inset's mesh or copied the kept image. */
+  private frameKind(reduced: boolean, reducedKind: string): string {
+    return reduced ? reducedKind : Refinement.kindOf(this.canvas.width, this.canvas.height, this.meshSize, this.insetDrawn);
+  }
+
+  /** A reduced frame scaled up into the canvas, the kept inset over it; the full-quality frame follows once the input pauses. */
+  private upscale(lowRes: { fbo: WebGLFramebuffer }, drawn: { chosen: Chosen; insetLater: boolean } | null): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, lowRes.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, this.targetWidth, this.targetHeight, 0, 0, this.canvas.width, this.canvas.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.stats.reducedFrames++;
+    this.refinement.scheduleFull();
+    this.targetWidth = this.canvas.width;
+    this.targetHeight = this.canvas.height;
+    if (drawn?.insetLater) {
+      // the kept inset, copied at full resolution over the upscaled view
+      this.frameTarget = null;
+      this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
+      this.drawInset(drawn.chosen, null, true);
+    }
   }
 
   /**
@@ -330,6 +364,7 @@ export class Renderer {
     // a reduced frame's inset (keep false) neither uses nor keeps the copy, which is at full resolution
     const key = keep ? this.insetKey(chosen.program.key, inset) : '';
     if (this.insetImage.restore(gl, key, inset, target)) return;
+    this.insetDrawn = true;
     this.setScissor(inset);
     this.setViewport(inset);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
@@ -652,6 +687,7 @@ export class Renderer {
     this.lost = false;
     this.programs.clear(false);
     this.programs = this.newProgramCache();
+    this.gpuTimer = this.newGpuTimer();
     // objects of the lost context are gone with it
     this.mesh?.forget();
     this.refinement.forget();
@@ -673,6 +709,7 @@ export class Renderer {
     this.refinement.cancelFull();
     this.warmer.stop();
     this.refinement.release(this.gl);
+    this.gpuTimer.release();
     this.insetImage.release(this.gl);
     this.gbuffer.release(this.gl);
     this.proxy?.release(this.gl);

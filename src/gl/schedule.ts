@@ -24,8 +24,14 @@ export interface RenderStats {
   warmups: number;
   /** frames drawn at reduced resolution during an interaction (progressive refinement) */
   reducedFrames: number;
-  /** lastFrameMs of the last full-quality frame: what decides whether the next interaction frame is reduced */
+  /**
+   * What a full-quality frame costs: the median of the last five, each its GPU time where the context
+   * times frames on the GPU (the timer's result comes a frame or more later), else its lastFrameMs.
+   * What decides whether the next interaction frame is reduced.
+   */
   fullFrameMs: number;
+  /** whether fullFrameMs and the reduced frames' costs are GPU times (EXT_disjoint_timer_query_webgl2) */
+  timedOnGpu: boolean;
 }
 
 /**
@@ -131,7 +137,12 @@ export class DrawSchedule {
 export class Refinement {
   /** Set by the app: whether the student is dragging or typing right now. */
   interacting: (() => boolean) | null = null;
+  /** a full frame over this (from its draw to the next animation frame) is too slow, where frames are timed so */
   frameBudgetMs = 34;
+  /** a full frame whose GPU time is over this is too slow, where the GPU times frames: it cannot come every refresh */
+  gpuBudgetMs = 16;
+  /** Set by the renderer: whether the costs it reports are GPU times. */
+  timedOnGpu = false;
   /** a reduced frame has 1/reduction of the width and of the height */
   reduction = 2;
   /** the full-quality frame comes this long after the last reduced one, once the input pauses */
@@ -140,49 +151,95 @@ export class Refinement {
    * Whether reduced frames are worth it here, measured: where a frame's cost
    * is not in its pixels (SwiftShader: per draw and per vertex), a reduced
    * frame plus its upscale costs as much as a full one, and reducing stops.
+   * Where the GPU times frames, the costs compared are GPU times (on
+   * SwiftShader's GPU path a reduced frame took more of the GPU than a full
+   * one, which the time to the next animation frame does not show).
    * Measured apart for each canvas size and mesh, and for the frames that copy
    * the camera's kept inset (an orbit: one mesh draw instead of two) and those
    * that draw it anew (a light, the camera or the material moved: as many mesh
    * draws as a full frame). Tests switch the measuring off to force reduced frames.
    */
   adaptiveReduction = true;
-  private readonly reducedCost = new Map<string, { sum: number; count: number }>();
+  /** per kind of frame (`kindOf`): the costs of its last five full frames, and what its reduced frames cost */
+  private readonly costs = new Map<string, { full: number[]; sum: number; count: number; drawn: number }>();
+  /** the costs of the last five full frames of any kind */
+  private readonly fullCosts: number[] = [];
   /** the kind of the last reduced frame, which `measured` is told the cost of */
   private measuring = '';
   /** interaction frames in a row, each within `streakGapMs` of the one before: the first of them is drawn at full quality */
   private streak = 0;
   private lastInteractionFrame = -Infinity;
   streakGapMs = 250;
+  /** reduced frames of a kind drawn beyond the three measured ones while no cost comes in, before reducing stops */
+  unmeasuredLimit = 8;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private lowRes: Target | null = null;
 
   /** `drawFull` draws one frame as if nobody interacted. */
   constructor(private readonly drawFull: () => void) {}
 
+  /** The kind of a frame, which its costs are kept for: the canvas' size, the mesh's, and whether the camera's inset is drawn anew. */
+  static kindOf(width: number, height: number, mesh: string, insetAnew: boolean): string {
+    return `${width}x${height}|${mesh}|${insetAnew ? 'inset drawn' : 'inset kept'}`;
+  }
+
+  private costsOf(kind: string) {
+    if (!this.costs.has(kind) && this.costs.size >= 32) this.costs.clear();
+    let c = this.costs.get(kind);
+    if (!c) this.costs.set(kind, (c = { full: [], sum: 0, count: 0, drawn: 0 }));
+    return c;
+  }
+
   /**
    * Whether the next frame of a canvas this size, for this mesh, is drawn reduced. Called once per
    * frame. `mesh` names the mesh's size (a preset chosen again gives the same mesh: what was measured
-   * for it holds); `insetAnew` says whether the frame has to draw the camera's inset anew (a function is
-   * asked only when the answer matters: not while idle, nor when the full frames are fast enough).
+   * for it holds); `fullFrameMs` is what a full frame of any kind costs (`fullFrame`); `insetAnew` says
+   * whether the frame has to draw the camera's inset anew (a function is asked only when the answer
+   * matters: not while idle, nor when the full frames are fast enough).
    */
   shouldReduce(width: number, height: number, mesh: string, fullFrameMs: number, insetAnew: boolean | (() => boolean) = true): boolean {
     const interacting = !!this.interacting?.();
     const now = performance.now();
     this.streak = !interacting ? 0 : now - this.lastInteractionFrame < this.streakGapMs ? this.streak + 1 : 1;
     if (interacting) this.lastInteractionFrame = now;
-    if (!(this.reduction > 1 && interacting && fullFrameMs > this.frameBudgetMs && width >= 2 * this.reduction)) return false;
+    const budget = this.timedOnGpu ? this.gpuBudgetMs : this.frameBudgetMs;
+    if (!(this.reduction > 1 && interacting && fullFrameMs > budget && width >= 2 * this.reduction)) return false;
     if (!this.adaptiveReduction) return true;
     // a single change (a preset chosen, a key pressed once) would get a reduced frame and then a full
     // one, two frames for one: the first frame of an interaction is a full one, the reduced start with the second
     if (this.streak < 2) return false;
     const anew = typeof insetAnew === 'function' ? insetAnew() : insetAnew;
-    const key = `${width}x${height}|${mesh}|${anew ? 'inset drawn' : 'inset kept'}`;
-    if (this.reducedCost.size > 32) this.reducedCost.clear();
-    const cost = this.reducedCost.get(key) ?? { sum: 0, count: 0 };
-    this.reducedCost.set(key, cost);
-    this.measuring = key;
+    const kind = Refinement.kindOf(width, height, mesh, anew);
+    const cost = this.costsOf(kind);
+    this.measuring = kind;
+    // full frames of this very kind, where some were measured (an orbit's copy the inset: cheaper than the
+    // preset's frames before it, which drew it), are what a reduced frame is held against; the quickest of
+    // the last five, because what else the machine does only ever adds to a frame's time (the GPU thread
+    // preempted, a pipeline built), and no full frame of the kind comes to correct a high one while reducing lasts
+    const full = cost.full.length ? Math.min(...cost.full) : fullFrameMs;
+    if (full <= budget) return false;
     // after three reduced frames: keep reducing only if they took clearly less than a full one
-    return cost.count < 3 || cost.sum / cost.count < 0.8 * fullFrameMs;
+    if (cost.count >= 3) return cost.sum / cost.count < 0.8 * full;
+    // a cost comes a frame or more later (a GPU time); where none comes, what is not measured is not reduced
+    if (cost.drawn >= 3 + this.unmeasuredLimit) return false;
+    cost.drawn++;
+    return true;
+  }
+
+  /**
+   * A full frame of this kind cost `ms`; returns what a full frame of any kind costs now: the median of
+   * the last five, so that one slow frame (a drag's first, which builds a pipeline or takes a new light's
+   * numbers) does not count as the cost of every full frame of the interaction.
+   */
+  fullFrame(ms: number, kind?: string): number {
+    if (kind !== undefined) {
+      const own = this.costsOf(kind).full;
+      own.push(ms);
+      if (own.length > 5) own.shift();
+    }
+    this.fullCosts.push(ms);
+    if (this.fullCosts.length > 5) this.fullCosts.shift();
+    return median(this.fullCosts);
   }
 
   /** The reduced-resolution target of this size (made on first use, remade when the size changes). */
@@ -198,7 +255,7 @@ export class Refinement {
 
   /** A reduced frame of this kind took `ms`. */
   measured(ms: number, kind = this.measuring): void {
-    const cost = this.reducedCost.get(kind);
+    const cost = this.costs.get(kind);
     if (!cost) return;
     cost.sum += ms;
     cost.count++;
@@ -239,8 +296,19 @@ export class Refinement {
     this.lowRes = null;
   }
 
+  /** Costs measured so far are dropped (a restored context may time its frames differently). */
+  forgetCosts(): void {
+    this.fullCosts.length = 0;
+    this.costs.clear();
+  }
+
   /** After a context loss: the target went with the context. */
   forget(): void {
     this.lowRes = null;
   }
+}
+
+function median(xs: number[]): number {
+  const sorted = [...xs].sort((a, b) => a - b);
+  return sorted[sorted.length >> 1];
 }

@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { canvasDigest, linkFollows, settle } from './helpers';
 
-type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; adaptiveReduction: boolean; refineDelayMs: number; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number }; draw(): void } } } };
+type Win = { phongLab: { view: { renderer: { refinement: { frameBudgetMs: number; gpuBudgetMs: number; adaptiveReduction: boolean; refineDelayMs: number; interacting: (() => boolean) | null }; insetReuses: number; stats: { frames: number; reducedFrames: number; fullFrameMs: number; timedOnGpu: boolean }; draw(): void } } } };
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as Win).phongLab.view.renderer.stats }));
 
 /** Opens the app with every interaction frame reduced (SwiftShader here may or may not be over the budget). */
@@ -16,7 +16,7 @@ async function openReduced(page: Page, refineDelayMs?: number): Promise<void> {
   await settle(page);
   await page.evaluate((delay) => {
     const r = (window as unknown as Win).phongLab.view.renderer;
-    r.refinement.frameBudgetMs = -1;
+    r.refinement.frameBudgetMs = r.refinement.gpuBudgetMs = -1;
     r.refinement.adaptiveReduction = false;
     if (delay !== undefined) r.refinement.refineDelayMs = delay;
   }, refineDelayMs);
@@ -84,7 +84,7 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   const drag = async (budget: number) => {
     await page.evaluate((b) => {
       const r = (window as unknown as Win).phongLab.view.renderer;
-      r.refinement.frameBudgetMs = b;
+      r.refinement.frameBudgetMs = r.refinement.gpuBudgetMs = b;
       r.refinement.adaptiveReduction = false;
       // the full frame comes this long after the last reduced one: longer than the two frames the read below
       // waits, however loaded the machine (with 120 ms, a slow CI machine drew the full frame before the read)
@@ -202,7 +202,10 @@ test('measured, not forced: a single key press gets one full frame, a drag reduc
   await page.goto('/');
   await settle(page);
   // every full frame counts as too slow; the renderer's own measuring of reduced frames stays on
-  await page.evaluate(() => { (window as unknown as Win).phongLab.view.renderer.refinement.frameBudgetMs = -1; });
+  await page.evaluate(() => {
+    const r = (window as unknown as Win).phongLab.view.renderer;
+    r.refinement.frameBudgetMs = r.refinement.gpuBudgetMs = -1;
+  });
   const slider = page.locator('#controls input[type="range"][data-param="n"]');
   await slider.focus();
   await settle(page);
@@ -225,4 +228,31 @@ test('measured, not forced: a single key press gets one full frame, a drag reduc
   await settle(page);
   expect(during.reducedFrames, 'reduced frames during the drag').toBeGreaterThan(s1.reducedFrames);
   expect(during.frames - s1.frames, 'and at least one full frame among them, the first').toBeGreaterThan(during.reducedFrames - s1.reducedFrames);
+});
+
+test('where the GPU times frames (SwiftShader does), GPU time is the cost: its budget decides, not the time to the next frame', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const s0 = await stats(page);
+  expect(s0.timedOnGpu, 'EXT_disjoint_timer_query_webgl2 on this Chromium').toBe(true);
+  expect(s0.fullFrameMs, 'a full frame\'s GPU time came in').toBeGreaterThan(0);
+  expect(Number.isFinite(s0.fullFrameMs)).toBe(true);
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const drag = async (frameBudgetMs: number, gpuBudgetMs: number) => {
+    await page.evaluate(([f, g]) => {
+      const r = (window as unknown as Win).phongLab.view.renderer;
+      r.refinement.frameBudgetMs = f;
+      r.refinement.gpuBudgetMs = g;
+      r.refinement.adaptiveReduction = false;
+    }, [frameBudgetMs, gpuBudgetMs]);
+    const before = (await stats(page)).reducedFrames;
+    await page.mouse.move(box.x + 20, box.y + box.height - 30);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; i++) await page.mouse.move(box.x + 20 + i * 5, box.y + box.height - 30);
+    await page.mouse.up();
+    await settle(page);
+    return (await stats(page)).reducedFrames - before;
+  };
+  expect(await drag(-1, 1e9), 'every frame over the frame budget, none over the GPU budget: none reduced').toBe(0);
+  expect(await drag(1e9, -1), 'and the other way round').toBeGreaterThan(0);
 });

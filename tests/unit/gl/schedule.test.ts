@@ -82,6 +82,82 @@ describe('Refinement: reduced frames only while interacting, over budget, and wh
     expect(r.shouldReduce(800, 600, 'm', 100, true)).toBe(true);
   });
 
+  it('where the costs are GPU times, they are held against the GPU budget (one refresh), not the frame budget', () => {
+    const r = new Refinement(() => {});
+    r.interacting = () => true;
+    r.timedOnGpu = true;
+    expect(r.shouldReduce(800, 600, 'm', 20)).toBe(false);
+    // 20 ms of GPU a frame is over one refresh though under the 34 ms a frame may take from draw to draw
+    expect(r.shouldReduce(800, 600, 'm', 20)).toBe(true);
+    expect(r.shouldReduce(800, 600, 'm', r.gpuBudgetMs)).toBe(false);
+    r.timedOnGpu = false;
+    expect(r.shouldReduce(800, 600, 'm', 20)).toBe(false);
+    expect(r.shouldReduce(800, 600, 'm', 40)).toBe(true);
+  });
+
+  it('a full frame costs the median of the last five: one slow first frame of a drag does not count for all', () => {
+    const r = new Refinement(() => {});
+    expect(r.fullFrame(10)).toBe(10);
+    expect(r.fullFrame(170)).toBe(170);
+    expect(r.fullFrame(12)).toBe(12);
+    for (const ms of [11, 13]) r.fullFrame(ms);
+    expect(r.fullFrame(14)).toBe(13);
+    // only the last five count: slow frames from now on are the cost after three of them
+    r.fullFrame(40);
+    expect(r.fullFrame(40)).toBe(14);
+    expect(r.fullFrame(40)).toBe(40);
+    r.forgetCosts();
+    expect(r.fullFrame(5)).toBe(5);
+  });
+
+  it('holds reduced frames against the full frames of their own kind, where there are some', () => {
+    const r = new Refinement(() => {});
+    r.interacting = () => true;
+    const kept = Refinement.kindOf(800, 600, 'm', false), drawn = Refinement.kindOf(800, 600, 'm', true);
+    // the preset's frames drew the inset (slow), the orbit's first frame copied it (fast)
+    for (let i = 0; i < 3; i++) r.fullFrame(40, drawn);
+    const overall = r.fullFrame(10, kept);
+    expect(overall).toBe(40);
+    r.shouldReduce(800, 600, 'm', overall, false);
+    // an orbit frame: full ones of its kind take 10 ms, under the budget, so none is reduced
+    expect(r.shouldReduce(800, 600, 'm', overall, false)).toBe(false);
+    // a light drag's frames draw the inset: their full ones are over it
+    expect(r.shouldReduce(800, 600, 'm', overall, true)).toBe(true);
+    for (let i = 0; i < 3; i++) r.measured(35, drawn);
+    // 35 against 40 is not clearly cheaper
+    expect(r.shouldReduce(800, 600, 'm', overall, true)).toBe(false);
+  });
+
+  it('holds them against the quickest of the last five full frames of the kind: a slow one among them (a pipeline built) does not make reducing pay', () => {
+    const r = new Refinement(() => {});
+    r.interacting = () => true;
+    const drawn = Refinement.kindOf(800, 600, 'm', true);
+    for (const ms of [180, 70, 50]) r.fullFrame(ms, drawn);
+    r.shouldReduce(800, 600, 'm', 70, true);
+    for (let i = 0; i < 3; i++) {
+      expect(r.shouldReduce(800, 600, 'm', 70, true)).toBe(true);
+      r.measured(45, drawn);
+    }
+    // 45 is clearly less than the median (70) but not than the quickest (50)
+    expect(r.shouldReduce(800, 600, 'm', 70, true)).toBe(false);
+    // where the last five full frames are all slower, it pays
+    for (let i = 0; i < 5; i++) r.fullFrame(60, drawn);
+    expect(r.shouldReduce(800, 600, 'm', 60, true)).toBe(true);
+  });
+
+  it('stops reducing a kind whose costs do not come in (a GPU that never answers its timer)', () => {
+    const r = new Refinement(() => {});
+    r.interacting = () => true;
+    r.shouldReduce(800, 600, 'm', 100);
+    let reduced = 0;
+    for (let i = 0; i < 30; i++) if (r.shouldReduce(800, 600, 'm', 100)) reduced++;
+    expect(reduced).toBe(3 + r.unmeasuredLimit);
+    // where they do come in, the three measured decide as before
+    const kind = r.measuredKind;
+    for (let i = 0; i < 3; i++) r.measured(20, kind);
+    expect(r.shouldReduce(800, 600, 'm', 100)).toBe(true);
+  });
+
   it('asks whether the inset is drawn anew only when the answer decides something', () => {
     const r = new Refinement(() => {});
     let interacting = false;
