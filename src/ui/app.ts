@@ -208,10 +208,12 @@ class LiveNumbers {
 
   constructor(doc: Document, lab: Lab2D, interaction: Interaction) {
     const $ = (id: string) => doc.getElementById(id)!;
-    this.panels = new LazyPanels(150, (fn) => interaction.whenOver(fn));
+    this.panels = new LazyPanels(150, (fn) => interaction.whenOver(fn), () => interaction.active);
+    // the numbers of the equation and the table: ten times a second while the student drags or holds a key
     const live = $('live-equation');
     this.panels.add({
       element: live,
+      interactionMs: 100,
       render: () => {
         const s = this.solvedFor, solved = this.solved;
         if (!s || !solved) return;
@@ -225,7 +227,7 @@ class LiveNumbers {
         }
       },
     });
-    this.panels.add({ element: $('table'), render: () => { if (this.solved && this.solvedFor) renderTable($('table'), this.solvedFor, this.solved); } });
+    this.panels.add({ element: $('table'), interactionMs: 100, render: () => { if (this.solved && this.solvedFor) renderTable($('table'), this.solvedFor, this.solved); } });
     this.panels.add({ element: $('lab2d'), render: () => { if (this.solvedFor) lab.render(this.solvedFor, this.solved); } });
   }
 

@@ -4,6 +4,13 @@
  * panel off screen is only marked stale and drawn when it scrolls into view,
  * or once the interaction has been quiet for `quietMs` (so the page is never
  * left stale, and a link, a print or a test reads current numbers).
+ *
+ * A panel of numbers may ask to be drawn at most every `interactionMs` while
+ * the student interacts: digits that change sixty times a second cannot be
+ * read, and each change repaints the text (on a GPU-less machine in the same
+ * thread that draws the 3D view). It then shows the numbers of a state at
+ * most that old, never a mix of two, and the current ones once drawn after
+ * the last change.
  */
 import { QuietWait } from '../gl/schedule';
 export interface LazyPanel {
@@ -13,12 +20,18 @@ export interface LazyPanel {
   render: () => void;
   /** the inputs the panel depends on, as a comparable key; unchanged → no redraw */
   key?: () => string;
+  /** while the student interacts, drawn at most this often (ms); the last change is drawn when this has passed */
+  interactionMs?: number;
 }
 
 interface Entry extends LazyPanel {
   visible: boolean;
   stale: boolean;
   lastKey: string | null;
+  /** when it was last drawn (performance.now()) */
+  drawnAt: number;
+  /** the draw that comes once interactionMs has passed */
+  later: ReturnType<typeof setTimeout> | null;
 }
 
 export class LazyPanels {
@@ -32,7 +45,7 @@ export class LazyPanels {
    * @param quietMs how long after the last change a panel off screen is drawn
    * @param whenQuiet calls its argument once the student's interaction is over (a held pointer defers the off-screen panels further)
    */
-  constructor(quietMs = 150, whenQuiet: ((fn: () => void) => void) | null = null) {
+  constructor(quietMs = 150, whenQuiet: ((fn: () => void) => void) | null = null, private readonly interacting: () => boolean = () => false) {
     this.quiet = new QuietWait(() => quietMs, () => whenQuiet);
     if (typeof IntersectionObserver === 'function') {
       // a margin so that a panel scrolled just into view is already current
@@ -49,7 +62,7 @@ export class LazyPanels {
 
   add(panel: LazyPanel): void {
     // until the observer has reported, a panel counts as visible (drawn at once)
-    const e: Entry = { ...panel, visible: true, stale: true, lastKey: null };
+    const e: Entry = { ...panel, visible: true, stale: true, lastKey: null, drawnAt: -Infinity, later: null };
     this.entries.push(e);
     this.observer?.observe(panel.element);
   }
@@ -59,7 +72,7 @@ export class LazyPanels {
     let deferred = false;
     for (const e of this.entries) {
       e.stale = true;
-      if (e.visible) this.draw(e);
+      if (e.visible) this.drawSoon(e);
       else {
         deferred = true;
         this.stats.deferred++;
@@ -82,13 +95,27 @@ export class LazyPanels {
     for (const e of this.entries) if (e.stale) this.draw(e);
   }
 
+  /** A visible panel: drawn now, unless it asks for fewer draws while the student interacts and had one lately. */
+  private drawSoon(e: Entry): void {
+    if (e.later !== null) return;
+    const wait = e.interactionMs && this.interacting() ? e.drawnAt + e.interactionMs - performance.now() : 0;
+    if (wait <= 0) return this.draw(e);
+    e.later = setTimeout(() => {
+      e.later = null;
+      if (e.stale) this.draw(e);
+    }, wait);
+  }
+
   /** Whether some panel still shows older numbers than the state. */
   get pending(): boolean {
     return this.entries.some((e) => e.stale);
   }
 
   private draw(e: Entry): void {
+    if (e.later !== null) clearTimeout(e.later);
+    e.later = null;
     e.stale = false;
+    e.drawnAt = performance.now();
     const key = e.key ? e.key() : null;
     if (key !== null && key === e.lastKey) return;
     e.lastKey = key;
@@ -99,5 +126,6 @@ export class LazyPanels {
   dispose(): void {
     this.observer?.disconnect();
     this.quiet.cancel();
+    for (const e of this.entries) if (e.later !== null) clearTimeout(e.later);
   }
 }

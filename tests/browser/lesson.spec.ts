@@ -429,3 +429,43 @@ test('n between 0 and 1 is refused in the number field with its reason; 0 and 1 
     await expect(field).not.toHaveAttribute('aria-invalid', 'true');
   }
 });
+
+test('while a key is held on a slider the equation\'s and the table\'s numbers change ten times a second, and show the last state once it stops', async ({ page }) => {
+  await page.evaluate(() => {
+    const w = window as unknown as { numberTimes: Record<string, number[]> };
+    w.numberTimes = { equation: [], table: [] };
+    for (const [name, id] of [['equation', 'live-equation'], ['table', 'table']]) {
+      new MutationObserver(() => { w.numberTimes[name].push(performance.now()); })
+        .observe(document.getElementById(id)!, { subtree: true, childList: true, characterData: true, attributes: true });
+    }
+  });
+  const slider = page.locator('#controls input[type="range"][data-param="n"]');
+  await slider.focus();
+  const n0 = (await appState(page)).material.n;
+  const t0 = await page.evaluate(() => performance.now());
+  for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight', { delay: 8 });
+  const t1 = await page.evaluate(() => performance.now());
+  await settle(page);
+  const state = await appState(page);
+  expect(state.material.n, 'the keys moved n').toBeGreaterThan(n0);
+  const times = await page.evaluate(() => (window as unknown as { numberTimes: Record<string, number[]> }).numberTimes);
+  for (const [name, all] of Object.entries(times)) {
+    // one draw a frame at most changes many nodes: the draws are the distinct moments
+    const draws = all.filter((t, i) => i === 0 || t - all[i - 1] > 5);
+    const during = draws.filter((t) => t < t1);
+    expect(during.length, `${name}: redrawn while the keys came (${(t1 - t0).toFixed(0)} ms)`).toBeGreaterThan(1);
+    // 40 changes in that time; drawn at most once per 100 ms (a timer fires no earlier than asked)
+    expect(during.length, `${name}: draws during the keys`).toBeLessThanOrEqual(Math.ceil((t1 - t0) / 100) + 1);
+    for (let i = 1; i < draws.length; i++) expect(draws[i] - draws[i - 1], `${name}: time between two draws`).toBeGreaterThanOrEqual(95);
+  }
+  // and once the keys stop, the numbers of the last state: the sum row is the float64 evaluator's
+  const solved = solveScene(sceneOf(state)).points[0];
+  const I = JSON.parse((await page.locator('table.values tr.sum .col-I').getAttribute('data-value'))!);
+  for (let c = 0; c < 3; c++) expect(Math.abs(I[c] - solved.I[c])).toBeLessThan(1e-12);
+  const spec = Number(await page.locator('table.values tbody tr[data-light="0"] .col-specularFactor').getAttribute('data-value'));
+  expect(Math.abs(spec - solved.lights[0].specularFactor)).toBeLessThan(1e-12);
+  // the specular line: max(0, R·V)^n = f_att·I_s·k_s·(…) of the last state
+  const line = (await page.locator('#live-equation .live-line[data-term="specular"] .katex-html').textContent())!;
+  expect(line).toContain(`${formatNumber(solved.lights[0].RdotV, 'de')})${state.material.n}`);
+  expect(line).toContain(`=(${solved.lights[0].specular.map((x) => formatNumber(x, 'de')).join(';')})`);
+});
