@@ -132,7 +132,15 @@ async function interact(page: Page, what: Interaction): Promise<boolean> {
     case 'slider held (keys)': {
       const slider = page.locator('#controls input[type="range"][data-param="n"]');
       await slider.focus();
-      for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight');
+      // held as a keyboard holds a key: one keydown, then the operating system's repeats (about 30 a
+      // second) for a second; 30 presses sent as fast as Playwright can fell into 5-7 frames, too few
+      // for a p95 (measured on 2026-12-22: one slow frame among them was the interaction's p95)
+      await page.keyboard.down('ArrowRight');
+      for (let i = 1; i < 30; i++) {
+        await page.waitForTimeout(33);
+        await page.keyboard.down('ArrowRight');
+      }
+      await page.keyboard.up('ArrowRight');
       return true;
     }
     case 'number typed': {
