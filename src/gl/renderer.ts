@@ -111,6 +111,10 @@ export class Renderer {
   private targetHeight = 1;
   /** whether the frame being drawn drew the inset's mesh (rather than copying its kept image) */
   private insetDrawn = false;
+  /** whether frames during an interaction may show the inset one frame late, every second frame */
+  insetLag = true;
+  /** whether the last frame showed it late */
+  private insetLagged = false;
 
   constructor(canvas: HTMLCanvasElement, scene: RenderScene, options: Partial<RenderOptions> = {}) {
     this.canvas = canvas;
@@ -363,7 +367,19 @@ export class Renderer {
     if (!inset) return;
     // a reduced frame's inset (keep false) neither uses nor keeps the copy, which is at full resolution
     const key = keep ? this.insetKey(chosen.program.key, inset) : '';
-    if (this.insetImage.restore(gl, key, inset, target)) return;
+    if (this.insetImage.restore(gl, key, inset, target)) {
+      this.insetLagged = false;
+      return;
+    }
+    // during an interaction, every second frame shows the inset as the frame before drew it (the inset
+    // follows a moving light at half the rate: a second mesh draw in every other frame is saved), and a
+    // frame as if nobody interacted follows once the input pauses
+    if (keep && this.insetLag && !this.insetLagged && this.refinement.interacting?.() && this.insetImage.restoreStale(gl, inset, target)) {
+      this.insetLagged = true;
+      this.refinement.scheduleFull();
+      return;
+    }
+    this.insetLagged = false;
     this.insetDrawn = true;
     this.setScissor(inset);
     this.setViewport(inset);

@@ -55,6 +55,24 @@ export class KeptImage {
     return true;
   }
 
+  /**
+   * Copies the kept rectangle into `into` at `rect` whatever it was kept under, where its size is the same:
+   * an image one frame old, for a frame during an interaction (the next one draws it anew). False when none fits.
+   */
+  restoreStale(gl: WebGL2RenderingContext, rect: Rect, into: WebGLFramebuffer | null): boolean {
+    const k = this.kept;
+    if (!k || k.width !== rect.width || k.height !== rect.height) return false;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, k.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, into);
+    gl.blitFramebuffer(0, 0, rect.width, rect.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, into);
+    this.staleReuses++;
+    return true;
+  }
+
+  /** frames whose rectangle was the copy of an earlier frame's (tests) */
+  staleReuses = 0;
+
   /** Whether a copy is kept under `key`. */
   holds(key: string): boolean {
     return !!key && this.kept?.key === key;

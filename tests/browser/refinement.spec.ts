@@ -256,3 +256,48 @@ test('where the GPU times frames (SwiftShader does), GPU time is the cost: its b
   expect(await drag(-1, 1e9), 'every frame over the frame budget, none over the GPU budget: none reduced').toBe(0);
   expect(await drag(1e9, -1), 'and the other way round').toBeGreaterThan(0);
 });
+
+test('during a light drag every second frame shows the inset as the frame before drew it; once the input pauses it is drawn anew, the pixels of a fresh page', async ({ page, browser }) => {
+  await page.goto('/');
+  await settle(page);
+  // full frames only: what is measured is the inset, not the reduction
+  await page.evaluate(() => {
+    const r = (window as unknown as Win).phongLab.view.renderer;
+    r.refinement.frameBudgetMs = r.refinement.gpuBudgetMs = 1e9;
+  });
+  const box = (await page.locator('.view3d-canvas').boundingBox())!;
+  const at = await page.evaluate(() => {
+    const app = (window as unknown as { phongLab: { view: { project(p: number[]): [number, number] | null }; store: { state: { lights: { position: number[] }[] } } } }).phongLab;
+    return app.view.project(app.store.state.lights[0].position);
+  });
+  expect(at, 'the light is on the canvas').not.toBeNull();
+  const counts = () => page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { insetImage: { staleReuses: number }; stats: { frames: number } } } } }).phongLab.view.renderer;
+    return { stale: r.insetImage.staleReuses, frames: r.stats.frames };
+  });
+  const c0 = await counts();
+  await page.mouse.move(box.x + at![0], box.y + at![1]);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(box.x + at![0] - i * 4, box.y + at![1] + i * 3);
+  await page.mouse.up();
+  await settle(page);
+  const c1 = await counts();
+  const frames = c1.frames - c0.frames, stale = c1.stale - c0.stale;
+  expect(stale, 'frames that showed the inset one frame late').toBeGreaterThan(0);
+  // at most every second frame
+  expect(stale, `of ${frames} frames`).toBeLessThanOrEqual(Math.ceil(frames / 2));
+  // the last frame drew it anew: the same pixels as a fresh page with the same state
+  const after = await canvasDigest(page);
+  await page.evaluate(() => {
+    const r = (window as unknown as { phongLab: { view: { renderer: { gl: WebGL2RenderingContext; insetImage: { release(gl: WebGL2RenderingContext): void }; draw(): void } } } }).phongLab.view.renderer;
+    r.insetImage.release(r.gl);
+    r.draw();
+  });
+  expect(await canvasDigest(page), 'the inset drawn anew after the drag').toBe(after);
+  await linkFollows(page);
+  const fresh = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await fresh.goto(page.url());
+  await settle(fresh);
+  expect(await canvasDigest(fresh), 'a fresh page with the same state').toBe(after);
+  await fresh.close();
+});
