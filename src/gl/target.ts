@@ -47,10 +47,7 @@ export class KeptImage {
   restore(gl: WebGL2RenderingContext, key: string, rect: Rect, into: WebGLFramebuffer | null): boolean {
     const k = this.kept;
     if (!key || !k || k.key !== key) return false;
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, k.fbo);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, into);
-    gl.blitFramebuffer(0, 0, rect.width, rect.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, into);
+    copyInto(gl, k, rect, into);
     this.reuses++;
     return true;
   }
@@ -62,10 +59,7 @@ export class KeptImage {
   restoreStale(gl: WebGL2RenderingContext, rect: Rect, into: WebGLFramebuffer | null): boolean {
     const k = this.kept;
     if (!k || k.width !== rect.width || k.height !== rect.height) return false;
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, k.fbo);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, into);
-    gl.blitFramebuffer(0, 0, rect.width, rect.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, into);
+    copyInto(gl, k, rect, into);
     this.staleReuses++;
     return true;
   }
@@ -98,6 +92,14 @@ export class KeptImage {
   forget(): void {
     this.kept = null;
   }
+}
+
+/** Copies a kept image into `into` at `rect`, and leaves `into` bound. */
+function copyInto(gl: WebGL2RenderingContext, kept: Target, rect: Rect, into: WebGLFramebuffer | null): void {
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, kept.fbo);
+  gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, into);
+  gl.blitFramebuffer(0, 0, rect.width, rect.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, into);
 }
 
 export interface Rect {
