@@ -111,9 +111,7 @@ export class Renderer {
   private targetHeight = 1;
   /** whether the frame being drawn drew the inset's mesh (rather than copying its kept image) */
   private insetDrawn = false;
-  /** whether frames during an interaction may show the inset one frame late, every second frame */
-  insetLag = true;
-  /** whether the last frame showed it late */
+  /** whether the last frame showed the inset one frame late (during an interaction, at most every second frame does) */
   private insetLagged = false;
 
   constructor(canvas: HTMLCanvasElement, scene: RenderScene, options: Partial<RenderOptions> = {}) {
@@ -257,6 +255,7 @@ export class Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, lowRes ? lowRes.fbo : null);
     this.frameTarget = lowRes ? lowRes.fbo : null;
     let drawn: { chosen: Chosen; insetLater: boolean } | null = null;
+    let frameKind = kind;
     const timed = this.gpuTimer.begin();
     this.insetDrawn = false;
     try {
@@ -264,9 +263,9 @@ export class Renderer {
       if (lowRes) this.upscale(lowRes, drawn);
     } finally {
       this.frameTarget = undefined;
-      if (timed) this.gpuTimer.end({ reduced, kind: this.frameKind(reduced, kind) });
+      frameKind = this.frameKind(reduced, kind);
+      if (timed) this.gpuTimer.end({ reduced, kind: frameKind });
     }
-    const frameKind = this.frameKind(reduced, kind);
     requestAnimationFrame(() => {
       this.stats.lastFrameMs = performance.now() - started;
       if (!this.gpuTimer.available) {
@@ -374,7 +373,7 @@ export class Renderer {
     // during an interaction, every second frame shows the inset as the frame before drew it (the inset
     // follows a moving light at half the rate: a second mesh draw in every other frame is saved), and a
     // frame as if nobody interacted follows once the input pauses
-    if (keep && this.insetLag && !this.insetLagged && this.refinement.interacting?.() && this.insetImage.restoreStale(gl, inset, target)) {
+    if (keep && !this.insetLagged && this.refinement.interacting?.() && this.insetImage.restoreStale(gl, inset, target)) {
       this.insetLagged = true;
       this.refinement.scheduleFull();
       return;

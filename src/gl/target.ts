@@ -42,6 +42,8 @@ export class KeptImage {
   private kept: (Target & { key: string }) | null = null;
   /** frames whose rectangle came from the copy (tests) */
   reuses = 0;
+  /** frames whose rectangle was the copy of an earlier frame's (tests) */
+  staleReuses = 0;
 
   /** Copies the kept rectangle into `into` at `rect` when it was kept under `key`; false when it was not. */
   restore(gl: WebGL2RenderingContext, key: string, rect: Rect, into: WebGLFramebuffer | null): boolean {
@@ -63,9 +65,6 @@ export class KeptImage {
     this.staleReuses++;
     return true;
   }
-
-  /** frames whose rectangle was the copy of an earlier frame's (tests) */
-  staleReuses = 0;
 
   /** Whether a copy is kept under `key`. */
   holds(key: string): boolean {
