@@ -36,7 +36,9 @@ After a warm-up, 1000 slider changes and 50 mesh switches grow the JS heap by **
 (target: less than 5 MB: ${m.growthMB < 5 ? 'met' : 'not met'}). Live GPU objects before and after: buffers
 ${m.gpuBefore.buffers} → ${m.gpuAfter.buffers}, programs ${m.gpuBefore.programs} → ${m.gpuAfter.programs}, textures
 ${m.gpuBefore.textures} → ${m.gpuAfter.textures}: a replaced mesh's buffers are deleted, and the program cache keeps at most
-24 variants (least recently used go first). \`tests/browser/renderer-behaviour.spec.ts\` asserts the release.`;
+24 variants (least recently used go first). \`tests/browser/renderer-behaviour.spec.ts\` asserts the release.
+The 30-minute soak's heap, which also drags, imports, grades and switches language and presenter mode, is in
+docs/reliability.md.`;
 }
 
 /** The per-light cost and where the time goes, from this run's own numbers. */
@@ -49,13 +51,23 @@ function analysis(run: Run): string {
   const lines = [
     `- The unlit fill of the 200k-triangle sphere takes ${f(fill.medianMs, 1)} ms; one light of per-fragment Phong adds ${f(p1.medianMs - fill.medianMs, 1)} ms, each further light about ${f(perLight, 1)} ms (${f(perLight / fill.medianMs)} fills). SwiftShader evaluates the fragment shader on two CPU cores, so every light costs a fixed share of the whole frame, while the targets assume a GPU where the fill rate, not the lighting arithmetic, bounds the frame.`,
   ];
-  if (noSpec) lines.push(`- Without the specular term (k_s = 0, 5 lights) the frame takes ${f(noSpec.medianMs, 1)} ms against ${f(p5.medianMs, 1)} ms: the stable power (a division, a short series, log and exp per light) is ${f(100 * (1 - noSpec.medianMs / p5.medianMs), 0)} % of the frame. The naive \`pow\` was not faster in this run (see the rows *phong-naive*), so the stable form's accuracy costs no measurable time.`);
+  const random = rng(2);
+  const naive = find(5, 'phong-naive');
+  const naiveRatio = naive?.roundsMs && p5.roundsMs ? ratioInterval(naive.roundsMs, p5.roundsMs, random) : null;
+  if (noSpec) {
+    // k_s = 0 is measured in a group of its own (beside its generic program), not in the rounds of the full program
+    const share = 100 * (1 - noSpec.medianMs / p5.medianMs);
+    lines.push(`- Without the specular term (k_s = 0, 5 lights) the frame took ${f(noSpec.medianMs, 1)} ms against ${f(p5.medianMs, 1)} ms with it, measured in other rounds than the full program (the k_s = 0 case is timed beside its generic program), so the difference carries the machine's drift between the two groups: ${share >= 5 ? `the specular term, the stable power included, is about ${f(share, 0)} % of the frame` : 'no share of the frame can be read from it in this run'}.`);
+  }
+  if (naiveRatio) {
+    const verdict = naiveRatio.hi < 1 ? `faster by about ${f(100 * (1 - naiveRatio.median), 0)} %: that is what the stable form's accuracy costs` : naiveRatio.lo > 1 ? 'slower' : 'not measurably faster or slower, so the stable form\'s accuracy costs no measurable time';
+    lines.push(`- The naive \`pow\` against the stable power (the rows *phong-naive*, the 200k-triangle sphere at 5 lights, per round in the same rounds): ${iv(naiveRatio)}, ${verdict}.`);
+  }
   if (t1 && t16) lines.push(`- three.js MeshPhongMaterial pays the same per light: ${f(t1.medianMs, 1)} ms with 1 light, ${f(t16.medianMs, 1)} ms with 16; ours is ${f(p16.three?.median ?? p16.medianMs / t16.medianMs)}× that at 16 lights. The section *Where the frame goes* below takes the 5-light frame apart: the switches outside the light loop (the back-face flip, overexposure, renormalisation) cost nothing measurable; the time is spread over the loop itself.`);
   const teapot = (method: string) => run.results.find((r) => r.mesh === 'teapot' && r.lights === 5 && r.method === method && r.program === 'specialised' && !r.variation);
   const tp = teapot('phong'), tc = teapot('phong-cull');
   if (tp?.three && tc?.three) lines.push(`- The teapot is an open mesh (the inside shows through the openings), so the app draws both sides of every triangle (a back face lit with the flipped normal), where MeshPhongMaterial culls the back faces and leaves holes: up to twice the fragments to shade. Drawing front faces only, like three.js (the rows *phong-cull*), takes the 5-light teapot from ${f(tp.three.median)}× to ${f(tc.three.median)}× three.js's time. The app culls only closed meshes seen from outside, where culling changes no pixel.`);
   // deferred (the app's 'phong') against one pass (phong-forward), in the same rounds
-  const random = rng(2);
   const deferred: string[] = [];
   for (const mesh of ['sphere', 'torus', 'teapot'] as const) {
     const parts: string[] = [];

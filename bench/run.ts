@@ -5,7 +5,8 @@
  * repeats the whole browser part N times and reports the spread between runs;
  * `--no-cli` leaves out the command line's part (bench/cli.ts), `--no-large` its 10⁶-point run.
  * `--only MESH` (sphere, torus, teapot) measures that mesh's 200k-triangle groups and prints them,
- * writing nothing (a first look at one change).
+ * writing nothing (a first look at one change). `--report-only` writes the report again from
+ * bench/results/latest.json without measuring.
  * All figures are ratios measured in this one run on this machine.
  */
 import { chromium } from '@playwright/test';
@@ -19,6 +20,11 @@ import { chromiumArgs, findChromium } from '../tests/browser/find-chromium';
 import type { BenchCase, BenchResult, RoundSample } from './bench';
 import { median, quantile, ratioInterval, rng, shuffle } from './stats';
 import { replaceSection, writeReport } from './report';
+
+if (process.argv.includes('--report-only')) {
+  writeReport(JSON.parse(readFileSync('bench/results/latest.json', 'utf8')), false);
+  process.exit(0);
+}
 
 const quick = process.argv.includes('--quick');
 const tiny = process.argv.includes('--tiny');
