@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { heading, notesOf, uiSection, type UiResults } from './ui-report';
 
-const cell = (p50: number) => ({ p50, p95: p50 * 2, longest: 40, script: 2.5, p50Range: [p50 - 1, p50 + 1] as [number, number] });
+const cell = (p50: number) => ({ p50, p95: p50 * 2, longest: 40, script: 2.5, p50Range: [p50 - 1, p50 + 1] as [number, number], image: { mean: p50 + 10, p95: p50 * 3, count: 38 } });
 
 function results(software: boolean): UiResults {
   const builds = software ? ['current', 'current, composited in software', 'baseline abc123', 'baseline abc123, composited in software'] : ['current', 'baseline abc123'];
@@ -27,24 +27,25 @@ describe('bench:ui report', () => {
   it('puts the builds side by side and each browser in a table of its own', () => {
     const one = uiSection(results(false), null);
     expect(one).toContain('`npm run bench:ui -- --baseline abc123 --rounds 3`');
-    expect(one).toContain('| default | orbit drag | 20 (19–21) | 40 | 40 | 2.5 | 21 (20–22) | 42 | 40 | 2.5 |');
+    expect(one).toContain('| default | orbit drag | 20 (19–21) | 40 | 30 / 60 (38) | 40 | 2.5 | 21 (20–22) | 42 | 31 / 63 (38) | 40 | 2.5 |');
     expect(one).not.toContain('composited in software');
     const two = uiSection(results(true), null);
     expect(two).toContain('--baseline abc123 --software --rounds 3');
     expect(two).toContain("**On SwiftShader's GPU path**");
     expect(two).toContain('**Composited in software**');
     // GPU path: current (20) beside baseline (22); in software: current (21) beside baseline (23)
-    expect(two).toContain('| default | orbit drag | 20 (19–21) | 40 | 40 | 2.5 | 22 (21–23) | 44 | 40 | 2.5 |');
-    expect(two).toContain('| default | orbit drag | 21 (20–22) | 42 | 40 | 2.5 | 23 (22–24) | 46 | 40 | 2.5 |');
+    expect(two).toContain('| default | orbit drag | 20 (19–21) | 40 | 30 / 60 (38) | 40 | 2.5 | 22 (21–23) | 44 | 32 / 66 (38) | 40 | 2.5 |');
+    expect(two).toContain('| default | orbit drag | 21 (20–22) | 42 | 31 / 63 (38) | 40 | 2.5 | 23 (22–24) | 46 | 33 / 69 (38) | 40 | 2.5 |');
     expect(two).toContain('| one small element changed per frame, composited in software | 16 (16–17) | 20 |');
   });
 
   it('writes a dash, not NaN, where a build measured nothing', () => {
     const r = results(false);
+    // a run from before the 3D view's images were counted has no \`image\`
     (r.summary.default as Record<string, Record<string, unknown>>)['orbit drag'].current = { p50: NaN, p95: NaN, longest: 0, script: NaN, p50Range: [NaN, NaN] };
     (r.summary.default as Record<string, Record<string, unknown>>)['orbit drag']['baseline abc123'] = null;
     const s = uiSection(r, null);
     expect(s).not.toContain('NaN');
-    expect(s).toContain('| default | orbit drag | – (–) | – | 0 | – | – | – | – | – |');
+    expect(s).toContain('| default | orbit drag | – (–) | – | – | 0 | – | – | – | – | – | – |');
   });
 });

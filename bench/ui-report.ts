@@ -8,7 +8,15 @@
  */
 
 /** One build in one browser, for one scene and interaction, pooled over the rounds. */
-export interface UiCell { p50: number; p95: number; longest: number; script: number; p50Range: [number, number] }
+export interface UiCell {
+  p50: number; p95: number; longest: number; script: number; p50Range: [number, number];
+  /**
+   * The 3D view's new images (animation frames in which the renderer drew): the mean and the p95 of the
+   * intervals between them, and how many an interaction brought (median over the rounds). What the
+   * student watches: a page can run at frame rate while its 3D view falls behind. Absent in older runs.
+   */
+  image?: { mean: number; p95: number; count: number };
+}
 export interface UiFloor { p50: number; p95: number; p50Range: [number, number] }
 
 export interface UiResults {
@@ -52,7 +60,7 @@ export function uiSection(data: UiResults, oldSection: string | null): string {
   const out: string[] = [
     heading,
     '',
-    `Measured on ${data.date.slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${data.rounds} rounds${interleaved}. Frame intervals pooled over the rounds; the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
+    `Measured on ${data.date.slice(0, 10)} in headless Chromium (SwiftShader), built site, 1280×720, real input events through Playwright; ${data.rounds} rounds${interleaved}. Frame intervals pooled over the rounds (the page's frames, and the 3D view's new images: the mean and p95 of the interval between two frames in which the renderer drew, with the number of images per interaction; not for a typed number, whose images follow the typing); the longest main-thread task from the Long Tasks API; script time per frame from the DevTools protocol's ScriptDuration. Targets: p50 ≤ 33 ms, p95 ≤ 50 ms, no task over 50 ms, script ≤ 8 ms per frame.`,
     '',
     `Rerun: \`npm run bench:ui\` (this table: \`npm run bench:ui --${options}\`; the section again from the raw numbers without measuring: \`--report-only\`). Raw numbers: \`bench/results/ui.json\`.`,
     '',
@@ -79,8 +87,8 @@ export function uiSection(data: UiResults, oldSection: string | null): string {
     if (software) out.push(`**${suffix ? 'Composited in software' : "On SwiftShader's GPU path"}**`, '');
     const variants = buildNames.map((b) => `${b}${suffix}`).filter((v) => data.builds.includes(v));
     out.push(
-      `| scene | interaction | ${variants.map((v) => `${v.slice(0, v.length - suffix.length)}: frame p50 ms (per-round range) | p95 ms | longest task ms | script ms/frame`).join(' | ')} |`,
-      `|---|---|${variants.map(() => '---|---|---|---|').join('')}`,
+      `| scene | interaction | ${variants.map((v) => `${v.slice(0, v.length - suffix.length)}: frame p50 ms (per-round range) | p95 ms | 3D image every ms, mean / p95 (images) | longest task ms | script ms/frame`).join(' | ')} |`,
+      `|---|---|${variants.map(() => '---|---|---|---|---|').join('')}`,
     );
     for (const scene of sceneNames) {
       for (const what of interactionNames) {
@@ -88,7 +96,8 @@ export function uiSection(data: UiResults, oldSection: string | null): string {
         if (!bucket) continue;
         const cells = variants.map((v) => {
           const c = bucket[v];
-          return c ? `${ms(c.p50)} (${range(c.p50Range)}) | ${ms(c.p95)} | ${ms(c.longest)} | ${Number.isFinite(c.script) ? c.script.toFixed(1) : '–'}` : '– | – | – | –';
+          const image = c?.image && Number.isFinite(c.image.mean) ? `${ms(c.image.mean)} / ${ms(c.image.p95)} (${ms(c.image.count)})` : '–';
+          return c ? `${ms(c.p50)} (${range(c.p50Range)}) | ${ms(c.p95)} | ${image} | ${ms(c.longest)} | ${Number.isFinite(c.script) ? c.script.toFixed(1) : '–'}` : '– | – | – | – | –';
         });
         out.push(`| ${scene} | ${what} | ${cells.join(' | ')} |`);
       }

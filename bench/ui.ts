@@ -54,7 +54,7 @@ function serve(dir: string): Promise<{ server: Server; url: string }> {
   return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, url: `http://127.0.0.1:${(server.address() as { port: number }).port}/` })));
 }
 
-interface Sample { frames: number[]; longest: number; scriptPerFrame: number }
+interface Sample { frames: number[]; longest: number; scriptPerFrame: number; images: number[]; imageCount: number }
 
 const allScenes = [['default', 'sphere'], ['teapot', 'shinyThree'], ['five lights', 'fiveLights']] as const;
 /** `--scene teapot,default` and `--interaction "light drag"`: a first look at some cells; writes no report */
@@ -162,7 +162,10 @@ async function measure(page: Page, what: Interaction): Promise<Sample | null> {
   // a string, not a function: tsx would wrap inner functions in a helper the page does not have
   await page.evaluate(`(() => {
     const w = window;
-    w.__bench = { frames: [], longest: 0, run: true };
+    w.__bench = { frames: [], images: [], imageCount: 0, longest: 0, run: true };
+    // the 3D view's new images: frames in which the renderer's count of drawn frames moved
+    const stats = w.phongLab?.view?.renderer?.stats;
+    let drawn = stats ? stats.frames : 0, lastImage = -1;
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) w.__bench.longest = Math.max(w.__bench.longest, e.duration);
     }).observe({ type: 'longtask' });
@@ -171,6 +174,12 @@ async function measure(page: Page, what: Interaction): Promise<Sample | null> {
       if (!w.__bench.run) return;
       w.__bench.frames.push(t - last);
       last = t;
+      if (stats && stats.frames !== drawn) {
+        drawn = stats.frames;
+        w.__bench.imageCount++;
+        if (lastImage >= 0) w.__bench.images.push(t - lastImage);
+        lastImage = t;
+      }
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
@@ -184,13 +193,13 @@ async function measure(page: Page, what: Interaction): Promise<Sample | null> {
   // an interaction that changed nothing measured nothing: say so rather than report an idle page as fast
   if (ok && (await stateNow()) === before) console.warn(`${what}: the state did not change (the input missed its target)`);
   const r = await page.evaluate(() => {
-    const w = window as unknown as { __bench: { frames: number[]; longest: number; run: boolean } };
+    const w = window as unknown as { __bench: { frames: number[]; images: number[]; imageCount: number; longest: number; run: boolean } };
     w.__bench.run = false;
-    return { frames: w.__bench.frames.slice(1), longest: w.__bench.longest };
+    return { frames: w.__bench.frames.slice(1), images: w.__bench.images, imageCount: w.__bench.imageCount, longest: w.__bench.longest };
   });
   await cdp.detach();
   if (!ok) return null;
-  return { frames: r.frames, longest: r.longest, scriptPerFrame: ((s1 - s0) * 1000) / Math.max(1, r.frames.length) };
+  return { frames: r.frames, images: r.images, imageCount: r.imageCount, longest: r.longest, scriptPerFrame: ((s1 - s0) * 1000) / Math.max(1, r.frames.length) };
 }
 
 const quantile = (xs: number[], q: number) => {
@@ -283,7 +292,7 @@ try {
           if (!sample) continue;
           ((results[name] ??= {})[sceneName] ??= {})[what] ??= [];
           results[name][sceneName][what].push(sample);
-          console.log(`round ${round + 1} ${name} ${sceneName} ${what}: p50 ${quantile(sample.frames, 0.5).toFixed(1)} ms, p95 ${quantile(sample.frames, 0.95).toFixed(1)} ms, longest task ${sample.longest.toFixed(0)} ms, script ${sample.scriptPerFrame.toFixed(1)} ms/frame`);
+          console.log(`round ${round + 1} ${name} ${sceneName} ${what}: p50 ${quantile(sample.frames, 0.5).toFixed(1)} ms, p95 ${quantile(sample.frames, 0.95).toFixed(1)} ms, longest task ${sample.longest.toFixed(0)} ms, script ${sample.scriptPerFrame.toFixed(1)} ms/frame, ${sample.imageCount} 3D images`);
         }
       }
       await page.close();
@@ -304,7 +313,10 @@ for (const [sceneName] of scenes) {
       if (!samples?.length) return null;
       const frames = samples.flatMap((s) => s.frames);
       const perRound = samples.map((s) => quantile(s.frames, 0.5));
-      return { p50: quantile(frames, 0.5), p95: quantile(frames, 0.95), longest: Math.max(...samples.map((s) => s.longest)), script: quantile(samples.map((s) => s.scriptPerFrame), 0.5), p50Range: [Math.min(...perRound), Math.max(...perRound)] };
+      const images = samples.flatMap((s) => s.images);
+      // a typed number's images follow the typing, not the renderer
+      const image = what === 'number typed' || !images.length ? undefined : { mean: images.reduce((a, b) => a + b, 0) / images.length, p95: quantile(images, 0.95), count: quantile(samples.map((s) => s.imageCount), 0.5) };
+      return { p50: quantile(frames, 0.5), p95: quantile(frames, 0.95), longest: Math.max(...samples.map((s) => s.longest)), script: quantile(samples.map((s) => s.scriptPerFrame), 0.5), p50Range: [Math.min(...perRound), Math.max(...perRound)], image };
     });
     const bucket = (summary[sceneName] ??= {}) as Record<string, unknown>;
     bucket[what] = Object.fromEntries(variants.map((b, i) => [b.name, cells[i]]));
