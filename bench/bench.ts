@@ -294,7 +294,14 @@ export function trianglesOf(c: BenchCase): number {
 }
 
 /** Frame times around a light-count change in 'auto' mode: the frame right after the change against the steady median. */
-export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Promise<{ steadyMs: number; afterMs: number[]; worstRatio: number }> {
+/**
+ * A light-count change, as a student adds lights: the scene goes from `c.lights` to 1, 2, … 5 more
+ * lights, each time a variant not compiled yet (the generic program covers the compile). Per change,
+ * the slowest of the first five frames against the steady frame before or after it, whichever is
+ * slower. `worstRatio` is the worst change's, `medianRatio` the typical one's (a frame time varies
+ * from frame to frame here, and one change is one sample of it).
+ */
+export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Promise<{ steadyMs: number; afterMs: number[]; worstRatio: number; medianRatio: number; ratios: number[] }> {
   const idle = (ms: number) => new Promise((r) => setTimeout(r, ms));
   canvas.width = c.width;
   canvas.height = c.height;
@@ -302,30 +309,33 @@ export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Pro
   if (!renderer) renderer = new Renderer(canvas, benchScene(c.lights), { program: 'auto', gizmos: false });
   renderer.setOptions({ program: 'auto', shading: 'phong', reflectionModel: 'phong', gizmos: false });
   renderer.setMesh(mesh);
-  renderer.setScene(benchScene(c.lights));
   const gl = renderer.gl;
-  // let the app do what it does between interactions: warm the likely variants while idle
-  renderer.draw();
-  await idle(1500);
-  const times: number[] = [];
-  for (let i = 0; i < c.warmup + c.frames; i++) {
-    const t0 = performance.now();
+  const frameTimes = (n: number) => {
+    const times: number[] = [];
+    for (let i = 0; i < n; i++) {
+      const t0 = performance.now();
+      renderer!.draw();
+      sync(gl);
+      times.push(performance.now() - t0);
+    }
+    return times;
+  };
+  const ratios: number[] = [], steadies: number[] = [];
+  let worstAfter: number[] = [];
+  for (let more = 1; more <= 5; more++) {
+    renderer.setScene(benchScene(c.lights));
+    // let the app do what it does between interactions: warm the likely variants while idle
     renderer.draw();
-    sync(gl);
-    if (i >= c.warmup) times.push(performance.now() - t0);
+    await idle(1500);
+    const steady = stats(frameTimes(c.warmup + c.frames).slice(c.warmup)).medianMs;
+    renderer.setScene(benchScene(c.lights + more));
+    const after = frameTimes(5);
+    const ratio = Math.max(...after) / Math.max(steady, stats(after.slice(2)).medianMs);
+    if (!ratios.length || ratio > Math.max(...ratios)) worstAfter = after;
+    ratios.push(ratio);
+    steadies.push(steady);
   }
-  const steady = stats(times).medianMs;
-  // one more light: the generic program covers the compile
-  renderer.setScene(benchScene(c.lights + 3));
-  const after: number[] = [];
-  for (let i = 0; i < 5; i++) {
-    const t0 = performance.now();
-    renderer.draw();
-    sync(gl);
-    after.push(performance.now() - t0);
-  }
-  const steadyAfter = stats(after.slice(2)).medianMs;
-  return { steadyMs: steady, afterMs: after, worstRatio: Math.max(...after) / Math.max(steady, steadyAfter) };
+  return { steadyMs: stats(steadies).medianMs, afterMs: worstAfter, worstRatio: Math.max(...ratios), medianRatio: stats(ratios).medianMs, ratios };
 }
 
 (window as unknown as { bench: unknown }).bench = { runCase, sampleCase, errorOfCase, trianglesOf, lightChange };

@@ -6,7 +6,8 @@
  * `--no-cli` leaves out the command line's part (bench/cli.ts), `--no-large` its 10⁶-point run.
  * `--only MESH` (sphere, torus, teapot) measures that mesh's 200k-triangle groups and prints them,
  * writing nothing (a first look at one change). `--report-only` writes the report again from
- * bench/results/latest.json without measuring.
+ * bench/results/latest.json without measuring; `--light-change-only` measures the light-count change
+ * again into it.
  * All figures are ratios measured in this one run on this machine.
  */
 import { chromium } from '@playwright/test';
@@ -39,6 +40,21 @@ const page = await browser.newPage({ viewport: { width, height } });
 page.on('pageerror', (e) => console.error('page error:', e.message));
 await page.goto(`http://127.0.0.1:${address.port}/bench/bench.html`);
 await page.waitForFunction(() => document.title === 'bench ready');
+
+// --light-change-only: the light-count change measured again into bench/results/latest.json, the report rewritten
+if (process.argv.includes('--light-change-only')) {
+  const last = JSON.parse(readFileSync('bench/results/latest.json', 'utf8'));
+  const measured = await page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<object> } }).bench.lightChange(c),
+    { mesh: 'sphere', triangles: 200_000, lights: 5, frames: 3, warmup: 1, width, height });
+  // measured apart from the run whose other numbers the file holds: the report says so
+  last.lightChange = { ...measured, date: new Date().toISOString() };
+  console.log('light-count change:', last.lightChange);
+  await browser.close();
+  await server.close();
+  writeFileSync('bench/results/latest.json', `${JSON.stringify(last, null, 1)}\n`);
+  writeReport(last, false);
+  process.exit(0);
+}
 
 // interleaved: in every round each method of a group (one mesh, one light count) draws its frames once, in an
 // order shuffled per round; ratios are taken within a round and summarised over the rounds
