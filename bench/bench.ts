@@ -295,8 +295,9 @@ export function trianglesOf(c: BenchCase): number {
 
 /** Frame times around a light-count change in 'auto' mode: the frame right after the change against the steady median. */
 /**
- * A light-count change, as a student adds lights: the scene goes from `c.lights` to 1, 2, … 5 more
- * lights, each time a variant not compiled yet (the generic program covers the compile). Per change,
+ * A light-count change, as a student adds lights: the scene goes from `c.lights`, warmed while idle,
+ * to 1, 2, … 5 more lights. One more is a variant the idle warm-up compiles in advance; the others are
+ * not compiled yet, and the generic program covers their compile. Per change,
  * the slowest of the first five frames against the steady frame before or after it, whichever is
  * slower. `worstRatio` is the worst change's, `medianRatio` the typical one's (a frame time varies
  * from frame to frame here, and one change is one sample of it).

@@ -41,13 +41,18 @@ page.on('pageerror', (e) => console.error('page error:', e.message));
 await page.goto(`http://127.0.0.1:${address.port}/bench/bench.html`);
 await page.waitForFunction(() => document.title === 'bench ready');
 
+// interleaved: in every round each method of a group (one mesh, one light count) draws its frames once, in an
+// order shuffled per round; ratios are taken within a round and summarised over the rounds
+// (7 rounds: the issue's minimum; 3 frames a round: a round's median is robust to one slow frame)
+const frames = 3, warmup = 1;
+/** The frames after a light-count change (bench.ts lightChange), in the page as it stands. */
+const measureLightChange = () => page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<object> } }).bench.lightChange(c),
+  { mesh: 'sphere', triangles: 200_000, lights: 5, frames, warmup, width, height });
 // --light-change-only: the light-count change measured again into bench/results/latest.json, the report rewritten
 if (process.argv.includes('--light-change-only')) {
   const last = JSON.parse(readFileSync('bench/results/latest.json', 'utf8'));
-  const measured = await page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<object> } }).bench.lightChange(c),
-    { mesh: 'sphere', triangles: 200_000, lights: 5, frames: 3, warmup: 1, width, height });
   // measured apart from the run whose other numbers the file holds: the report says so
-  last.lightChange = { ...measured, date: new Date().toISOString() };
+  last.lightChange = { ...(await measureLightChange()), date: new Date().toISOString() };
   console.log('light-count change:', last.lightChange);
   await browser.close();
   await server.close();
@@ -55,11 +60,6 @@ if (process.argv.includes('--light-change-only')) {
   writeReport(last, false);
   process.exit(0);
 }
-
-// interleaved: in every round each method of a group (one mesh, one light count) draws its frames once, in an
-// order shuffled per round; ratios are taken within a round and summarised over the rounds
-// (7 rounds: the issue's minimum; 3 frames a round: a round's median is robust to one slow frame)
-const frames = 3, warmup = 1;
 const rounds = 7, warmupRounds = 1;
 const repeat = Math.max(1, Number(process.argv[process.argv.indexOf('--repeat') + 1]) || 1);
 const groups: BenchCase[][] = [];
@@ -145,8 +145,7 @@ if (only) {
 }
 /** Across whole runs (--repeat): each method's ratio to the fill and to three.js, run by run. */
 const spread = repeat > 1 ? results.map((r, i) => ({ key: label(r), fill: runs.map((rs) => rs[i].fill?.median ?? null), three: runs.map((rs) => rs[i].three?.median ?? null) })) : null;
-const lightChange = await page.evaluate((c) => (window as unknown as { bench: { lightChange(c: object): Promise<unknown> } }).bench.lightChange(c),
-  { mesh: 'sphere', triangles: 200_000, lights: 5, frames, warmup, width, height });
+const lightChange = await measureLightChange();
 console.log('light-count change:', lightChange);
 await browser.close();
 await server.close();
