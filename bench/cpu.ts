@@ -7,7 +7,7 @@
 import { PerformanceObserver } from 'node:perf_hooks';
 import { createLightTerm, evaluateLight, type CameraLight, type Material } from '../src/math/lighting';
 
-export async function cpuThroughput(terms = 10_000_000): Promise<{ termsPerSecond: number; gcDuringLoop: number; terms: number }> {
+export async function cpuThroughput(terms = 10_000_000, rounds = 9): Promise<{ termsPerSecond: number; range: [number, number]; rounds: number; gcDuringLoop: number; terms: number }> {
   const out = createLightTerm();
   const material: Material = { ka: [0.1, 0.1, 0.1], kd: [0.8, 0.4, 0.3], ks: [0.5, 0.5, 0.5], n: 32 };
   const lights: CameraLight[] = Array.from({ length: 16 }, (_, i) => ({
@@ -17,21 +17,35 @@ export async function cpuThroughput(terms = 10_000_000): Promise<{ termsPerSecon
   const N: [number, number, number] = [0, 0, 1];
   const V: [number, number, number] = [0, 0, 1];
   const options = { specular: 'lecture', reflect: 'lecture' } as const;
-  // warm up the JIT
-  for (let i = 0; i < 200_000; i++) evaluateLight(out, P, N, V, 0, lights[i & 15], material, options);
+  // Warm up the JIT through the measured function itself, with pauses: V8 optimises on a
+  // background thread, and a loop measured while that is under way ran at whichever code was
+  // ready when it was entered (a loop compiled on the stack around a not yet optimised
+  // evaluateLight): one process in two at about 60 % of the speed of the other.
+  for (let i = 0; i < 8; i++) {
+    runTerms(100_000, out, P, N, V, lights, material, options);
+    await new Promise((r) => setTimeout(r, 20));
+  }
   let gcs = 0;
   const obs = new PerformanceObserver((list) => { gcs += list.getEntries().length; });
   obs.observe({ entryTypes: ['gc'] });
   await new Promise((r) => setTimeout(r, 50));
   gcs = 0;
-  // the loop runs in a plain function, outside the async function's awaits
-  const t0 = process.hrtime.bigint();
-  const sink = runTerms(terms, out, P, N, V, lights, material, options);
-  const seconds = Number(process.hrtime.bigint() - t0) / 1e9;
+  // in rounds with pauses between them, so that the spread is reported (this machine's speed
+  // changes by up to 1.7× from one minute to the next, for old and new code alike); the median counts
+  const perRound = Math.ceil(terms / rounds);
+  const rates: number[] = [];
+  let sink = 0;
+  for (let r = 0; r < rounds; r++) {
+    const t0 = process.hrtime.bigint();
+    sink += runTerms(perRound, out, P, N, V, lights, material, options);
+    rates.push(perRound / (Number(process.hrtime.bigint() - t0) / 1e9));
+    await new Promise((r) => setTimeout(r, 200));
+  }
   await new Promise((r) => setTimeout(r, 50));
   obs.disconnect();
   if (sink === -1) console.log(sink);
-  return { termsPerSecond: terms / seconds, gcDuringLoop: gcs, terms };
+  rates.sort((a, b) => a - b);
+  return { termsPerSecond: rates[Math.floor(rounds / 2)], range: [rates[0], rates[rounds - 1]], rounds, gcDuringLoop: gcs, terms: perRound * rounds };
 }
 
 function runTerms(

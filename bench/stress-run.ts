@@ -14,7 +14,7 @@ import { runStress } from '../tests/fuzz/stress';
 const count = Number(process.argv.find((a) => a.startsWith('--cases='))?.slice(8) ?? 1_000_000);
 // throughput first: the stress's garbage would otherwise be collected during its loop and counted there
 const cpu = await cpuThroughput();
-console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s, ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
+console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s (rounds ${cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–')}), ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
 const t0 = Date.now();
 const core = runStress(count, 7);
 console.log(`core: ${count} cases in ${((Date.now() - t0) / 1000).toFixed(1)} s, ${core.failures.length} failures`);
@@ -100,6 +100,11 @@ the dense highlight cases at 384² (\`tests/browser/renderer-accuracy.spec.ts\`)
   coordinates by Model·View, N interpolated there by (Tᵀ)⁻¹, the lights by View, everything from the scene in float64.
   This adds the rounding of the scene to float32, the transforms and the conditioning.
 
+The view draws per-fragment Phong deferred (src/gl/deferred.ts: P and N rasterised into float32 targets, then the
+same shader lights each pixel once); the G-buffer read back here is drawn in one pass. The two give the same 8-bit
+image byte for byte, which \`tests/browser/renderer-behaviour.spec.ts\` asserts in 16 scenes, so the bounds below hold
+for what the view shows.
+
 An earlier version mixed the two (P and N from the G-buffer, lights and materials from the float64 scene) and reported
 0.045–0.077/255 with the eye 10³–10⁴ units away, where the shader's own error is 0.002/255 (table below).
 
@@ -116,10 +121,16 @@ matrices; zero attenuation denominators; both specular modes, both R formulas, P
 
 ## The CPU evaluator's throughput (Node ${process.version})
 
-**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
+**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (the median of ${cpu.rounds} rounds of ${(cpu.terms / cpu.rounds).toLocaleString('en')} terms, n = 32, 16 lights, 0.2 s apart; the rounds ${cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–')} M; target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
 **${cpu.gcDuringLoop}** garbage collections during ${cpu.terms.toLocaleString('en')} terms: ${cpu.gcDuringLoop <= 1
   ? 'evaluation allocates nothing (the sampling heap profiler, counting objects that minor GCs collect, finds none in `evaluateLight`; an earlier report of ~20 collections came from the benchmark loop\'s own boxed accumulator).'
   : `something in the loop allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average). Find it with the inspector's \`HeapProfiler.startSampling\` and \`includeObjectsCollectedByMinorGC\`. **Target not met.**`}
+
+Math.pow took more than half of a term's time. An integer n up to 1024 is raised by repeated squaring
+(\`powInteger\` in src/math/specular.ts), within (n − 1)·2⁻⁵³ of the exact power, which its test measures against
+integer arithmetic; any other n by Math.pow, within about one unit in the last place. In a throwaway loop of the same
+terms, Math.pow and the squaring interleaved in 6 rounds (2026-12-22): 1.6–2.4 times the time per term with
+Math.pow, median 1.8.
 
 ## The highlight, densely sampled (against the GPU's inputs, in 1/255)
 

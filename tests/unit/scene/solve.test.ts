@@ -163,7 +163,9 @@ describe('solveScene in the view\'s modes', () => {
     for (let i = 0; i < 3; i++) expect(t.R[i]).toBeCloseTo(R[i], 14);
     expect(t.RdotV).toBeCloseTo(dot(R, raw.V), 14);
     expect(t.diffuseFactor).toBeCloseTo(Math.max(0, t.NdotL), 14);
-    expect(t.specularFactor).toBeCloseTo(Math.max(0, t.RdotV) ** 16, 10);
+    // relative: the factor is about 10⁶ here, and an integer n's power is within (n − 1)·2⁻⁵³ (specular.ts), ** within one more
+    const power = Math.max(0, t.RdotV) ** 16;
+    expect(Math.abs(t.specularFactor - power)).toBeLessThanOrEqual(16 * 2 ** -53 * power);
     for (let c = 0; c < 3; c++) expect(raw.I[c]).toBeCloseTo(0.1 + t.diffuse[c] + t.specular[c], 14);
   });
 
