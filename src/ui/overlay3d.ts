@@ -10,6 +10,7 @@ import { normalize, type Vec3 } from '../math/vec3';
 import { worldVectors, type ViewCamera } from '../scene/observer';
 import { formatNumber, t } from './i18n';
 import { edgePoint, fitCaption, LabelPlacer } from './labels';
+import type { OverlayPainter } from './overlay-paint';
 import { patchChildren } from './patch';
 import { enabledIndex, type AppState, type Store } from './state';
 
@@ -78,7 +79,8 @@ export class Overlay3D {
   /** how many times the overlay was built (tests: a frame that changed nothing it shows builds nothing) */
   builds = 0;
 
-  constructor(private svg: SVGSVGElement, private host: OverlayHost) {
+  /** `painter`: paints what the SVG shows onto a canvas (overlay-paint.ts); null keeps the SVG visible */
+  constructor(private svg: SVGSVGElement, private host: OverlayHost, readonly painter: OverlayPainter | null = null) {
     // one listener for every handle: the elements stay from frame to frame, their positions do not
     svg.addEventListener('pointerdown', (e) => {
       const handle = (e.target as Element).closest?.('[data-handle]')?.getAttribute('data-handle') as 'N' | 'L' | 'eye' | undefined;
@@ -187,6 +189,7 @@ export class Overlay3D {
     } else if (eyeAt) labels.place(svg, eyeTexts, 'eye-label', null, eyeAt);
     if (inset) this.drawInsetFrame(s, inset, presenter);
     patchChildren(this.svg, [...svg.childNodes]);
+    this.painter?.paint(r.width, r.height, presenter);
     this.drawnFrom = from;
     this.drawnLength = len;
     return len;

@@ -20,6 +20,7 @@ import { enabledIndex, sceneOf, type AppState, type Store } from './state';
 import type { ViewCamera } from '../scene/observer';
 import { View3DInput } from './view3d-input';
 import { Overlay3D, throughCamera } from './overlay3d';
+import { OverlayPainter } from './overlay-paint';
 export { throughCamera } from './overlay3d';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -65,12 +66,18 @@ export class View3D {
     this.canvas.setAttribute('role', 'img');
     this.overlay = document.createElementNS(SVG, 'svg');
     this.overlay.classList.add('view3d-overlay');
-    this.overlayView = new Overlay3D(this.overlay, this);
+    // what the overlay shows is painted on a canvas under it (overlay-paint.ts); the SVG above takes the pointer
+    const paintCanvas = document.createElement('canvas');
+    paintCanvas.className = 'view3d-overlay-paint';
+    paintCanvas.setAttribute('aria-hidden', 'true');
+    const painter = new OverlayPainter(this.overlay, paintCanvas);
+    if (painter.available) this.overlay.classList.add('painted');
+    this.overlayView = new Overlay3D(this.overlay, this, painter.available ? painter : null);
     this.overlay.setAttribute('aria-hidden', 'true');
     this.message = document.createElement('p');
     this.message.className = 'view3d-message';
     this.message.hidden = true;
-    container.append(this.canvas, this.overlay, this.message);
+    container.append(this.canvas, ...(painter.available ? [paintCanvas] : []), this.overlay, this.message);
     this.mesh = this.currentMesh(store.state);
     try {
       this.renderer = this.startRenderer();

@@ -391,7 +391,9 @@ test('a slider held on the material (n) draws the mesh anew but leaves the overl
   const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
   const mutations = () => page.evaluate(() => (window as unknown as { overlayMutations: number }).overlayMutations);
   const builds = () => page.evaluate(() => (window as unknown as { phongLab: { view: { overlayView: { builds: number } } } }).phongLab.view.overlayView.builds);
+  const paints = () => page.evaluate(() => (window as unknown as { phongLab: { view: { overlayView: { painter: { paints: number } } } } }).phongLab.view.overlayView.painter.paints);
   const b0 = await builds();
+  const p0 = await paints();
   const f0 = await frames();
   const n0 = (await appState(page)).material.n;
   const slider = page.locator('#controls input[type="range"][data-param="n"]');
@@ -402,6 +404,7 @@ test('a slider held on the material (n) draws the mesh anew but leaves the overl
   expect((await frames()) - f0, 'the mesh was drawn with the new n').toBeGreaterThan(0);
   expect(await mutations(), 'overlay changes while n was held').toBe(0);
   expect(await builds(), 'overlay built while n was held').toBe(b0);
+  expect(await paints(), 'overlay painted while n was held').toBe(p0);
   // a light moved by its number field moves its arrows: the overlay follows
   const x = page.locator('#controls input[data-param="pos-0-value"]');
   await x.fill('1.5');
@@ -409,4 +412,61 @@ test('a slider held on the material (n) draws the mesh anew but leaves the overl
   await settle(page);
   expect(await mutations(), 'overlay changes after the light moved').toBeGreaterThan(0);
   expect(await builds()).toBeGreaterThan(b0);
+  expect((await paints()) - p0, 'one painting per build').toBe((await builds()) - b0);
+});
+
+test('the overlay is painted on a canvas by the CPU: each arrow in its colour along its shaft, each label, the selected light underlined; the SVG is transparent and still takes the pointer', async ({ page }) => {
+  await choosePreset(page, 'sphere');
+  const seen = await page.evaluate(() => {
+    const svg = document.querySelector<SVGSVGElement>('.view3d-overlay')!;
+    const canvas = document.querySelector<HTMLCanvasElement>('.view3d-overlay-paint')!;
+    const dpr = canvas.width / svg.getBoundingClientRect().width;
+    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    const at = (x: number, y: number) => { const i = (Math.round(y * dpr) * canvas.width + Math.round(x * dpr)) * 4; return [data[i], data[i + 1], data[i + 2], data[i + 3]]; };
+    const rgb = (c: string) => (c.match(/[\d.]+/g) ?? []).slice(0, 3).map(Number);
+    const near = (p: number[], c: number[], tol: number) => p[3] > 200 && c.every((v, k) => Math.abs(p[k] - v) <= tol);
+    // along each arrow's shaft, from 40 % to 90 % of its length: how many pixels show its colour
+    const arrows = [...svg.querySelectorAll<SVGLineElement>('line.arrow')].map((l) => {
+      const [x1, y1, x2, y2] = ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a)));
+      const colour = rgb(getComputedStyle(l).stroke);
+      let hits = 0, samples = 0;
+      for (let t = 0.4; t <= 0.9; t += 0.02) { samples++; if (near(at(x1 + (x2 - x1) * t, y1 + (y2 - y1) * t), colour, 30)) hits++; }
+      return { vector: l.dataset.vector, hits, samples };
+    });
+    // inside each arrow label's box, pixels of its fill colour
+    const labels = [...svg.querySelectorAll<SVGTextElement>('text.arrow-label')].map((t) => {
+      const b = t.getBBox();
+      const colour = rgb(getComputedStyle(t).fill);
+      let hits = 0;
+      for (let y = b.y; y < b.y + b.height; y += 1) for (let x = b.x; x < b.x + b.width; x += 1) if (near(at(x, y), colour, 30)) hits++;
+      return { text: t.textContent, hits };
+    });
+    // the selected light's number: a row of its dark fill below the baseline, where the digit has no ink
+    const selected = svg.querySelector<SVGTextElement>('text.light-label.selected')!;
+    const b = selected.getBBox(), y = Number(selected.getAttribute('y')), size = parseFloat(getComputedStyle(selected).fontSize);
+    const dark = rgb(getComputedStyle(selected).fill);
+    let under = 0, across = 0;
+    for (let x = b.x + 2; x < b.x + b.width - 2; x += 1) { across++; if (near(at(x, y + size * 0.16), dark, 30)) under++; }
+    // the corner of the view shows nothing: the canvas is clear where the SVG draws nothing
+    const corner = at(2, 2)[3];
+    return { arrows, labels, under, across, corner, svgOpacity: getComputedStyle(svg).opacity, dpr };
+  });
+  expect(seen.svgOpacity).toBe('0');
+  expect(seen.arrows.map((a) => a.vector).sort()).toEqual(['L', 'N', 'R', 'V']);
+  // V and R are dashed (2 on, 3 off; 6 on, 3 off): a share of the shaft as large as the dashes, less the anti-aliased ends
+  const share: Record<string, number> = { N: 0.8, L: 0.8, V: 0.08, R: 0.4 };
+  for (const a of seen.arrows) expect(a.hits, `${a.vector}: pixels of its colour along the shaft`).toBeGreaterThanOrEqual(a.samples * share[a.vector!]);
+  for (const l of seen.labels) expect(l.hits, `label ${l.text}`).toBeGreaterThanOrEqual(15);
+  expect(seen.under, 'the selected light is underlined').toBeGreaterThanOrEqual(seen.across * 0.6);
+  expect(seen.corner).toBe(0);
+  // the transparent SVG still takes the pointer: a drag on N's tip turns N
+  const before = (await appState(page)).point;
+  const tip = page.locator('.view3d-overlay .tip-handle[data-vector="N"]');
+  const box = (await tip.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(box.x + box.width / 2 + i * 8, box.y + box.height / 2 + i * 4);
+  await page.mouse.up();
+  await settle(page);
+  expect((await appState(page)).point).not.toEqual(before);
 });
