@@ -144,7 +144,10 @@ export class OverlayPainter {
       path.rect(num(el, 'x'), num(el, 'y'), num(el, 'width'), num(el, 'height'));
     } else if (tag === 'polygon') {
       const p = (el.getAttribute('points') ?? '').trim().split(/[\s,]+/).map(parseFloat);
-      for (let i = 0; i + 1 < p.length; i += 2) (i === 0 ? path.moveTo(p[i], p[i + 1]) : path.lineTo(p[i], p[i + 1]));
+      for (let i = 0; i + 1 < p.length; i += 2) {
+        if (i === 0) path.moveTo(p[i], p[i + 1]);
+        else path.lineTo(p[i], p[i + 1]);
+      }
       path.closePath();
     } else if (tag === 'path') {
       path.addPath(new Path2D(el.getAttribute('d') ?? ''));
@@ -221,7 +224,13 @@ export class OverlayPainter {
       ctx.fillText(text, x, y);
       if (underline) ctx.fillRect(...underline);
     };
-    if (s.strokeFirst) { strokeIt(); fillIt(); } else { fillIt(); strokeIt(); }
+    if (s.strokeFirst) {
+      strokeIt();
+      fillIt();
+    } else {
+      fillIt();
+      strokeIt();
+    }
     ctx.globalAlpha = 1;
   }
 }

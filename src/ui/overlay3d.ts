@@ -79,14 +79,22 @@ export class Overlay3D {
   /** how many times the overlay was built (tests: a frame that changed nothing it shows builds nothing) */
   builds = 0;
 
-  /** `painter`: paints what the SVG shows onto a canvas (overlay-paint.ts); null keeps the SVG visible */
-  constructor(private svg: SVGSVGElement, private host: OverlayHost, readonly painter: OverlayPainter | null = null) {
+  /** paints what the SVG shows onto a canvas (overlay-paint.ts); null while the SVG shows itself */
+  painter: OverlayPainter | null = null;
+
+  constructor(private svg: SVGSVGElement, private host: OverlayHost) {
     // one listener for every handle: the elements stay from frame to frame, their positions do not
     svg.addEventListener('pointerdown', (e) => {
       const handle = (e.target as Element).closest?.('[data-handle]')?.getAttribute('data-handle') as 'N' | 'L' | 'eye' | undefined;
       const at = handle ? this.handleAt.get(handle) : undefined;
       if (handle && at) this.host.beginHandleDrag(e, handle, at);
     });
+  }
+
+  /** From now on the painter shows the overlay: the next draw paints, even if nothing else changed. */
+  usePainter(painter: OverlayPainter): void {
+    this.painter = painter;
+    this.drawnFrom = '';
   }
 
   /** Length of the drawn vectors, in world units: a fixed share of the view's height at the point's depth. */

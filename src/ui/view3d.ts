@@ -20,7 +20,6 @@ import { enabledIndex, sceneOf, type AppState, type Store } from './state';
 import type { ViewCamera } from '../scene/observer';
 import { View3DInput } from './view3d-input';
 import { Overlay3D, throughCamera } from './overlay3d';
-import { OverlayPainter } from './overlay-paint';
 export { throughCamera } from './overlay3d';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -66,18 +65,13 @@ export class View3D {
     this.canvas.setAttribute('role', 'img');
     this.overlay = document.createElementNS(SVG, 'svg');
     this.overlay.classList.add('view3d-overlay');
-    // what the overlay shows is painted on a canvas under it (overlay-paint.ts); the SVG above takes the pointer
-    const paintCanvas = document.createElement('canvas');
-    paintCanvas.className = 'view3d-overlay-paint';
-    paintCanvas.setAttribute('aria-hidden', 'true');
-    const painter = new OverlayPainter(this.overlay, paintCanvas);
-    if (painter.available) this.overlay.classList.add('painted');
-    this.overlayView = new Overlay3D(this.overlay, this, painter.available ? painter : null);
+    this.overlayView = new Overlay3D(this.overlay, this);
     this.overlay.setAttribute('aria-hidden', 'true');
     this.message = document.createElement('p');
     this.message.className = 'view3d-message';
     this.message.hidden = true;
-    container.append(this.canvas, ...(painter.available ? [paintCanvas] : []), this.overlay, this.message);
+    container.append(this.canvas, this.overlay, this.message);
+    this.loadPainter();
     this.mesh = this.currentMesh(store.state);
     try {
       this.renderer = this.startRenderer();
@@ -115,6 +109,25 @@ export class View3D {
       }
     };
     return r;
+  }
+
+  /**
+   * What the overlay shows is painted on a canvas under it (overlay-paint.ts), loaded after the first
+   * screen (its JavaScript is not needed for the first image: until it arrives, the SVG shows itself);
+   * the SVG above stays, transparent, for the pointer.
+   */
+  private loadPainter(): void {
+    void import('./overlay-paint').then(({ OverlayPainter }) => {
+      const canvas = document.createElement('canvas');
+      canvas.className = 'view3d-overlay-paint';
+      canvas.setAttribute('aria-hidden', 'true');
+      const painter = new OverlayPainter(this.overlay, canvas);
+      if (!painter.available) return;
+      this.overlay.before(canvas);
+      this.overlay.classList.add('painted');
+      this.overlayView.usePainter(painter);
+      if (this.renderer) this.arrowScale = this.overlayView.draw();
+    }).catch(() => { /* the SVG keeps showing the overlay */ });
   }
 
   /** After each frame: the overlay, the comparison's difference once the view is still, the out-of-range note. */

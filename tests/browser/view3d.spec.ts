@@ -391,6 +391,8 @@ test('a slider held on the material (n) draws the mesh anew but leaves the overl
   const frames = () => page.evaluate(() => (window as unknown as { phongLab: { view: { renderer: { stats: { frames: number } } } } }).phongLab.view.renderer.stats.frames);
   const mutations = () => page.evaluate(() => (window as unknown as { overlayMutations: number }).overlayMutations);
   const builds = () => page.evaluate(() => (window as unknown as { phongLab: { view: { overlayView: { builds: number } } } }).phongLab.view.overlayView.builds);
+  // the painter is loaded after the first screen
+  await expect(page.locator('.view3d-overlay-paint')).toHaveCount(1);
   const paints = () => page.evaluate(() => (window as unknown as { phongLab: { view: { overlayView: { painter: { paints: number } } } } }).phongLab.view.overlayView.painter.paints);
   const b0 = await builds();
   const p0 = await paints();
@@ -417,6 +419,7 @@ test('a slider held on the material (n) draws the mesh anew but leaves the overl
 
 test('the overlay is painted on a canvas by the CPU: each arrow in its colour along its shaft, each label, the selected light underlined; the SVG is transparent and still takes the pointer', async ({ page }) => {
   await choosePreset(page, 'sphere');
+  await expect(page.locator('.view3d-overlay-paint')).toHaveCount(1);
   const seen = await page.evaluate(() => {
     const svg = document.querySelector<SVGSVGElement>('.view3d-overlay')!;
     const canvas = document.querySelector<HTMLCanvasElement>('.view3d-overlay-paint')!;
