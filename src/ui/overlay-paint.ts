@@ -107,6 +107,8 @@ export class OverlayPainter {
     const key = `${scope}|${el.tagName}|${el.getAttribute('class') ?? ''}|${el.getAttribute('style') ?? ''}|${el.getAttribute('stroke') ?? ''}|${el.getAttribute('stroke-width') ?? ''}|${el.getAttribute('stroke-dasharray') ?? ''}|${el.getAttribute('text-anchor') ?? ''}`;
     let s = this.styles.get(key);
     if (!s) {
+      // font sizes fitted to the view make new kinds as the window is resized: keep the cache bounded
+      if (this.styles.size > 500) this.styles.clear();
       s = readStyle(el);
       this.styles.set(key, s);
     }
