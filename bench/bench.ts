@@ -293,7 +293,6 @@ export function trianglesOf(c: BenchCase): number {
   return triangleCount(meshFor(c.mesh, c.triangles));
 }
 
-/** Frame times around a light-count change in 'auto' mode: the frame right after the change against the steady median. */
 /**
  * A light-count change, as a student adds lights: the scene goes from `c.lights`, warmed while idle,
  * to 1, 2, … 5 more lights. One more is a variant the idle warm-up compiles in advance; the others are

@@ -6,6 +6,7 @@
  */
 import { PerformanceObserver } from 'node:perf_hooks';
 import { createLightTerm, evaluateLight, type CameraLight, type Material } from '../src/math/lighting';
+import { median } from './stats';
 
 export async function cpuThroughput(terms = 10_000_000, rounds = 9): Promise<{ termsPerSecond: number; range: [number, number]; rounds: number; gcDuringLoop: number; terms: number }> {
   const out = createLightTerm();
@@ -35,7 +36,7 @@ export async function cpuThroughput(terms = 10_000_000, rounds = 9): Promise<{ t
   const perRound = Math.ceil(terms / rounds);
   const rates: number[] = [];
   let sink = 0;
-  for (let r = 0; r < rounds; r++) {
+  for (let round = 0; round < rounds; round++) {
     const t0 = process.hrtime.bigint();
     sink += runTerms(perRound, out, P, N, V, lights, material, options);
     rates.push(perRound / (Number(process.hrtime.bigint() - t0) / 1e9));
@@ -44,8 +45,7 @@ export async function cpuThroughput(terms = 10_000_000, rounds = 9): Promise<{ t
   await new Promise((r) => setTimeout(r, 50));
   obs.disconnect();
   if (sink === -1) console.log(sink);
-  rates.sort((a, b) => a - b);
-  return { termsPerSecond: rates[Math.floor(rounds / 2)], range: [rates[0], rates[rounds - 1]], rounds, gcDuringLoop: gcs, terms: perRound * rounds };
+  return { termsPerSecond: median(rates), range: [Math.min(...rates), Math.max(...rates)], rounds, gcDuringLoop: gcs, terms: perRound * rounds };
 }
 
 function runTerms(

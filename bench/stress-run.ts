@@ -14,7 +14,9 @@ import { runStress } from '../tests/fuzz/stress';
 const count = Number(process.argv.find((a) => a.startsWith('--cases='))?.slice(8) ?? 1_000_000);
 // throughput first: the stress's garbage would otherwise be collected during its loop and counted there
 const cpu = await cpuThroughput();
-console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s (rounds ${cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–')}), ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
+/** the rounds' range of terms per second, in millions */
+const cpuRange = cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–');
+console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s (rounds ${cpuRange}), ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
 const t0 = Date.now();
 const core = runStress(count, 7);
 console.log(`core: ${count} cases in ${((Date.now() - t0) / 1000).toFixed(1)} s, ${core.failures.length} failures`);
@@ -121,7 +123,7 @@ matrices; zero attenuation denominators; both specular modes, both R formulas, P
 
 ## The CPU evaluator's throughput (Node ${process.version})
 
-**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (the median of ${cpu.rounds} rounds of ${(cpu.terms / cpu.rounds).toLocaleString('en')} terms, n = 32, 16 lights, 0.2 s apart; the rounds ${cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–')} M; target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
+**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (the median of ${cpu.rounds} rounds of ${(cpu.terms / cpu.rounds).toLocaleString('en')} terms, n = 32, 16 lights, 0.2 s apart; the rounds ${cpuRange} M; target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
 **${cpu.gcDuringLoop}** garbage collections during ${cpu.terms.toLocaleString('en')} terms: ${cpu.gcDuringLoop <= 1
   ? 'evaluation allocates nothing (the sampling heap profiler, counting objects that minor GCs collect, finds none in `evaluateLight`; an earlier report of ~20 collections came from the benchmark loop\'s own boxed accumulator).'
   : `something in the loop allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average). Find it with the inspector's \`HeapProfiler.startSampling\` and \`includeObjectsCollectedByMinorGC\`. **Target not met.**`}

@@ -39,7 +39,8 @@ interface PaintStyle {
   hidden: boolean;
 }
 
-function paint(value: string): string | null {
+/** A computed fill or stroke as a canvas colour; null where nothing is drawn. */
+function paintColour(value: string): string | null {
   return value === 'none' || value === '' || value === 'transparent' ? null : value;
 }
 
@@ -48,8 +49,8 @@ function readStyle(el: Element): PaintStyle {
   const anchor = c.getPropertyValue('text-anchor');
   const dash = c.getPropertyValue('stroke-dasharray');
   return {
-    fill: paint(c.getPropertyValue('fill')),
-    stroke: paint(c.getPropertyValue('stroke')),
+    fill: paintColour(c.getPropertyValue('fill')),
+    stroke: paintColour(c.getPropertyValue('stroke')),
     strokeWidth: parseFloat(c.getPropertyValue('stroke-width')) || 0,
     fillOpacity: (parseFloat(c.getPropertyValue('fill-opacity')) || 0) * (parseFloat(c.opacity) || 0),
     strokeOpacity: (parseFloat(c.getPropertyValue('stroke-opacity')) || 0) * (parseFloat(c.opacity) || 0),
