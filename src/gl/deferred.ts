@@ -13,12 +13,14 @@
  * pixel without mesh as on one with it (neither `discard` nor a branch skips
  * the work), so both passes are confined to the rectangle the mesh's bounding
  * sphere and its bounding box cover on screen (the renderer's meshRect), and
- * the lighting runs over a polyhedron around that sphere or over the box,
- * whichever covers less (proxy.vert), not the whole rectangle.
+ * the lighting runs over a polyhedron around that sphere, over the box, or over
+ * the screen tiles the mesh's clusters can cover (tile-cover.ts), whichever
+ * covers the fewest pixels (proxy.vert), not the whole rectangle.
  */
 import { icoSphere } from '../mesh/sphere';
 import type { MeshSphere } from './frame';
 import { createFloatTargets, deleteFloatTargets, floatTargetsAvailable, type FloatTargets } from './float-targets';
+import { TileCover, tileSize, type PixelRect, type TileCoverResult } from './tile-cover';
 
 /** From this many lights on, auto lighting draws deferred (docs/performance.md: it pays from one light on). */
 export const deferredMinLights = 1;
@@ -184,6 +186,24 @@ export class ConvexProxy {
     return b;
   }
 
+  /**
+   * The pixels its outline covers in the viewport `view` (the area of the hull of its vertices'
+   * images, clipped to nothing), or Infinity where a vertex is not in front of the eye.
+   */
+  screenArea(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect): number {
+    const mv = modelView, pr = projection, p = this.positions;
+    const points: [number, number][] = [];
+    const e = [0, 0, 0, 0];
+    for (let i = 0; i < p.length; i += 3) {
+      for (let k = 0; k < 4; k++) e[k] = mv[k] * p[i] + mv[4 + k] * p[i + 1] + mv[8 + k] * p[i + 2] + mv[12 + k];
+      const clip = (r: number) => pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3];
+      const w = clip(3);
+      if (!(w > 0)) return Infinity;
+      points.push([((clip(0) / w) * view.width) / 2, ((clip(1) / w) * view.height) / 2]);
+    }
+    return convexHullArea(points);
+  }
+
   /** Draws it (the caller culls the back faces). */
   draw(gl: WebGL2RenderingContext): void {
     if (!this.vao) {
@@ -214,6 +234,31 @@ export class ConvexProxy {
   }
 }
 
+/** The area of the convex hull of these points (Andrew's monotone chain); NaN-free: non-finite points give Infinity. */
+export function convexHullArea(points: [number, number][]): number {
+  if (!points.every(([x, y]) => Number.isFinite(x) && Number.isFinite(y))) return Infinity;
+  const pts = points.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  if (pts.length < 3) return 0;
+  const cross = (o: number[], a: number[], b: number[]) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  const lower: [number, number][] = [], upper: [number, number][] = [];
+  for (const q of pts) {
+    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop();
+    lower.push(q);
+  }
+  for (let i = pts.length - 1; i >= 0; i--) {
+    const q = pts[i];
+    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop();
+    upper.push(q);
+  }
+  const hull = lower.slice(0, -1).concat(upper.slice(0, -1));
+  let a = 0;
+  for (let i = 0; i < hull.length; i++) {
+    const [x0, y0] = hull[i], [x1, y1] = hull[(i + 1) % hull.length];
+    a += x0 * y1 - x1 * y0;
+  }
+  return Math.abs(a) / 2;
+}
+
 /** NDC rectangle area; 0 for null. */
 const area = (b: readonly number[] | null) => (b ? Math.max(0, b[1] - b[0]) * Math.max(0, b[3] - b[2]) : 0);
 
@@ -221,14 +266,22 @@ const area = (b: readonly number[] | null) => (b ? Math.max(0, b[1] - b[0]) * Ma
  * The lighting pass's geometry for one mesh, in the mesh's object coordinates (the mesh's Model·View
  * moves it as it moves the mesh, so a non-uniform scaling turns both into the same shape): the
  * polyhedron around the bounding sphere and the bounding box, each widened by 1 % of the radius for
- * float32's rounding, and one triangle over the whole viewport for where neither lies in front of the eye.
+ * float32's rounding, the screen tiles of the mesh's clusters (tile-cover.ts, made at first use), and
+ * one triangle over the whole viewport for where none of them can be used.
  */
 export class LightingProxy {
   readonly hull: ConvexProxy;
   readonly box: ConvexProxy;
   private screen: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
+  private cover: TileCover | null = null;
+  private tileVertices = new Float32Array(0);
+  private tileBuffers: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
 
-  constructor(sphere: MeshSphere, box: { min: readonly number[]; max: readonly number[] }) {
+  constructor(
+    private readonly sphere: MeshSphere,
+    box: { min: readonly number[]; max: readonly number[] },
+    private readonly mesh: { positions: ArrayLike<number>; indices: ArrayLike<number> } | null = null,
+  ) {
     const unit = unitPolyhedron.positions, hull = new Float64Array(unit.length);
     for (let i = 0; i < unit.length; i++) hull[i] = sphere.center[i % 3] + sphere.radius * unit[i];
     this.hull = new ConvexProxy(hull, unitPolyhedron.indices);
@@ -250,6 +303,45 @@ export class LightingProxy {
     return h ? this.hull : null;
   }
 
+  /**
+   * What the lighting pass draws in the viewport `view` inside the scissor box `clip`: the convex shape
+   * `choose` picks, or the tiles where they cover fewer pixels than its outline (then their vertices
+   * are in `tileVertices`, ready for drawTiles), or null for the triangle over the viewport.
+   */
+  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): ConvexProxy | TileCoverResult | null {
+    const shape = this.choose(modelView, projection);
+    if (!this.mesh) return shape;
+    if (!this.cover) this.cover = new TileCover(this.mesh.positions, this.mesh.indices, this.sphere.radius, this.sphere.center);
+    // at most one rectangle per two tiles of a row (runs are separated by an empty tile) and one for the row's last
+    const w = Math.min(view.width, clip.width), h = Math.min(view.height, clip.height);
+    const need = 18 * Math.ceil(h / tileSize) * (Math.ceil(Math.ceil(w / tileSize) / 2) + 1);
+    if (this.tileVertices.length < need) this.tileVertices = new Float32Array(need);
+    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileVertices);
+    if (!tiles) return shape;
+    if (shape && shape.screenArea(modelView, projection, view) <= tiles.pixels) return shape;
+    return tiles;
+  }
+
+  /** Draws the tiles `plan` chose (the caller sets identity matrices and no culling). */
+  drawTiles(gl: WebGL2RenderingContext, tiles: TileCoverResult): void {
+    if (tiles.vertices === 0) return;
+    if (!this.tileBuffers) {
+      const vao = gl.createVertexArray()!;
+      gl.bindVertexArray(vao);
+      const buffer = gl.createBuffer()!;
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+      gl.enableVertexAttribArray(0);
+      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+      this.tileBuffers = { vao, buffer };
+    } else {
+      gl.bindVertexArray(this.tileBuffers.vao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.tileBuffers.buffer);
+    }
+    gl.bufferData(gl.ARRAY_BUFFER, this.tileVertices.subarray(0, 3 * tiles.vertices), gl.DYNAMIC_DRAW);
+    gl.drawArrays(gl.TRIANGLES, 0, tiles.vertices);
+    gl.bindVertexArray(null);
+  }
+
   /** Draws one triangle over the viewport (the caller sets identity matrices and no culling). */
   drawViewport(gl: WebGL2RenderingContext): void {
     if (!this.screen) {
@@ -269,11 +361,13 @@ export class LightingProxy {
   release(gl: WebGL2RenderingContext): void {
     this.hull.release(gl);
     this.box.release(gl);
-    if (this.screen) {
-      gl.deleteVertexArray(this.screen.vao);
-      gl.deleteBuffer(this.screen.buffer);
+    for (const b of [this.screen, this.tileBuffers]) {
+      if (!b) continue;
+      gl.deleteVertexArray(b.vao);
+      gl.deleteBuffer(b.buffer);
     }
     this.screen = null;
+    this.tileBuffers = null;
   }
 
   /** After a context loss: the objects are gone with the context. */
@@ -281,5 +375,6 @@ export class LightingProxy {
     this.hull.forget();
     this.box.forget();
     this.screen = null;
+    this.tileBuffers = null;
   }
 }

@@ -28,7 +28,7 @@ import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
 import { deferredVariant, genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
-import { deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy } from './deferred';
+import { ConvexProxy, deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy } from './deferred';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
@@ -210,7 +210,7 @@ export class Renderer {
     this.meshSphere = { center: b.center, radius: Math.max(1e-30, b.radius) };
     this.meshClosed = mesh.closed ?? isClosed(mesh);
     this.proxy?.release(this.gl);
-    this.proxy = new LightingProxy(this.meshSphere, bounds(mesh.positions));
+    this.proxy = new LightingProxy(this.meshSphere, bounds(mesh.positions), mesh);
     this.requestDraw();
   }
 
@@ -650,18 +650,21 @@ export class Renderer {
     gl.uniform1i(lighting.uniforms.get('u_gNormal') ?? null, 1);
     this.gbuffer.bindTextures(gl, t);
     const proxy = this.proxy!;
-    const shape = proxy.choose(frame.modelView, frame.projection);
-    if (shape) {
+    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect);
+    if (shape instanceof ConvexProxy) {
       // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
       gl.enable(gl.CULL_FACE);
       gl.cullFace(gl.BACK);
       shape.draw(gl);
+      this.stats.lightingOutline = shape === proxy.box ? 'box' : 'hull';
     } else {
       const identity = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
       gl.uniformMatrix4fv(lighting.uniforms.get('u_modelView') ?? null, false, identity);
       gl.uniformMatrix4fv(lighting.uniforms.get('u_projection') ?? null, false, identity);
       gl.disable(gl.CULL_FACE);
-      proxy.drawViewport(gl);
+      if (shape) proxy.drawTiles(gl, shape);
+      else proxy.drawViewport(gl);
+      this.stats.lightingOutline = shape ? 'tiles' : 'viewport';
     }
     this.gbuffer.unbindTextures(gl);
     this.setScissor(this.scissorRect);

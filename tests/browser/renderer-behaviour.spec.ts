@@ -114,7 +114,7 @@ test.describe('renderer behaviour', () => {
     const r = await page.evaluate(() => {
       type R = {
         setMesh(m: unknown): void; setOptions(o: object): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array;
-        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
+        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number; lightingOutline?: string }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
       };
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown; teapot: (d: number) => unknown } } }).harness;
       const { makeScene } = window as unknown as { makeScene: (c: object) => { model: number[]; camera: { eye: number[] } } };
@@ -129,6 +129,8 @@ test.describe('renderer behaviour', () => {
         { name: '16 lights, attenuated', scene: makeScene({ lights: 16, n: 80, attenuated: true }) },
         { name: 'teapot, both sides lit', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot },
         { name: 'teapot, back faces culled', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot, options: { backFaces: 'cull' } },
+        { name: 'teapot far away, a few tiles', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0, 0.5, 12]), mesh: teapot },
+        { name: 'torus from above, the hole unlit', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.2, 3, 0.6]) },
         { name: 'close up, cut by the edges of the view', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.3, 0.2, 1.2]) },
         { name: 'the eye inside the bounding sphere', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.1, 0.45, 0.2]), mesh: teapot },
         { name: 'mirroring model', scene: mirrored(makeScene({ lights: 2, n: 40 })) },
@@ -162,9 +164,11 @@ test.describe('renderer behaviour', () => {
         }
         // pixels of the mesh: not the background (0.12, 0.13, 0.16)
         for (let i = 0; i < forward.length; i += 4) if (Math.abs(forward[i] - 31) + Math.abs(forward[i + 1] - 33) + Math.abs(forward[i + 2] - 41) > 6) lit++;
-        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred };
+        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred, outline: renderer.stats.lightingOutline };
       });
     });
+    // every outline of the lighting pass is among the cases: the clusters' tiles, the box, the polyhedron, the viewport
+    expect(new Set(r.map((x) => x.outline))).toEqual(new Set(['tiles', 'box', 'hull', 'viewport']));
     for (const x of r) {
       // the case draws something, both ways, and the deferred frame really was deferred
       expect(x.lit, x.name).toBeGreaterThan(500);

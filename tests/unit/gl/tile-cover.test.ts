@@ -1,0 +1,224 @@
+import { describe, expect, it } from 'vitest';
+import { convexHullArea, LightingProxy } from '../../../src/gl/deferred';
+import { cameraFrame, observerFrame } from '../../../src/gl/frame';
+import { defaultRenderOptions } from '../../../src/gl/render-options';
+import { clusterBoxes, TileCover, tileSize, type PixelRect } from '../../../src/gl/tile-cover';
+import type { RenderScene } from '../../../src/gl/variants';
+import { torus } from '../../../src/mesh/shapes';
+import { uvSphere } from '../../../src/mesh/sphere';
+import { teapot } from '../../../src/mesh/teapot';
+import { boundingSphere, bounds, fitToUnitSphere, type Mesh } from '../../../src/mesh/types';
+import { mulberry32 } from '../../../src/lesson/random';
+
+const scene = (eye: [number, number, number], model = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]): RenderScene => ({
+  ambient: [0.1, 0.1, 0.1], material: { ka: [1, 1, 1], kd: [1, 1, 1], ks: [1, 1, 1], n: 32 },
+  lights: [], camera: { eye, target: [0, 0, 0], up: [0, 1, 0] }, model,
+  options: { specular: 'lecture', reflect: 'lecture' },
+});
+
+/** The pixel rectangles of `cover`'s output, back from NDC. */
+function rects(out: Float32Array, vertices: number, view: PixelRect): PixelRect[] {
+  const r: PixelRect[] = [];
+  for (let v = 0; v < vertices; v += 6) {
+    const xs = [0, 1, 2, 3, 4, 5].map((k) => view.x + ((out[3 * (v + k)] + 1) / 2) * view.width);
+    const ys = [0, 1, 2, 3, 4, 5].map((k) => view.y + ((out[3 * (v + k) + 1] + 1) / 2) * view.height);
+    const x = Math.round(Math.min(...xs)), y = Math.round(Math.min(...ys));
+    r.push({ x, y, width: Math.round(Math.max(...xs)) - x, height: Math.round(Math.max(...ys)) - y });
+  }
+  return r;
+}
+
+/**
+ * The pixels whose centres the mesh's triangles cover (a rasteriser's rule, with the float64
+ * projection), as a mask over the viewport; a triangle with a vertex behind the eye is skipped (the
+ * cover refuses those views anyway).
+ */
+function rasterise(mesh: Mesh, mv: ArrayLike<number>, pr: ArrayLike<number>, view: PixelRect): Uint8Array {
+  const mask = new Uint8Array(view.width * view.height);
+  const p = mesh.positions, idx = mesh.indices;
+  const screen = (i: number) => {
+    const e = [0, 1, 2, 3].map((k) => mv[k] * p[3 * i] + mv[4 + k] * p[3 * i + 1] + mv[8 + k] * p[3 * i + 2] + mv[12 + k]);
+    const c = [0, 1, 3].map((r) => pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3]);
+    return [((c[0] / c[2] + 1) / 2) * view.width, ((c[1] / c[2] + 1) / 2) * view.height, c[2]];
+  };
+  const edge = (a: number[], b: number[], x: number, y: number) => (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
+  for (let f = 0; f < idx.length; f += 3) {
+    const [a, b, c] = [idx[f], idx[f + 1], idx[f + 2]].map(screen);
+    if (!(a[2] > 0 && b[2] > 0 && c[2] > 0)) continue;
+    const x0 = Math.max(0, Math.floor(Math.min(a[0], b[0], c[0]))), x1 = Math.min(view.width - 1, Math.ceil(Math.max(a[0], b[0], c[0])));
+    const y0 = Math.max(0, Math.floor(Math.min(a[1], b[1], c[1]))), y1 = Math.min(view.height - 1, Math.ceil(Math.max(a[1], b[1], c[1])));
+    for (let y = y0; y <= y1; y++) {
+      for (let x = x0; x <= x1; x++) {
+        const w0 = edge(b, c, x + 0.5, y + 0.5), w1 = edge(c, a, x + 0.5, y + 0.5), w2 = edge(a, b, x + 0.5, y + 0.5);
+        if ((w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0)) mask[y * view.width + x] = 1;
+      }
+    }
+  }
+  return mask;
+}
+
+describe('clusterBoxes', () => {
+  it('puts every triangle into a box that holds its vertices, at most the given number per box', () => {
+    const mesh = fitToUnitSphere(teapot(4));
+    const per = 50;
+    const boxes = clusterBoxes(mesh.positions, mesh.indices, per, 0);
+    const triangles = mesh.indices.length / 3;
+    expect(boxes.length / 6).toBeGreaterThanOrEqual(Math.ceil(triangles / per));
+    expect(boxes.length / 6).toBeLessThanOrEqual(2 * Math.ceil(triangles / per));
+    // every triangle lies in at least one box (its own cluster's)
+    const p = mesh.positions;
+    for (let t = 0; t < triangles; t++) {
+      const inBox = (i: number) =>
+        [0, 1, 2].every((v) => [0, 1, 2].every((k) => {
+          const x = Math.fround(p[3 * mesh.indices[3 * t + v] + k]);
+          return x >= boxes[i + k] && x <= boxes[i + 3 + k];
+        }));
+      let found = false;
+      for (let i = 0; i < boxes.length && !found; i += 6) found = inBox(i);
+      expect(found).toBe(true);
+    }
+  });
+
+  it('leaves non-finite vertices out of the boxes (the GPU draws no such triangle), and gives nothing for no triangles', () => {
+    expect(clusterBoxes([], [], 16, 0).length).toBe(0);
+    // three triangles, one per cluster: finite, one vertex NaN, all vertices NaN or infinite
+    const p = [0, 0, 0, 1, 0, 0, 0, 1, 0, NaN, 0, 0, NaN, NaN, NaN, Infinity, 0, 0];
+    const boxes = Array.from(clusterBoxes(p, [0, 1, 2, 0, 1, 3, 4, 5, 4], 1, 0));
+    expect(boxes.every(Number.isFinite)).toBe(true);
+    const sorted = [boxes.slice(0, 6), boxes.slice(6)].sort((a, b) => a[4] - b[4]);
+    expect(sorted).toEqual([[0, 0, 0, 1, 0, 0], [0, 0, 0, 1, 1, 0]]);
+  });
+});
+
+describe('TileCover', () => {
+  const meshes: [string, Mesh][] = [
+    ['the teapot', fitToUnitSphere(teapot(4))],
+    ['a torus', torus(0.7, 0.3, 48, 24)],
+    ['a sphere', uvSphere(32, 16)],
+  ];
+  const view: PixelRect = { x: 0, y: 0, width: 320, height: 180 };
+  const random = mulberry32(7);
+  // eyes around the mesh, a non-uniform scaling with a mirror, and an observer's view
+  const eyes: [number, number, number][] = [[0, 0.4, 3.2], [2.5, 1.5, -1], [0.1, -3, 0.4], [0, 0, 1.8]];
+  for (let i = 0; i < 4; i++) eyes.push([4 * random() - 2, 4 * random() - 2, 2 + 2 * random()]);
+  const models = [
+    [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+    [-1.6, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0.2, 0, 0, 1],
+  ];
+
+  for (const [name, mesh] of meshes) {
+    it(`covers every pixel ${name} covers, with rectangles that do not overlap, inside the scissor box`, () => {
+      const s = boundingSphere(mesh.positions);
+      const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+      const out = new Float32Array(18 * 23 * 41);
+      let checked = 0;
+      for (const eye of eyes) {
+        for (const model of models) {
+          const f = cameraFrame(scene(eye, model), defaultRenderOptions, s, view.width / view.height);
+          for (const [mv, pr] of [
+            [f.modelView, f.projection],
+            [observerFrame(f, { eye: [3, 2, 4], target: [0, 0, 0], up: [0, 1, 0] }, defaultRenderOptions.fovY, 16 / 9).modelView, observerFrame(f, { eye: [3, 2, 4], target: [0, 0, 0], up: [0, 1, 0] }, defaultRenderOptions.fovY, 16 / 9).projection],
+          ]) {
+            const clip = { x: 3, y: 5, width: 300, height: 170 };
+            const got = cover.cover(mv, pr, view, clip, out);
+            if (!got) continue;
+            const mask = rasterise(mesh, mv, pr, view);
+            const lit = new Uint8Array(view.width * view.height);
+            let pixels = 0;
+            for (const r of rects(out, got.vertices, view)) {
+              pixels += r.width * r.height;
+              expect(r.x).toBeGreaterThanOrEqual(clip.x);
+              expect(r.y).toBeGreaterThanOrEqual(clip.y);
+              expect(r.x + r.width).toBeLessThanOrEqual(clip.x + clip.width);
+              expect(r.y + r.height).toBeLessThanOrEqual(clip.y + clip.height);
+              for (let y = r.y; y < r.y + r.height; y++) for (let x = r.x; x < r.x + r.width; x++) lit[y * view.width + x]++;
+            }
+            expect(pixels).toBe(got.pixels);
+            let missed = 0, twice = 0, mesh_ = 0;
+            for (let y = 0; y < view.height; y++) {
+              for (let x = 0; x < view.width; x++) {
+                const inClip = x >= clip.x && x < clip.x + clip.width && y >= clip.y && y < clip.y + clip.height;
+                if (mask[y * view.width + x] && inClip) {
+                  mesh_++;
+                  if (!lit[y * view.width + x]) missed++;
+                }
+                if (lit[y * view.width + x] > 1) twice++;
+              }
+            }
+            expect(missed).toBe(0);
+            expect(twice).toBe(0);
+            if (mesh_ > 0) checked++;
+          }
+        }
+      }
+      expect(checked).toBeGreaterThan(8);
+    });
+  }
+
+  it('refuses a view where a box corner is not in front of the eye', () => {
+    const mesh = uvSphere(16, 8);
+    const s = boundingSphere(mesh.positions);
+    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    const inside = cameraFrame(scene([0, 0, 0.3]), defaultRenderOptions, s, 16 / 9);
+    expect(cover.cover(inside.modelView, inside.projection, view, view, new Float32Array(100000))).toBeNull();
+  });
+
+  it('refuses an output array too small, and covers nothing in an empty scissor box', () => {
+    const mesh = uvSphere(16, 8);
+    const s = boundingSphere(mesh.positions);
+    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    const f = cameraFrame(scene([0, 0, 3]), defaultRenderOptions, s, 16 / 9);
+    expect(cover.cover(f.modelView, f.projection, view, view, new Float32Array(17))).toBeNull();
+    expect(cover.cover(f.modelView, f.projection, view, { x: 10, y: 10, width: 0, height: 5 }, new Float32Array(100))).toEqual({ vertices: 0, pixels: 0 });
+  });
+
+  it('tiles are whole tiles of the scissor box, clipped only at its far edges', () => {
+    const mesh = uvSphere(16, 8);
+    const s = boundingSphere(mesh.positions);
+    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    const f = cameraFrame(scene([0, 0, 3]), defaultRenderOptions, s, 16 / 9);
+    const out = new Float32Array(100000);
+    const clip = { x: 13, y: 7, width: 250, height: 161 };
+    const got = cover.cover(f.modelView, f.projection, view, clip, out)!;
+    for (const r of rects(out, got.vertices, view)) {
+      expect((r.x - clip.x) % tileSize).toBe(0);
+      expect((r.y - clip.y) % tileSize).toBe(0);
+      if (r.x + r.width !== clip.x + clip.width) expect(r.width % tileSize).toBe(0);
+      if (r.y + r.height !== clip.y + clip.height) expect(r.height % tileSize).toBe(0);
+    }
+  });
+});
+
+describe('LightingProxy.plan', () => {
+  const view: PixelRect = { x: 0, y: 0, width: 1280, height: 720 };
+  const plan = (mesh: Mesh, eye: [number, number, number]) => {
+    const s = boundingSphere(mesh.positions);
+    const proxy = new LightingProxy({ center: s.center, radius: s.radius }, bounds(mesh.positions), mesh);
+    const f = cameraFrame(scene(eye), defaultRenderOptions, s, 16 / 9);
+    return { proxy, got: proxy.plan(f.modelView, f.projection, view, view) };
+  };
+
+  it("takes the tiles for the teapot and the polyhedron for a sphere, the benchmark's view", () => {
+    const teapotPlan = plan(fitToUnitSphere(teapot(6)), [0, 0.4, 3.2]);
+    expect(teapotPlan.got).not.toBe(teapotPlan.proxy.box);
+    expect(teapotPlan.got).not.toBe(teapotPlan.proxy.hull);
+    expect((teapotPlan.got as { pixels: number }).pixels).toBeGreaterThan(0);
+    const spherePlan = plan(uvSphere(64, 32), [0, 0.4, 3.2]);
+    expect(spherePlan.got).toBe(spherePlan.proxy.hull);
+  });
+
+  it('takes the tiles with the eye close to the mesh, where the convex shapes cover far more, and the viewport inside it', () => {
+    const near = plan(uvSphere(64, 32), [0, 0, 1.05]);
+    expect(near.got).not.toBe(near.proxy.hull);
+    expect(near.got).not.toBe(near.proxy.box);
+    expect((near.got as { pixels: number }).pixels).toBeGreaterThan(0);
+    const inside = plan(uvSphere(64, 32), [0, 0, 0.2]);
+    expect(inside.got).toBeNull();
+  });
+
+  it('measures a convex outline: the hull of a square and its centre is the square', () => {
+    expect(convexHullArea([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]])).toBe(4);
+    expect(convexHullArea([[0, 0], [1, 1]])).toBe(0);
+    expect(convexHullArea([[0, 0], [1, NaN], [1, 1]])).toBe(Infinity);
+  });
+});
