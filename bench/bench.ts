@@ -3,6 +3,7 @@
 // size in one run; errors from the G-buffer against the float64 reference.
 import * as THREE from 'three';
 import { Renderer, type RenderOptions, type RenderScene } from '../src/gl/renderer';
+import { loadTileCover } from '../src/gl/deferred';
 import { compareWithReference } from '../src/gl/accuracy';
 import { uvSphere } from '../src/mesh/sphere';
 import { torus } from '../src/mesh/shapes';
@@ -339,4 +340,7 @@ export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Pro
 }
 
 (window as unknown as { bench: unknown }).bench = { runCase, sampleCase, errorOfCase, trianglesOf, lightChange };
-document.title = 'bench ready';
+// the app loads the deferred pass's tile cover after its first screen; every timed frame uses it
+void loadTileCover().then(() => {
+  document.title = 'bench ready';
+});

@@ -20,7 +20,39 @@
 import { icoSphere } from '../mesh/sphere';
 import type { MeshSphere } from './frame';
 import { createFloatTargets, deleteFloatTargets, floatTargetsAvailable, type FloatTargets } from './float-targets';
-import { TileCover, tileSize, type PixelRect, type TileCoverResult } from './tile-cover';
+import type { LightSkipInputs, PixelRect, TileCover, TileCoverResult } from './tile-cover';
+
+/**
+ * The tile cover is loaded after the first screen (it is not needed for the first frame: the convex
+ * shapes light the same pixels), by the first deferred draw that would use it; `whenTilesLoad` is
+ * told once it is there, so that the renderer draws again.
+ */
+type TileModule = typeof import('./tile-cover');
+let tileModule: TileModule | null = null;
+let tileLoading: Promise<TileModule> | null = null;
+const tileListeners = new Set<() => void>();
+
+/** Loads the tile cover (tests and the benchmark wait for it, so that every frame they time uses it). */
+export function loadTileCover(): Promise<TileModule> {
+  tileLoading ??= import('./tile-cover').then((m) => {
+    tileModule = m;
+    for (const f of tileListeners) f();
+    tileListeners.clear();
+    return m;
+  });
+  return tileLoading;
+}
+
+/** Whether the tile cover has loaded. */
+export function tileCoverLoaded(): boolean {
+  return tileModule !== null;
+}
+
+/** Calls `f` once the tile cover has loaded (at once where it has; once however often it is asked). */
+export function whenTilesLoad(f: () => void): void {
+  if (tileModule) f();
+  else tileListeners.add(f);
+}
 
 /** From this many lights on, auto lighting draws deferred (docs/performance.md: it pays from one light on). */
 export const deferredMinLights = 1;
@@ -259,6 +291,12 @@ export function convexHullArea(points: [number, number][]): number {
   return Math.abs(a) / 2;
 }
 
+/**
+ * A light's share of the lighting pass's work on a pixel, against the rest of it: about 7 ms per light
+ * against 19 ms for the rest on the 200k-triangle sphere (docs/performance.md, "One light, pass by pass").
+ */
+const lightShare = 0.37;
+
 /** NDC rectangle area; 0 for null. */
 const area = (b: readonly number[] | null) => (b ? Math.max(0, b[1] - b[0]) * Math.max(0, b[3] - b[2]) : 0);
 
@@ -280,7 +318,7 @@ export class LightingProxy {
   constructor(
     private readonly sphere: MeshSphere,
     box: { min: readonly number[]; max: readonly number[] },
-    private readonly mesh: { positions: ArrayLike<number>; indices: ArrayLike<number> } | null = null,
+    private readonly mesh: { positions: ArrayLike<number>; indices: ArrayLike<number>; normals?: ArrayLike<number> } | null = null,
   ) {
     const unit = unitPolyhedron.positions, hull = new Float64Array(unit.length);
     for (let i = 0; i < unit.length; i++) hull[i] = sphere.center[i % 3] + sphere.radius * unit[i];
@@ -306,38 +344,53 @@ export class LightingProxy {
   /**
    * What the lighting pass draws in the viewport `view` inside the scissor box `clip`: the convex shape
    * `choose` picks, or the tiles where they cover fewer pixels than its outline (then their vertices
-   * are in `tileVertices`, ready for drawTiles), or null for the triangle over the viewport.
+   * are in `tileVertices`, ready for drawTiles), or null for the triangle over the viewport. With
+   * `lights`, the tiles also say which lights are exactly 0 on their pixels (tile-cover.ts), and the
+   * choice weighs each pixel's lights: a lit pixel's fixed work (reading the G-buffer, normalising N
+   * and V, the ambient term) against each light's (lightShare of it, docs/performance.md).
    */
-  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): ConvexProxy | TileCoverResult | null {
+  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, lights: LightSkipInputs | null = null, lightCount = 0): ConvexProxy | TileCoverResult | null {
     const shape = this.choose(modelView, projection);
     if (!this.mesh) return shape;
-    if (!this.cover) this.cover = new TileCover(this.mesh.positions, this.mesh.indices, this.sphere.radius, this.sphere.center);
-    // at most one rectangle per two tiles of a row (runs are separated by an empty tile) and one for the row's last
+    const tm = tileModule;
+    if (!tm) {
+      void loadTileCover();
+      return shape;
+    }
+    const { tileSize, tileVertexSize } = tm;
+    if (!this.cover) this.cover = new tm.TileCover(this.mesh.positions, this.mesh.indices, this.sphere.radius, this.sphere.center, this.mesh.normals);
+    // one rectangle per tile at most
     const w = Math.min(view.width, clip.width), h = Math.min(view.height, clip.height);
-    const need = 18 * Math.ceil(h / tileSize) * (Math.ceil(Math.ceil(w / tileSize) / 2) + 1);
+    const need = 6 * tileVertexSize * Math.ceil(h / tileSize) * Math.ceil(w / tileSize);
     if (this.tileVertices.length < need) this.tileVertices = new Float32Array(need);
-    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileVertices);
+    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileVertices, lights);
     if (!tiles) return shape;
-    if (shape && shape.screenArea(modelView, projection, view) <= tiles.pixels) return shape;
+    const tileWork = tiles.pixels + lightShare * (tiles.litPixels ?? tiles.pixels * lightCount);
+    if (shape && shape.screenArea(modelView, projection, view) * (1 + lightShare * lightCount) <= tileWork) return shape;
     return tiles;
   }
 
   /** Draws the tiles `plan` chose (the caller sets identity matrices and no culling). */
   drawTiles(gl: WebGL2RenderingContext, tiles: TileCoverResult): void {
-    if (tiles.vertices === 0) return;
+    if (tiles.vertices === 0 || !tileModule) return;
+    const { tileVertexSize } = tileModule;
     if (!this.tileBuffers) {
       const vao = gl.createVertexArray()!;
       gl.bindVertexArray(vao);
       const buffer = gl.createBuffer()!;
       gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+      const stride = 4 * tileVertexSize;
       gl.enableVertexAttribArray(0);
-      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, stride, 0);
+      // the skipped lights' bits (proxy.vert's a_skipLights; the polyhedron and the box leave it at its default, 0)
+      gl.enableVertexAttribArray(3);
+      gl.vertexAttribPointer(3, 1, gl.FLOAT, false, stride, 12);
       this.tileBuffers = { vao, buffer };
     } else {
       gl.bindVertexArray(this.tileBuffers.vao);
       gl.bindBuffer(gl.ARRAY_BUFFER, this.tileBuffers.buffer);
     }
-    gl.bufferData(gl.ARRAY_BUFFER, this.tileVertices.subarray(0, 3 * tiles.vertices), gl.DYNAMIC_DRAW);
+    gl.bufferData(gl.ARRAY_BUFFER, this.tileVertices.subarray(0, tileVertexSize * tiles.vertices), gl.DYNAMIC_DRAW);
     gl.drawArrays(gl.TRIANGLES, 0, tiles.vertices);
     gl.bindVertexArray(null);
   }

@@ -28,7 +28,8 @@ import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
 import { deferredVariant, genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
-import { ConvexProxy, deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy } from './deferred';
+import { ConvexProxy, deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy, tileCoverLoaded, whenTilesLoad } from './deferred';
+import type { LightSkipInputs } from './tile-cover';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
@@ -650,7 +651,9 @@ export class Renderer {
     gl.uniform1i(lighting.uniforms.get('u_gNormal') ?? null, 1);
     this.gbuffer.bindTextures(gl, t);
     const proxy = this.proxy!;
-    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect);
+    // the tile cover comes after the first screen: until then the convex shapes, and a frame once it is there
+    if (!tileCoverLoaded()) whenTilesLoad(this.tilesLoaded);
+    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect, this.lightSkipInputs(frame), chosen.lights.length);
     if (shape instanceof ConvexProxy) {
       // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
       gl.enable(gl.CULL_FACE);
@@ -665,12 +668,37 @@ export class Renderer {
       if (shape) proxy.drawTiles(gl, shape);
       else proxy.drawViewport(gl);
       this.stats.lightingOutline = shape ? 'tiles' : 'viewport';
+      this.stats.lightsSkipped = !!shape?.skips;
     }
     this.gbuffer.unbindTextures(gl);
     this.setScissor(this.scissorRect);
     gl.enable(gl.DEPTH_TEST);
     this.stats.deferredDraws++;
     if (this.lastVariant) this.lastVariant = { ...this.lastVariant, deferred: true };
+  }
+
+  private disposed = false;
+  private readonly tilesLoaded = () => {
+    if (!this.disposed) this.requestDraw();
+  };
+
+  /** Whether the mesh's back faces are culled: asked for, or a closed mesh seen from outside. */
+  private cullsBackFaces(): boolean {
+    const s = this.scene;
+    return this.options.backFaces === 'cull' || (this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere));
+  }
+
+  /**
+   * What the lighting pass needs to leave out lights that are exactly 0 on a tile (tile-cover.ts), or
+   * null where it cannot: back faces drawn (their normal is flipped), normals not re-normalised (the
+   * pitfall's R is no reflection).
+   */
+  private lightSkipInputs(frame: Frame): LightSkipInputs | null {
+    const o = this.options, s = this.scene;
+    if (!o.renormalize || !this.cullsBackFaces() || !this.uploaded) return null;
+    const gated = s.options.specular === 'gated';
+    const specularZero = gated ? 'gate' : o.reflectionModel === 'blinn' || !(s.material.n > 0) ? 'never' : 'reflection';
+    return { eye: this.uploaded.eye, lights: this.uploaded.lights.map((l) => l.position), modelView: frame.modelView, normalMatrix: frame.normalMatrix, specularZero };
   }
 
   /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
@@ -680,8 +708,7 @@ export class Renderer {
     gl.enable(gl.DEPTH_TEST);
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
-    const outside = this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere);
-    if (this.options.backFaces === 'cull' || outside) gl.enable(gl.CULL_FACE);
+    if (this.cullsBackFaces()) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
@@ -723,6 +750,7 @@ export class Renderer {
   }
 
   dispose(): void {
+    this.disposed = true;
     this.schedule.dispose();
     this.refinement.cancelFull();
     this.warmer.stop();

@@ -22,6 +22,8 @@ export interface RenderStats {
   deferredDraws: number;
   /** what the last deferred lighting pass drew over: the mesh's clusters' screen tiles, its bounding box, the polyhedron around its sphere, or the whole viewport */
   lightingOutline?: 'tiles' | 'box' | 'hull' | 'viewport';
+  /** whether the last deferred lighting pass left out lights on some tiles (exactly 0 there) */
+  lightsSkipped?: boolean;
   /** off-screen warm-up draws of upcoming variants */
   warmups: number;
   /** frames drawn at reduced resolution during an interaction (progressive refinement) */

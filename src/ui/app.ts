@@ -10,7 +10,7 @@ import type { FileImport } from './file-import';
 import { renderEquation, renderLive } from './equation';
 import { messages as messageTable, storedLanguage, storeLanguage, t, type Language, type MessageKey } from './i18n';
 import { Controls } from './controls';
-import { Lab2D } from './lab2d';
+import type { Lab2D } from './lab2d';
 import { renderTable } from './table';
 import { enabledIndex, presetState, sceneOf, Store, type AppState } from './state';
 import { View3D } from './view3d';
@@ -37,7 +37,8 @@ import { setTextContent } from './patch';
 export interface App {
   store: Store;
   view: View3D;
-  lab: Lab2D;
+  /** the 2D lab, once its chunk has loaded (right after the first screen: the lab is below it) */
+  lab: Lab2D | null;
   /** the float64 solution for the selected point, as last shown */
   solution: () => SolvedPoint | null;
   /** the implementation stepper: a chunk loaded with the exercise, right after the first screen */
@@ -74,7 +75,7 @@ export function startApp(doc: Document): App {
   reportDamagedLink(opening, store, show);
   // a drag or keys held anywhere: what is off screen waits until it is over
   const interaction = new Interaction(window);
-  const { view, lab } = startViews(doc, store, show, interaction);
+  const { view } = startViews(doc, store, show, interaction);
   const presenter = startPresenter(doc, store);
   // PageDown walks the stepper's eight steps before presenter mode moves on; its numbers follow the selected point like the other panels
   const onDemand = new OnDemand(doc, store, show, (stepper) => {
@@ -97,7 +98,7 @@ export function startApp(doc: Document): App {
     presenter.apply(s.lang);
   };
   bindLanguage(doc, store);
-  const live = new LiveNumbers(doc, lab, interaction);
+  const live = new LiveNumbers(doc, interaction);
   let frame = 0;
   const refresh = () => {
     frame = 0;
@@ -115,7 +116,7 @@ export function startApp(doc: Document): App {
   });
   refresh();
   const app: App = {
-    store, view, lab, solution: () => live.solved, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
+    store, view, lab: null, solution: () => live.solved, presenter, loadShaderLab: onDemand.loadShaderLab, panels: live.panels, interaction,
     get shaderLab() { return onDemand.shaderLab; },
     get exercise() { return onDemand.exercise; },
     get stepper() { return onDemand.stepper; },
@@ -123,6 +124,12 @@ export function startApp(doc: Document): App {
     offline: null, fileImport: null,
   };
   bindSceneFiles(doc, store, messages, view, (files) => { app.fileImport = files; });
+  // the 2D lab: a chunk of its own, loaded after the first screen (at 1280×720 and on a phone it is below it)
+  void import('./lab2d').then(({ Lab2D: Lab }) => {
+    const lab = new Lab($('lab2d'), store);
+    app.lab = lab;
+    live.addLab($('lab2d'), lab);
+  }).catch((e: unknown) => show(t(store.state.lang, 'error.unexpected', { detail: e instanceof Error ? e.message.slice(0, 120) : String(e) }), 'error'));
   onDemand.loadShaderLabLater();
   if (opening.target) keepInView(opening.target);
   // offline use: the service worker's registration is a chunk of its own, loaded after the first screen
@@ -168,8 +175,8 @@ function keepScene(store: Store, opening: Opening, messages: Messages): void {
   window.addEventListener('unhandledrejection', (e) => boundary(String(e.reason)));
 }
 
-/** The views that follow the state: the 3D view, the 2D lab and the controls. */
-function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D; lab: Lab2D } {
+/** The views that follow the state: the 3D view and the controls (the 2D lab comes after the first screen). */
+function startViews(doc: Document, store: Store, show: Messages['show'], interaction: Interaction): { view: View3D } {
   const $ = (id: string) => doc.getElementById(id)!;
   const view = new View3D($('view3d'), store, show);
   if (view.renderer) {
@@ -177,11 +184,10 @@ function startViews(doc: Document, store: Store, show: Messages['show'], interac
     // progressive refinement: cheaper frames while input keeps coming, one full frame when it pauses
     view.renderer.refinement.interacting = () => interaction.recent;
   }
-  const lab = new Lab2D($('lab2d'), store);
   new Controls($('controls'), store, show);
   new Controls($('model-controls'), store, show, [{ title: 'stepper.model', params: modelParams }]);
   new Controls($('normal-controls'), store, show, [{ title: 'normals.mode', params: normalModeParams }]);
-  return { view, lab };
+  return { view };
 }
 
 /** The language toggle (remembered). The equation follows its column's width by itself (renderEquation). */
@@ -206,7 +212,7 @@ class LiveNumbers {
   private solvedFor: AppState | null = null;
   readonly panels: LazyPanels;
 
-  constructor(doc: Document, lab: Lab2D, interaction: Interaction) {
+  constructor(doc: Document, interaction: Interaction) {
     const $ = (id: string) => doc.getElementById(id)!;
     this.panels = new LazyPanels(150, (fn) => interaction.whenOver(fn), () => interaction.active);
     // the numbers of the equation and the table: ten times a second while the student drags or holds a key
@@ -228,7 +234,12 @@ class LiveNumbers {
       },
     });
     this.panels.add({ element: $('table'), interactionMs: 100, render: () => { if (this.solved && this.solvedFor) renderTable($('table'), this.solvedFor, this.solved); } });
-    this.panels.add({ element: $('lab2d'), render: () => { if (this.solvedFor) lab.render(this.solvedFor, this.solved); } });
+  }
+
+  /** The 2D lab, once its chunk is there: drawn now if it is on screen. */
+  addLab(element: HTMLElement, lab: Lab2D): void {
+    this.panels.add({ element, render: () => { if (this.solvedFor) lab.render(this.solvedFor, this.solved); } });
+    this.panels.flush();
   }
 
   /** The stepper, once its chunk is there: a panel like the others, drawn now if it is on screen. */

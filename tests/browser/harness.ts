@@ -1,5 +1,6 @@
 // Test harness page: exposes the renderer and the float64 reference to Playwright.
 import { Renderer, defaultRenderOptions, specialisedVariant } from '../../src/gl/renderer';
+import { loadTileCover } from '../../src/gl/deferred';
 import { compareEndToEnd, compareWithReference, highlightFieldOfView, highlightPeak } from '../../src/gl/accuracy';
 import { uvSphere, icoSphere } from '../../src/mesh/sphere';
 import { cube, plane, torus } from '../../src/mesh/shapes';
@@ -10,7 +11,10 @@ import { createPointShading, shade } from '../../src/math/lighting';
 
 const api = { Renderer, defaultRenderOptions, specialisedVariant, compareWithReference, meshes: { uvSphere, icoSphere, cube, plane, torus, teapot: (detail: number) => fitToUnitSphere(teapot(detail)) }, presets, createPointShading, shade };
 (window as unknown as { harness: typeof api }).harness = api;
-document.title = 'harness ready';
+// ready once the tile cover, which the app loads after its first screen, is there: every test's frames then use it
+void loadTileCover().then(() => {
+  document.title = 'harness ready';
+});
 
 export interface MeasureConfig {
   lights?: number;

@@ -114,13 +114,13 @@ test.describe('renderer behaviour', () => {
     const r = await page.evaluate(() => {
       type R = {
         setMesh(m: unknown): void; setOptions(o: object): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array;
-        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number; lightingOutline?: string }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
+        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number; lightingOutline?: string; lightsSkipped?: boolean }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
       };
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown; teapot: (d: number) => unknown } } }).harness;
       const { makeScene } = window as unknown as { makeScene: (c: object) => { model: number[]; camera: { eye: number[] } } };
       const canvas = document.getElementById('view') as HTMLCanvasElement;
       const torus = h.meshes.torus(0.7, 0.3, 48, 24), teapot = h.meshes.teapot(3);
-      const mirrored = (s: { model: number[] }) => { s.model = [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; return s; };
+      const mirrored = <S extends { model: number[] }>(s: S) => { s.model = [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; return s; };
       const squashed = (s: { model: number[] }) => { s.model = [2, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; return s; };
       const observer = { eye: [3, 2.5, 4], target: [0, 0, 0], up: [0, 1, 0] };
       const eyeAt = (s: { camera: { eye: number[] } }, eye: number[]) => { s.camera.eye = eye; return s; };
@@ -130,6 +130,11 @@ test.describe('renderer behaviour', () => {
         { name: 'teapot, both sides lit', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot },
         { name: 'teapot, back faces culled', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot, options: { backFaces: 'cull' } },
         { name: 'teapot far away, a few tiles', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0, 0.5, 12]), mesh: teapot },
+        // lights on the far side: tiles that leave out lights exactly 0 on them
+        { name: 'seen from behind the lights', scene: eyeAt(makeScene({ lights: 6, n: 40 }), [0.3, 0.8, -3]) },
+        { name: 'from the side, 8 lights', scene: eyeAt(makeScene({ lights: 8, n: 60, attenuated: true }), [3.2, 0.4, 0]) },
+        { name: 'mirroring model, from behind', scene: eyeAt(mirrored(makeScene({ lights: 4, n: 20 })), [-0.5, 0.5, -3]) },
+        { name: 'the generic program, from behind', scene: eyeAt(makeScene({ lights: 5, n: 30 }), [0.2, -0.6, -3]), options: { program: 'generic' } },
         { name: 'torus from above, the hole unlit', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.2, 3, 0.6]) },
         { name: 'close up, cut by the edges of the view', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.3, 0.2, 1.2]) },
         { name: 'the eye inside the bounding sphere', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0.1, 0.45, 0.2]), mesh: teapot },
@@ -164,11 +169,13 @@ test.describe('renderer behaviour', () => {
         }
         // pixels of the mesh: not the background (0.12, 0.13, 0.16)
         for (let i = 0; i < forward.length; i += 4) if (Math.abs(forward[i] - 31) + Math.abs(forward[i + 1] - 33) + Math.abs(forward[i + 2] - 41) > 6) lit++;
-        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred, outline: renderer.stats.lightingOutline };
+        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred, outline: renderer.stats.lightingOutline, skipped: renderer.stats.lightsSkipped };
       });
     });
     // every outline of the lighting pass is among the cases: the clusters' tiles, the box, the polyhedron, the viewport
     expect(new Set(r.map((x) => x.outline))).toEqual(new Set(['tiles', 'box', 'hull', 'viewport']));
+    // and tiles that leave out lights exactly 0 on them
+    expect(r.filter((x) => x.skipped).map((x) => x.name).length, JSON.stringify(r.map((x) => [x.name, x.outline, x.skipped]))).toBeGreaterThan(3);
     for (const x of r) {
       // the case draws something, both ways, and the deferred frame really was deferred
       expect(x.lit, x.name).toBeGreaterThan(500);
