@@ -10,9 +10,6 @@ precision highp int;
 #ifdef DEFERRED
 uniform highp sampler2D u_gPosition;
 uniform highp sampler2D u_gNormal;
-// the lights whose term is exactly 0 on this tile's pixels (tile-cover.ts): one bit each
-flat in uint v_skipLights;
-#define LIGHT_SKIPPED(i) ((v_skipLights & (1u << uint(i))) != 0u)
 #else
 in vec3 v_position;
 in vec3 v_normal;

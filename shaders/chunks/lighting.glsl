@@ -37,12 +37,6 @@ uniform vec3 u_Ia;
 uniform vec3 u_ka;
 #endif
 
-// a light the deferred pass knows to be exactly 0 on this pixel's tile (mesh.frag) is left out:
-// adding 0 leaves I as it is, so the pixels stay the same
-#ifndef LIGHT_SKIPPED
-  #define LIGHT_SKIPPED(i) false
-#endif
-
 #if MAX_LIGHTS > 0
 // Positions are camera coordinates taken relative to a point near the mesh
 // (the renderer's Frame.origin), so that float32 keeps them small: the eye
@@ -132,7 +126,6 @@ vec3 lighting(vec3 P, vec3 N, bool unitN) {
   #ifdef GENERIC
     if (i >= LIGHT_COUNT) break;
   #endif
-    if (LIGHT_SKIPPED(i)) continue;
     vec3 toLight = u_lightPosition[i] - P;
     float d = length(toLight);
     // a light at the point has no direction and contributes nothing

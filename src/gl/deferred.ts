@@ -13,14 +13,14 @@
  * pixel without mesh as on one with it (neither `discard` nor a branch skips
  * the work), so both passes are confined to the rectangle the mesh's bounding
  * sphere and its bounding box cover on screen (the renderer's meshRect), and
- * the lighting runs over a polyhedron around that sphere, over the box, or over
- * the screen tiles the mesh's clusters can cover (tile-cover.ts), whichever
- * covers the fewest pixels (proxy.vert), not the whole rectangle.
+ * the lighting runs over the screen tiles the mesh's clusters can cover
+ * (tile-cover.ts), cut to the outline of a polyhedron around that sphere or
+ * of the box, whichever is smaller (proxy.vert), not the whole rectangle.
  */
 import { icoSphere } from '../mesh/sphere';
 import type { MeshSphere } from './frame';
 import { createFloatTargets, deleteFloatTargets, floatTargetsAvailable, type FloatTargets } from './float-targets';
-import type { LightSkipInputs, PixelRect, TileCover, TileCoverResult } from './tile-cover';
+import type { PixelRect, TileCover, TileCoverResult } from './tile-cover';
 
 /**
  * The tile cover is loaded after the first screen (it is not needed for the first frame: the convex
@@ -218,11 +218,8 @@ export class ConvexProxy {
     return b;
   }
 
-  /**
-   * The pixels its outline covers in the viewport `view` (the area of the hull of its vertices'
-   * images, clipped to nothing), or Infinity where a vertex is not in front of the eye.
-   */
-  screenArea(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect): number {
+  /** Its vertices' images in normalised device coordinates, or null where one is not in front of the eye. */
+  ndcPoints(modelView: ArrayLike<number>, projection: ArrayLike<number>): [number, number][] | null {
     const mv = modelView, pr = projection, p = this.positions;
     const points: [number, number][] = [];
     const e = [0, 0, 0, 0];
@@ -230,10 +227,12 @@ export class ConvexProxy {
       for (let k = 0; k < 4; k++) e[k] = mv[k] * p[i] + mv[4 + k] * p[i + 1] + mv[8 + k] * p[i + 2] + mv[12 + k];
       const clip = (r: number) => pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3];
       const w = clip(3);
-      if (!(w > 0)) return Infinity;
-      points.push([((clip(0) / w) * view.width) / 2, ((clip(1) / w) * view.height) / 2]);
+      if (!(w > 0)) return null;
+      const x = clip(0) / w, y = clip(1) / w;
+      if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
+      points.push([x, y]);
     }
-    return convexHullArea(points);
+    return points;
   }
 
   /** Draws it (the caller culls the back faces). */
@@ -266,37 +265,6 @@ export class ConvexProxy {
   }
 }
 
-/** The area of the convex hull of these points (Andrew's monotone chain); NaN-free: non-finite points give Infinity. */
-export function convexHullArea(points: [number, number][]): number {
-  if (!points.every(([x, y]) => Number.isFinite(x) && Number.isFinite(y))) return Infinity;
-  const pts = points.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
-  if (pts.length < 3) return 0;
-  const cross = (o: number[], a: number[], b: number[]) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  const lower: [number, number][] = [], upper: [number, number][] = [];
-  for (const q of pts) {
-    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop();
-    lower.push(q);
-  }
-  for (let i = pts.length - 1; i >= 0; i--) {
-    const q = pts[i];
-    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop();
-    upper.push(q);
-  }
-  const hull = lower.slice(0, -1).concat(upper.slice(0, -1));
-  let a = 0;
-  for (let i = 0; i < hull.length; i++) {
-    const [x0, y0] = hull[i], [x1, y1] = hull[(i + 1) % hull.length];
-    a += x0 * y1 - x1 * y0;
-  }
-  return Math.abs(a) / 2;
-}
-
-/**
- * A light's share of the lighting pass's work on a pixel, against the rest of it: about 7 ms per light
- * against 19 ms for the rest on the 200k-triangle sphere (docs/performance.md, "One light, pass by pass").
- */
-const lightShare = 0.37;
-
 /** NDC rectangle area; 0 for null. */
 const area = (b: readonly number[] | null) => (b ? Math.max(0, b[1] - b[0]) * Math.max(0, b[3] - b[2]) : 0);
 
@@ -312,13 +280,16 @@ export class LightingProxy {
   readonly box: ConvexProxy;
   private screen: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
   private cover: TileCover | null = null;
-  private tileVertices = new Float32Array(0);
+  /** the tiles' rectangles, the same cut to the convex outline, and which of the two drawTiles draws */
+  private tileRects = new Float32Array(0);
+  private tileClipped = new Float32Array(0);
+  private tileVertices = this.tileRects;
   private tileBuffers: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
 
   constructor(
     private readonly sphere: MeshSphere,
     box: { min: readonly number[]; max: readonly number[] },
-    private readonly mesh: { positions: ArrayLike<number>; indices: ArrayLike<number>; normals?: ArrayLike<number> } | null = null,
+    private readonly mesh: { positions: ArrayLike<number>; indices: ArrayLike<number> } | null = null,
   ) {
     const unit = unitPolyhedron.positions, hull = new Float64Array(unit.length);
     for (let i = 0; i < unit.length; i++) hull[i] = sphere.center[i % 3] + sphere.radius * unit[i];
@@ -342,14 +313,13 @@ export class LightingProxy {
   }
 
   /**
-   * What the lighting pass draws in the viewport `view` inside the scissor box `clip`: the convex shape
-   * `choose` picks, or the tiles where they cover fewer pixels than its outline (then their vertices
-   * are in `tileVertices`, ready for drawTiles), or null for the triangle over the viewport. With
-   * `lights`, the tiles also say which lights are exactly 0 on their pixels (tile-cover.ts), and the
-   * choice weighs each pixel's lights: a lit pixel's fixed work (reading the G-buffer, normalising N
-   * and V, the ambient term) against each light's (lightShare of it, docs/performance.md).
+   * What the lighting pass draws in the viewport `view` inside the scissor box `clip`: the tiles of
+   * the mesh's clusters cut to the outline of the convex shape `choose` picks (both hold every pixel
+   * of the mesh, so their intersection does; their vertices are then in `tileVertices`, ready for
+   * drawTiles), or where there are no tiles the convex shape, or null for the triangle over the
+   * viewport.
    */
-  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, lights: LightSkipInputs | null = null, lightCount = 0): ConvexProxy | TileCoverResult | null {
+  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): ConvexProxy | TileCoverResult | null {
     const shape = this.choose(modelView, projection);
     if (!this.mesh) return shape;
     const tm = tileModule;
@@ -358,16 +328,25 @@ export class LightingProxy {
       return shape;
     }
     const { tileSize, tileVertexSize } = tm;
-    if (!this.cover) this.cover = new tm.TileCover(this.mesh.positions, this.mesh.indices, this.sphere.radius, this.sphere.center, this.mesh.normals);
+    if (!this.cover) this.cover = new tm.TileCover(this.mesh.positions, this.mesh.indices, this.sphere.radius, this.sphere.center);
     // one rectangle per tile at most
     const w = Math.min(view.width, clip.width), h = Math.min(view.height, clip.height);
     const need = 6 * tileVertexSize * Math.ceil(h / tileSize) * Math.ceil(w / tileSize);
-    if (this.tileVertices.length < need) this.tileVertices = new Float32Array(need);
-    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileVertices, lights);
+    if (this.tileRects.length < need) this.tileRects = new Float32Array(need);
+    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileRects);
     if (!tiles) return shape;
-    const tileWork = tiles.pixels + lightShare * (tiles.litPixels ?? tiles.pixels * lightCount);
-    if (shape && shape.screenArea(modelView, projection, view) * (1 + lightShare * lightCount) <= tileWork) return shape;
-    return tiles;
+    const outline = shape?.ndcPoints(modelView, projection);
+    if (!outline) {
+      this.tileVertices = this.tileRects;
+      return tiles;
+    }
+    // each rectangle cut to the outline: a convex polygon of at most 4 + outline.length corners, a fan of triangles
+    const polygon = tm.convexHull(outline);
+    const most = (tiles.vertices / 6) * (polygon.length + 2) * 3 * tileVertexSize;
+    if (this.tileClipped.length < most) this.tileClipped = new Float32Array(most);
+    const cut = tm.clipTiles(this.tileRects, tiles.vertices, polygon, view, this.tileClipped);
+    this.tileVertices = this.tileClipped;
+    return { ...cut, clippedBy: shape === this.box ? 'box' : 'hull' };
   }
 
   /** Draws the tiles `plan` chose (the caller sets identity matrices and no culling). */
@@ -379,12 +358,8 @@ export class LightingProxy {
       gl.bindVertexArray(vao);
       const buffer = gl.createBuffer()!;
       gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-      const stride = 4 * tileVertexSize;
       gl.enableVertexAttribArray(0);
-      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, stride, 0);
-      // the skipped lights' bits (proxy.vert's a_skipLights; the polyhedron and the box leave it at its default, 0)
-      gl.enableVertexAttribArray(3);
-      gl.vertexAttribPointer(3, 1, gl.FLOAT, false, stride, 12);
+      gl.vertexAttribPointer(0, tileVertexSize, gl.FLOAT, false, 0, 0);
       this.tileBuffers = { vao, buffer };
     } else {
       gl.bindVertexArray(this.tileBuffers.vao);

@@ -141,7 +141,6 @@ export class ProgramCache {
     gl.bindAttribLocation(program, 0, 'a_position');
     gl.bindAttribLocation(program, 1, 'a_normal');
     gl.bindAttribLocation(program, 2, 'a_center');
-    gl.bindAttribLocation(program, 3, 'a_skipLights');
     gl.linkProgram(program);
     this.compiled++;
     return { key, name, defines, program, ready: false, uniforms: new Map(), attributes: new Map(), activeUniforms: [], shaders };

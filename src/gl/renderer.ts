@@ -29,7 +29,6 @@ import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from 
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
 import { deferredVariant, genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
 import { ConvexProxy, deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy, tileCoverLoaded, whenTilesLoad } from './deferred';
-import type { LightSkipInputs } from './tile-cover';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
 import type { RenderOptions } from './render-options';
@@ -653,7 +652,7 @@ export class Renderer {
     const proxy = this.proxy!;
     // the tile cover comes after the first screen: until then the convex shapes, and a frame once it is there
     if (!tileCoverLoaded()) whenTilesLoad(this.tilesLoaded);
-    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect, this.lightSkipInputs(frame), chosen.lights.length);
+    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect);
     if (shape instanceof ConvexProxy) {
       // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
       gl.enable(gl.CULL_FACE);
@@ -667,8 +666,7 @@ export class Renderer {
       gl.disable(gl.CULL_FACE);
       if (shape) proxy.drawTiles(gl, shape);
       else proxy.drawViewport(gl);
-      this.stats.lightingOutline = shape ? 'tiles' : 'viewport';
-      this.stats.lightsSkipped = !!shape?.skips;
+      this.stats.lightingOutline = shape ? (shape.clippedBy ? `tiles∩${shape.clippedBy}` : 'tiles') : 'viewport';
     }
     this.gbuffer.unbindTextures(gl);
     this.setScissor(this.scissorRect);
@@ -686,19 +684,6 @@ export class Renderer {
   private cullsBackFaces(): boolean {
     const s = this.scene;
     return this.options.backFaces === 'cull' || (this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere));
-  }
-
-  /**
-   * What the lighting pass needs to leave out lights that are exactly 0 on a tile (tile-cover.ts), or
-   * null where it cannot: back faces drawn (their normal is flipped), normals not re-normalised (the
-   * pitfall's R is no reflection).
-   */
-  private lightSkipInputs(frame: Frame): LightSkipInputs | null {
-    const o = this.options, s = this.scene;
-    if (!o.renormalize || !this.cullsBackFaces() || !this.uploaded) return null;
-    const gated = s.options.specular === 'gated';
-    const specularZero = gated ? 'gate' : o.reflectionModel === 'blinn' || !(s.material.n > 0) ? 'never' : 'reflection';
-    return { eye: this.uploaded.eye, lights: this.uploaded.lights.map((l) => l.position), modelView: frame.modelView, normalMatrix: frame.normalMatrix, specularZero };
   }
 
   /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */

@@ -20,10 +20,11 @@ export interface RenderStats {
   genericFrames: number;
   /** draws of the mesh by the deferred lighting pass (a frame with an inset or halves has several) */
   deferredDraws: number;
-  /** what the last deferred lighting pass drew over: the mesh's clusters' screen tiles, its bounding box, the polyhedron around its sphere, or the whole viewport */
-  lightingOutline?: 'tiles' | 'box' | 'hull' | 'viewport';
-  /** whether the last deferred lighting pass left out lights on some tiles (exactly 0 there) */
-  lightsSkipped?: boolean;
+  /**
+   * what the last deferred lighting pass drew over: the mesh's clusters' screen tiles (cut to the outline of its
+   * bounding box or of the polyhedron around its sphere), one of those two alone, or the whole viewport
+   */
+  lightingOutline?: 'tiles' | 'tiles∩box' | 'tiles∩hull' | 'box' | 'hull' | 'viewport';
   /** off-screen warm-up draws of upcoming variants */
   warmups: number;
   /** frames drawn at reduced resolution during an interaction (progressive refinement) */

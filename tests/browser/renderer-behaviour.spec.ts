@@ -114,7 +114,7 @@ test.describe('renderer behaviour', () => {
     const r = await page.evaluate(() => {
       type R = {
         setMesh(m: unknown): void; setOptions(o: object): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array;
-        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number; lightingOutline?: string; lightsSkipped?: boolean }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
+        setViewpoint(o: unknown, inset?: boolean): void; stats: { deferredDraws: number; lightingOutline?: string }; lastVariant: { deferred: boolean; defines: Record<string, unknown> };
       };
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown; teapot: (d: number) => unknown } } }).harness;
       const { makeScene } = window as unknown as { makeScene: (c: object) => { model: number[]; camera: { eye: number[] } } };
@@ -130,7 +130,7 @@ test.describe('renderer behaviour', () => {
         { name: 'teapot, both sides lit', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot },
         { name: 'teapot, back faces culled', scene: makeScene({ lights: 4, n: 30 }), mesh: teapot, options: { backFaces: 'cull' } },
         { name: 'teapot far away, a few tiles', scene: eyeAt(makeScene({ lights: 3, n: 40 }), [0, 0.5, 12]), mesh: teapot },
-        // lights on the far side: tiles that leave out lights exactly 0 on them
+        // lights on the far side, seen from the side, mirrored, the generic program
         { name: 'seen from behind the lights', scene: eyeAt(makeScene({ lights: 6, n: 40 }), [0.3, 0.8, -3]) },
         { name: 'from the side, 8 lights', scene: eyeAt(makeScene({ lights: 8, n: 60, attenuated: true }), [3.2, 0.4, 0]) },
         { name: 'mirroring model, from behind', scene: eyeAt(mirrored(makeScene({ lights: 4, n: 20 })), [-0.5, 0.5, -3]) },
@@ -169,13 +169,12 @@ test.describe('renderer behaviour', () => {
         }
         // pixels of the mesh: not the background (0.12, 0.13, 0.16)
         for (let i = 0; i < forward.length; i += 4) if (Math.abs(forward[i] - 31) + Math.abs(forward[i + 1] - 33) + Math.abs(forward[i + 2] - 41) > 6) lit++;
-        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred, outline: renderer.stats.lightingOutline, skipped: renderer.stats.lightsSkipped };
+        return { name: c.name, differing, max, lit, forwardDraws, deferredDraws, deferredNoted: renderer.lastVariant.deferred, outline: renderer.stats.lightingOutline };
       });
     });
-    // every outline of the lighting pass is among the cases: the clusters' tiles, the box, the polyhedron, the viewport
-    expect(new Set(r.map((x) => x.outline))).toEqual(new Set(['tiles', 'box', 'hull', 'viewport']));
-    // and tiles that leave out lights exactly 0 on them
-    expect(r.filter((x) => x.skipped).map((x) => x.name).length, JSON.stringify(r.map((x) => [x.name, x.outline, x.skipped]))).toBeGreaterThan(3);
+    // every outline of the lighting pass is among the cases: the clusters' tiles cut to the box and to the polyhedron, the viewport
+    // (the convex shapes alone light the frames before the tile cover has loaded, and where a cluster reaches behind the eye)
+    expect(new Set(r.map((x) => x.outline))).toEqual(new Set(['tiles∩box', 'tiles∩hull', 'viewport']));
     for (const x of r) {
       // the case draws something, both ways, and the deferred frame really was deferred
       expect(x.lit, x.name).toBeGreaterThan(500);
