@@ -34,12 +34,19 @@ const tileListeners = new Set<() => void>();
 
 /** Loads the tile cover (tests and the benchmark wait for it, so that every frame they time uses it). */
 export function loadTileCover(): Promise<TileModule> {
-  tileLoading ??= import('./tile-cover').then((m) => {
-    tileModule = m;
-    for (const f of tileListeners) f();
-    tileListeners.clear();
-    return m;
-  });
+  tileLoading ??= import('./tile-cover').then(
+    (m) => {
+      tileModule = m;
+      for (const f of tileListeners) f();
+      tileListeners.clear();
+      return m;
+    },
+    (e: unknown) => {
+      // not loaded (offline before the chunk was cached): the convex shapes light the same pixels; tried again by the next frame
+      tileLoading = null;
+      throw e;
+    },
+  );
   return tileLoading;
 }
 
@@ -324,7 +331,7 @@ export class LightingProxy {
     if (!this.mesh) return shape;
     const tm = tileModule;
     if (!tm) {
-      void loadTileCover();
+      loadTileCover().catch(() => {});
       return shape;
     }
     const { tileSize, tileVertexSize } = tm;

@@ -680,12 +680,6 @@ export class Renderer {
     if (!this.disposed) this.requestDraw();
   };
 
-  /** Whether the mesh's back faces are culled: asked for, or a closed mesh seen from outside. */
-  private cullsBackFaces(): boolean {
-    const s = this.scene;
-    return this.options.backFaces === 'cull' || (this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere));
-  }
-
   /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
   private rasterState(): void {
     const gl = this.gl;
@@ -693,7 +687,8 @@ export class Renderer {
     gl.enable(gl.DEPTH_TEST);
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
-    if (this.cullsBackFaces()) gl.enable(gl.CULL_FACE);
+    const outside = this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere);
+    if (this.options.backFaces === 'cull' || outside) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then

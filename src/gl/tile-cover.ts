@@ -15,11 +15,11 @@
  * shape's outline as well (`clipTiles`): both hold every pixel of the mesh, so their intersection does.
  */
 
-/** What `cover` gives: the vertices written and the pixels their rectangles cover. */
+/** What `cover` and `clipTiles` give: the vertices written and the pixels they cover. */
 export interface TileCoverResult {
-  /** number of vertices (x, y, z) written into the output array, a multiple of 6 (two triangles per rectangle) */
+  /** number of vertices (x, y, z) written into the output array: triangles, two per rectangle from `cover` */
   vertices: number;
-  /** pixels covered (for choosing against the convex shape) */
+  /** pixels covered (the renderer's statistics and the tests) */
   pixels: number;
   /** the convex outline the rectangles were cut to (LightingProxy.plan) */
   clippedBy?: 'box' | 'hull';
@@ -65,14 +65,18 @@ export function clusterBoxes(positions: ArrayLike<number>, indices: ArrayLike<nu
       for (let i = lo; i < hi; i++) {
         for (let v = 0; v < 3; v++) {
           const q = 3 * indices[3 * order[i] + v];
-          for (let k = 0; k < 3; k++) {
-            const x = Math.fround(positions[q + k]);
-            if (x < box[k]) box[k] = x;
-            if (x > box[3 + k]) box[3 + k] = x;
-          }
+          const x = Math.fround(positions[q]), y = Math.fround(positions[q + 1]), z = Math.fround(positions[q + 2]);
+          // a vertex that is not finite is left out (the GPU draws no triangle of it), not its cluster's other triangles
+          if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) continue;
+          if (x < box[0]) box[0] = x;
+          if (x > box[3]) box[3] = x;
+          if (y < box[1]) box[1] = y;
+          if (y > box[4]) box[4] = y;
+          if (z < box[2]) box[2] = z;
+          if (z > box[5]) box[5] = z;
         }
       }
-      if (!box.every(Number.isFinite)) continue; // a triangle with a non-finite vertex is not drawn either
+      if (!box.every(Number.isFinite)) continue; // no finite vertex at all
       for (let k = 0; k < 3; k++) {
         box[k] -= pad;
         box[3 + k] += pad;

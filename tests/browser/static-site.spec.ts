@@ -138,10 +138,12 @@ test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab
   expect(entry, 'the entry script').toBeTruthy();
   const code = readFileSync(join(outDir, entry!));
   expect(gzipSync(code, { level: 9 }).length).toBeLessThanOrEqual(150 * 1024);
-  // CodeMirror is not in it (its editor class names are), nor the normal lab (a chunk loaded with the exercise)
+  // CodeMirror is not in it (its editor class names are), nor the normal lab (a chunk loaded with the exercise), nor the
+  // 2D lab (below the first screen, loaded right after it), nor the deferred pass's tile cover (loaded by the first deferred frame)
   expect(code.toString('utf8')).not.toContain('cm-gutters');
   expect(code.toString('utf8')).not.toContain('normal-figure');
-  expect(readdirSync(join(outDir, 'assets')).some((f) => f.startsWith('normal-lab') && f.endsWith('.js'))).toBe(true);
+  expect(code.toString('utf8')).not.toContain('surface-hatch');
+  for (const chunk of ['normal-lab', 'lab2d', 'tile-cover']) expect(readdirSync(join(outDir, 'assets')).some((f) => f.startsWith(chunk) && f.endsWith('.js')), chunk).toBe(true);
   const labChunk = readdirSync(join(outDir, 'assets')).find((f) => f.startsWith('shader-lab') && f.endsWith('.js'));
   expect(labChunk).toBeTruthy();
   // a cold page opened on a stage link loads the lab and compiles that stage
@@ -151,6 +153,12 @@ test('the first screen loads at most 150 KB of JavaScript (gzip); the shader lab
   await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);
   await expect(page.locator('.message-error')).toHaveCount(0);
 });
+
+/** Waits until the 2D lab has drawn and the 3D view has lit a frame over the mesh's tiles (both chunks load after the first screen). */
+async function untilLabAndTiles(page: import('@playwright/test').Page): Promise<void> {
+  await expect(page.locator('#lab2d svg .surface-hatch')).toHaveCount(1);
+  await page.waitForFunction(() => /^tiles/.test((window as unknown as { phongLab: { view: { renderer: { stats: { lightingOutline?: string } } } } }).phongLab.view.renderer.stats.lightingOutline ?? ''));
+}
 
 /** Waits until the service worker has precached the build (the app's onOfflineReady). */
 async function untilOfflineReady(page: import('@playwright/test').Page): Promise<void> {
@@ -167,6 +175,7 @@ test('after the first visit the site works offline: the page, its fonts, the 3D 
   // offline page's request
   await page.waitForFunction(() => (window as unknown as { phongLab: { exercise: unknown } }).phongLab.exercise !== null);
   await page.evaluate(() => (window as unknown as { phongLab: { loadShaderLab(): Promise<unknown> } }).phongLab.loadShaderLab());
+  await untilLabAndTiles(page);
   // no network at all: the browser is offline and the server refuses every connection
   await context.setOffline(true);
   whileDown.length = 0;
@@ -176,8 +185,10 @@ test('after the first visit the site works offline: the page, its fonts, the 3D 
   await page.reload();
   await expectPageUp(page);
   expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
-  // the exercise chunk came from the cache, and a stage link (a navigation with a query) opens the lazily loaded shader lab
+  // the exercise chunk came from the cache, the 2D lab's and the tile cover's too (the 3D view lights over the mesh's tiles),
+  // and a stage link (a navigation with a query) opens the lazily loaded shader lab
   await page.waitForFunction(() => (window as unknown as { phongLab: { exercise: unknown } }).phongLab.exercise !== null);
+  await untilLabAndTiles(page);
   await page.goto(`${base}?stage=2#shader-lab`);
   await expect(page.locator('.lab-editor .cm-editor')).toBeVisible();
   await expect(page.locator('.lab-status')).toHaveClass(/lab-status-(pass|fail|neutral)/);

@@ -81,14 +81,13 @@ describe('clusterBoxes', () => {
     }
   });
 
-  it('leaves non-finite vertices out of the boxes (the GPU draws no such triangle), and gives nothing for no triangles', () => {
+  it('leaves non-finite vertices out of the boxes (the GPU draws no such triangle), not the finite triangles beside them, and gives nothing for no triangles', () => {
     expect(clusterBoxes([], [], 16, 0).length).toBe(0);
-    // three triangles, one per cluster: finite, one vertex NaN, all vertices NaN or infinite
-    const p = [0, 0, 0, 1, 0, 0, 0, 1, 0, NaN, 0, 0, NaN, NaN, NaN, Infinity, 0, 0];
-    const boxes = Array.from(clusterBoxes(p, [0, 1, 2, 0, 1, 3, 4, 5, 4], 1, 0));
-    expect(boxes.every(Number.isFinite)).toBe(true);
-    const sorted = [boxes.slice(0, 6), boxes.slice(6)].sort((a, b) => a[4] - b[4]);
-    expect(sorted).toEqual([[0, 0, 0, 1, 0, 0], [0, 0, 0, 1, 1, 0]]);
+    // one cluster of three triangles: finite, one vertex NaN, one vertex infinite
+    const p = [0, 0, 0, 1, 0, 0, 0, 1, 0, NaN, 0, 0, Infinity, 0, 0, 0, 0, 2];
+    expect(Array.from(clusterBoxes(p, [0, 1, 2, 0, 1, 3, 4, 5, 0], 3, 0))).toEqual([0, 0, 0, 1, 1, 2]);
+    // a cluster of nothing but non-finite vertices gives no box
+    expect(Array.from(clusterBoxes([NaN, 0, 0, Infinity, 0, 0, 0, -Infinity, 0], [0, 1, 2], 1, 0))).toEqual([]);
   });
 });
 
