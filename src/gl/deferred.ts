@@ -207,16 +207,10 @@ export class ConvexProxy {
    * could cut it open, and it is not drawn.
    */
   ndcBounds(modelView: ArrayLike<number>, projection: ArrayLike<number>): [number, number, number, number] | null {
-    const mv = modelView, pr = projection, p = this.positions;
+    const points = this.ndcPoints(modelView, projection);
+    if (!points) return null;
     const b: [number, number, number, number] = [Infinity, -Infinity, Infinity, -Infinity];
-    const e = [0, 0, 0, 0];
-    for (let i = 0; i < p.length; i += 3) {
-      for (let k = 0; k < 4; k++) e[k] = mv[k] * p[i] + mv[4 + k] * p[i + 1] + mv[8 + k] * p[i + 2] + mv[12 + k];
-      const clip = (r: number) => pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3];
-      const w = clip(3);
-      if (!(w > 0)) return null;
-      const x = clip(0) / w, y = clip(1) / w;
-      if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
+    for (const [x, y] of points) {
       b[0] = Math.min(b[0], x);
       b[1] = Math.max(b[1], x);
       b[2] = Math.min(b[2], y);

@@ -156,27 +156,28 @@ describe('TileCover', () => {
     });
   }
 
-  it('refuses a view where a box corner is not in front of the eye', () => {
+  /** A small sphere's tile cover, for the tests of its edge cases. */
+  const smallSphere = () => {
     const mesh = uvSphere(16, 8);
     const s = boundingSphere(mesh.positions);
-    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    return { s, cover: new TileCover(mesh.positions, mesh.indices, s.radius, s.center) };
+  };
+
+  it('refuses a view where a box corner is not in front of the eye', () => {
+    const { s, cover } = smallSphere();
     const inside = cameraFrame(scene([0, 0, 0.3]), defaultRenderOptions, s, 16 / 9);
     expect(cover.cover(inside.modelView, inside.projection, view, view, new Float32Array(100000))).toBeNull();
   });
 
   it('refuses an output array too small, and covers nothing in an empty scissor box', () => {
-    const mesh = uvSphere(16, 8);
-    const s = boundingSphere(mesh.positions);
-    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    const { s, cover } = smallSphere();
     const f = cameraFrame(scene([0, 0, 3]), defaultRenderOptions, s, 16 / 9);
     expect(cover.cover(f.modelView, f.projection, view, view, new Float32Array(17))).toBeNull();
     expect(cover.cover(f.modelView, f.projection, view, { x: 10, y: 10, width: 0, height: 5 }, new Float32Array(100))).toEqual({ vertices: 0, pixels: 0 });
   });
 
   it('tiles are whole tiles of the scissor box, clipped only at its far edges', () => {
-    const mesh = uvSphere(16, 8);
-    const s = boundingSphere(mesh.positions);
-    const cover = new TileCover(mesh.positions, mesh.indices, s.radius, s.center);
+    const { s, cover } = smallSphere();
     const f = cameraFrame(scene([0, 0, 3]), defaultRenderOptions, s, 16 / 9);
     const out = new Float32Array(100000);
     const clip = { x: 13, y: 7, width: 250, height: 161 };
