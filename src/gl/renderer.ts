@@ -675,10 +675,8 @@ export class Renderer {
     if (this.lastVariant) this.lastVariant = { ...this.lastVariant, deferred: true };
   }
 
-  private disposed = false;
-  private readonly tilesLoaded = () => {
-    if (!this.disposed) this.requestDraw();
-  };
+  /** once the tile cover is there, a frame over it (the schedule drops it after dispose) */
+  private readonly tilesLoaded = () => this.requestDraw();
 
   /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
   private rasterState(): void {
@@ -730,7 +728,6 @@ export class Renderer {
   }
 
   dispose(): void {
-    this.disposed = true;
     this.schedule.dispose();
     this.refinement.cancelFull();
     this.warmer.stop();

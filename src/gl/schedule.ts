@@ -90,14 +90,15 @@ export class DrawSchedule {
    */
   whenQuiet: ((fn: () => void) => void) | null = null;
   private frameRequest = 0;
+  private disposed = false;
   private readonly hidden = new QuietWait(() => this.hiddenDelayMs, () => this.whenQuiet);
 
-  /** `draw` draws one frame; nothing is scheduled while `blocked` (a lost context). */
+  /** `draw` draws one frame; nothing is scheduled while `blocked` (a lost context), nor once disposed. */
   constructor(private readonly draw: () => void, private readonly blocked: () => boolean) {}
 
-  /** Schedules one frame; several requests before it collapse into one. */
+  /** Schedules one frame; several requests before it collapse into one. A request after dispose() (a late callback) is dropped. */
   request(): void {
-    if (this.blocked()) return;
+    if (this.disposed || this.blocked()) return;
     if (this.visible) {
       this.now();
       return;
@@ -106,7 +107,7 @@ export class DrawSchedule {
   }
 
   private now(): void {
-    if (this.frameRequest || this.blocked()) return;
+    if (this.frameRequest || this.disposed || this.blocked()) return;
     this.frameRequest = requestAnimationFrame(() => {
       this.frameRequest = 0;
       this.draw();
@@ -134,6 +135,7 @@ export class DrawSchedule {
   }
 
   dispose(): void {
+    this.disposed = true;
     this.cancel();
     this.hidden.cancel();
   }

@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { QuietWait, Refinement } from '../../../src/gl/schedule';
+import { DrawSchedule, QuietWait, Refinement } from '../../../src/gl/schedule';
 
 describe('QuietWait: what is off screen waits for a pause and the end of the interaction', () => {
   beforeEach(() => vi.useFakeTimers());
@@ -191,5 +191,28 @@ describe('Refinement: reduced frames only while interacting, over budget, and wh
     expect(r.interacting).not.toBeNull();
     expect(r.pending).toBe(false);
     vi.useRealTimers();
+  });
+});
+
+describe('DrawSchedule', () => {
+  it('draws one frame per burst of requests, and nothing for a request after dispose (a late callback)', () => {
+    const frames: Array<() => void> = [];
+    vi.stubGlobal('requestAnimationFrame', (f: () => void) => frames.push(f));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    try {
+      let drawn = 0;
+      const schedule = new DrawSchedule(() => drawn++, () => false);
+      schedule.request();
+      schedule.request();
+      expect(frames.length).toBe(1);
+      frames.shift()!();
+      expect(drawn).toBe(1);
+      schedule.dispose();
+      schedule.request();
+      expect(frames.length).toBe(0);
+      expect(schedule.pending).toBe(false);
+    } finally {
+      vi.unstubAllGlobals();
+    }
   });
 });
