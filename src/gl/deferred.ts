@@ -281,11 +281,17 @@ export class LightingProxy {
   readonly box: ConvexProxy;
   private screen: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
   private cover: TileCover | null = null;
-  /** the tiles' rectangles, the same cut to the convex outline, and which of the two drawTiles draws */
-  private tileRects = new Float32Array(0);
-  private tileClipped = new Float32Array(0);
-  private tileVertices = this.tileRects;
-  private tileBuffers: { vao: WebGLVertexArrayObject; buffer: WebGLBuffer } | null = null;
+  /**
+   * The last two plans (the 3D view and its camera inset are drawn with different matrices in one
+   * frame), each with its tiles' vertices and their buffer: while the camera rests (a light drag, a
+   * slider) a plan is reused and its vertices are not sent again.
+   */
+  private readonly slots: [PlanSlot, PlanSlot] = [new PlanSlot(), new PlanSlot()];
+  /** the slot whose tiles drawTiles draws */
+  private current: PlanSlot = this.slots[0];
+  private tileVao: WebGLVertexArrayObject | null = null;
+  /** how many plans were worked out rather than reused (the tests count them) */
+  plansMade = 0;
 
   constructor(
     private readonly sphere: MeshSphere,
@@ -321,6 +327,25 @@ export class LightingProxy {
    * viewport.
    */
   plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): ConvexProxy | TileCoverResult | null {
+    // before the tile cover has loaded the plan is the convex shape, not kept (the next plan will have tiles)
+    if (!this.mesh || !tileModule) return this.planned(modelView, projection, view, clip, this.current);
+    const [a, b] = this.slots;
+    const hit = a.holds(modelView, projection, view, clip) ? a : b.holds(modelView, projection, view, clip) ? b : null;
+    if (hit) {
+      hit.used = ++useCount;
+      this.current = hit;
+      return hit.result;
+    }
+    const slot = a.used <= b.used ? a : b;
+    slot.keep(modelView, projection, view, clip, this.planned(modelView, projection, view, clip, slot));
+    slot.used = ++useCount;
+    this.current = slot;
+    return slot.result;
+  }
+
+  /** Works out the plan into `slot`'s vertex arrays. */
+  private planned(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, slot: PlanSlot): ConvexProxy | TileCoverResult | null {
+    this.plansMade++;
     const shape = this.choose(modelView, projection);
     if (!this.mesh) return shape;
     const tm = tileModule;
@@ -333,40 +358,42 @@ export class LightingProxy {
     // one rectangle per tile at most
     const w = Math.min(view.width, clip.width), h = Math.min(view.height, clip.height);
     const need = 6 * tileVertexSize * Math.ceil(h / tileSize) * Math.ceil(w / tileSize);
-    if (this.tileRects.length < need) this.tileRects = new Float32Array(need);
-    const tiles = this.cover.cover(modelView, projection, view, clip, this.tileRects);
+    if (slot.rects.length < need) slot.rects = new Float32Array(need);
+    const tiles = this.cover.cover(modelView, projection, view, clip, slot.rects);
     if (!tiles) return shape;
     const outline = shape?.ndcPoints(modelView, projection);
     if (!outline) {
-      this.tileVertices = this.tileRects;
+      slot.vertices = slot.rects;
       return tiles;
     }
     // each rectangle cut to the outline: a convex polygon of at most 4 + outline.length corners, a fan of triangles
     const polygon = tm.convexHull(outline);
     const most = (tiles.vertices / 6) * (polygon.length + 2) * 3 * tileVertexSize;
-    if (this.tileClipped.length < most) this.tileClipped = new Float32Array(most);
-    const cut = tm.clipTiles(this.tileRects, tiles.vertices, polygon, view, this.tileClipped);
-    this.tileVertices = this.tileClipped;
+    if (slot.clipped.length < most) slot.clipped = new Float32Array(most);
+    const cut = tm.clipTiles(slot.rects, tiles.vertices, polygon, view, slot.clipped);
+    slot.vertices = slot.clipped;
     return { ...cut, clippedBy: shape === this.box ? 'box' : 'hull' };
   }
 
-  /** Draws the tiles `plan` chose (the caller sets identity matrices and no culling). */
+  /** Draws the tiles the last `plan` chose (the caller sets identity matrices and no culling). */
   drawTiles(gl: WebGL2RenderingContext, tiles: TileCoverResult): void {
     if (tiles.vertices === 0 || !tileModule) return;
     const { tileVertexSize } = tileModule;
-    if (!this.tileBuffers) {
-      const vao = gl.createVertexArray()!;
-      gl.bindVertexArray(vao);
-      const buffer = gl.createBuffer()!;
-      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-      gl.enableVertexAttribArray(0);
-      gl.vertexAttribPointer(0, tileVertexSize, gl.FLOAT, false, 0, 0);
-      this.tileBuffers = { vao, buffer };
-    } else {
-      gl.bindVertexArray(this.tileBuffers.vao);
-      gl.bindBuffer(gl.ARRAY_BUFFER, this.tileBuffers.buffer);
+    const slot = this.current;
+    // one vertex array for both slots, pointed at the slot's buffer
+    if (!this.tileVao) this.tileVao = gl.createVertexArray()!;
+    gl.bindVertexArray(this.tileVao);
+    if (!slot.buffer) {
+      slot.buffer = gl.createBuffer()!;
+      slot.sent = null;
     }
-    gl.bufferData(gl.ARRAY_BUFFER, this.tileVertices.subarray(0, tileVertexSize * tiles.vertices), gl.DYNAMIC_DRAW);
+    gl.bindBuffer(gl.ARRAY_BUFFER, slot.buffer);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, tileVertexSize, gl.FLOAT, false, 0, 0);
+    if (slot.sent !== tiles) {
+      gl.bufferData(gl.ARRAY_BUFFER, slot.vertices.subarray(0, tileVertexSize * tiles.vertices), gl.DYNAMIC_DRAW);
+      slot.sent = tiles;
+    }
     gl.drawArrays(gl.TRIANGLES, 0, tiles.vertices);
     gl.bindVertexArray(null);
   }
@@ -390,13 +417,15 @@ export class LightingProxy {
   release(gl: WebGL2RenderingContext): void {
     this.hull.release(gl);
     this.box.release(gl);
-    for (const b of [this.screen, this.tileBuffers]) {
-      if (!b) continue;
-      gl.deleteVertexArray(b.vao);
-      gl.deleteBuffer(b.buffer);
+    if (this.screen) {
+      gl.deleteVertexArray(this.screen.vao);
+      gl.deleteBuffer(this.screen.buffer);
     }
+    if (this.tileVao) gl.deleteVertexArray(this.tileVao);
+    for (const s of this.slots) if (s.buffer) gl.deleteBuffer(s.buffer);
     this.screen = null;
-    this.tileBuffers = null;
+    this.tileVao = null;
+    for (const s of this.slots) s.buffer = null;
   }
 
   /** After a context loss: the objects are gone with the context. */
@@ -404,6 +433,45 @@ export class LightingProxy {
     this.hull.forget();
     this.box.forget();
     this.screen = null;
-    this.tileBuffers = null;
+    this.tileVao = null;
+    for (const s of this.slots) s.buffer = null;
+  }
+}
+
+let useCount = 0;
+
+/** One remembered plan of LightingProxy: its inputs, its result, its tiles' vertices and their buffer. */
+class PlanSlot {
+  /** model-view, projection, viewport and scissor box, as compared */
+  private readonly key = new Float64Array(40);
+  private filled = false;
+  result: ConvexProxy | TileCoverResult | null = null;
+  used = 0;
+  rects = new Float32Array(0);
+  clipped = new Float32Array(0);
+  /** rects or clipped: the array the result's vertices are in */
+  vertices = this.rects;
+  buffer: WebGLBuffer | null = null;
+  /** the result whose vertices the buffer holds */
+  sent: TileCoverResult | null = null;
+
+  holds(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): boolean {
+    if (!this.filled) return false;
+    const k = this.key;
+    for (let i = 0; i < 16; i++) if (k[i] !== modelView[i] || k[16 + i] !== projection[i]) return false;
+    return k[32] === view.x && k[33] === view.y && k[34] === view.width && k[35] === view.height
+      && k[36] === clip.x && k[37] === clip.y && k[38] === clip.width && k[39] === clip.height;
+  }
+
+  keep(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, result: ConvexProxy | TileCoverResult | null): void {
+    const k = this.key;
+    for (let i = 0; i < 16; i++) {
+      k[i] = modelView[i];
+      k[16 + i] = projection[i];
+    }
+    k.set([view.x, view.y, view.width, view.height, clip.x, clip.y, clip.width, clip.height], 32);
+    this.result = result;
+    this.sent = null;
+    this.filled = true;
   }
 }

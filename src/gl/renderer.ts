@@ -43,6 +43,9 @@ export type { GBuffer } from './read-back';
 export type { RenderStats } from './schedule';
 export type { VariantInfo } from './variants';
 
+/** the lighting pass's tiles are in normalised device coordinates already */
+const identity4 = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+
 /** A rectangle of target pixels, GL's way (from the lower left). */
 interface Rect {
   x: number;
@@ -660,9 +663,8 @@ export class Renderer {
       shape.draw(gl);
       this.stats.lightingOutline = shape === proxy.box ? 'box' : 'hull';
     } else {
-      const identity = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-      gl.uniformMatrix4fv(lighting.uniforms.get('u_modelView') ?? null, false, identity);
-      gl.uniformMatrix4fv(lighting.uniforms.get('u_projection') ?? null, false, identity);
+      gl.uniformMatrix4fv(lighting.uniforms.get('u_modelView') ?? null, false, identity4);
+      gl.uniformMatrix4fv(lighting.uniforms.get('u_projection') ?? null, false, identity4);
       gl.disable(gl.CULL_FACE);
       if (shape) proxy.drawTiles(gl, shape);
       else proxy.drawViewport(gl);

@@ -242,6 +242,62 @@ describe('LightingProxy.plan', () => {
     expect(inside.got).toBeNull();
   });
 
+  it('reuses the last two plans while their matrices, viewport and scissor box are the same, and sends their vertices once', () => {
+    const mesh = fitToUnitSphere(teapot(4));
+    const s = boundingSphere(mesh.positions);
+    const proxy = new LightingProxy({ center: s.center, radius: s.radius }, bounds(mesh.positions), mesh);
+    const main = cameraFrame(scene([0, 0.4, 3.2]), defaultRenderOptions, s, 16 / 9);
+    const inset = cameraFrame(scene([2.5, 1.5, 1.5]), defaultRenderOptions, s, 4 / 3);
+    const small: PixelRect = { x: 900, y: 20, width: 320, height: 240 };
+    // a context that keeps what each buffer was sent, to see which vertices each draw used
+    const sent = new Map<object, Float32Array>();
+    let bound: object | null = null, uploads = 0;
+    const drawn: Float32Array[] = [];
+    const gl = {
+      ARRAY_BUFFER: 1, FLOAT: 2, DYNAMIC_DRAW: 3, TRIANGLES: 4,
+      createVertexArray: () => ({}), bindVertexArray: () => {}, enableVertexAttribArray: () => {}, vertexAttribPointer: () => {},
+      createBuffer: () => ({}), bindBuffer: (_: number, b: object) => { bound = b; },
+      bufferData: (_: number, data: Float32Array) => { sent.set(bound!, data.slice()); uploads++; },
+      drawArrays: (_: number, __: number, count: number) => { drawn.push(sent.get(bound!)!.subarray(0, count * tileVertexSize)); },
+    } as unknown as WebGL2RenderingContext;
+    const draw = (f: typeof main, v: PixelRect) => {
+      const got = proxy.plan(f.modelView, f.projection, v, v) as TileCoverResult;
+      expect(got.vertices).toBeGreaterThan(0);
+      proxy.drawTiles(gl, got);
+      return got;
+    };
+    const a = draw(main, view), b = draw(inset, small);
+    const made = proxy.plansMade;
+    expect(made).toBe(2);
+    const [va, vb] = drawn.map((d) => d.slice());
+    expect(va).not.toEqual(vb);
+    // frames of a light drag: both plans reused, in the same order, nothing sent again, each draw its own vertices
+    for (let i = 0; i < 3; i++) {
+      expect(draw(main, view)).toBe(a);
+      expect(draw(inset, small)).toBe(b);
+    }
+    expect(proxy.plansMade).toBe(made);
+    expect(uploads).toBe(2);
+    for (let i = 0; i < drawn.length; i++) expect(drawn[i]).toEqual(i % 2 ? vb : va);
+    // the same matrices in a copy count as the same
+    expect(proxy.plan(Float32Array.from(main.modelView), Array.from(main.projection), { ...view }, { ...view })).toBe(a);
+    // another scissor box, one entry of the model-view changed by an ulp: new plans, the older slot given up
+    const clip = { x: 0, y: 0, width: 640, height: 720 };
+    const c = proxy.plan(main.modelView, main.projection, view, clip) as TileCoverResult;
+    expect(c).not.toBe(a);
+    expect(c.pixels).toBeLessThan(a.pixels);
+    expect(proxy.plansMade).toBe(made + 1);
+    // the main view was used last, so the inset's slot was the one given up
+    expect(proxy.plan(main.modelView, main.projection, view, view)).toBe(a);
+    expect(proxy.plan(inset.modelView, inset.projection, small, small)).not.toBe(b);
+    expect(proxy.plansMade).toBe(made + 2);
+    const moved = Float32Array.from(main.modelView);
+    moved[12] = Math.fround(moved[12] + Math.max(1e-7, Math.abs(moved[12]) * 1.2e-7));
+    expect(moved[12]).not.toBe(main.modelView[12]);
+    expect(proxy.plan(moved, main.projection, view, view)).not.toBe(a);
+    expect(proxy.plansMade).toBe(made + 3);
+  });
+
   it('finds a convex outline: the hull of a square and its centre is the square, counter-clockwise', () => {
     const hull = convexHull([[0, 0], [2, 0], [2, 2], [0, 2], [1, 1], [1, NaN]]);
     expect(hull).toEqual([[0, 0], [2, 0], [2, 2], [0, 2]]);
