@@ -245,6 +245,9 @@ function prepare(c: BenchCase): { gl: WebGL2RenderingContext; draw: () => void; 
     lightingPass: method === 'phong-forward' ? 'forward' : 'auto',
   };
   if (!renderer) renderer = new Renderer(canvas, scene, options);
+  // every timed frame draws the mesh: what a frame costs while the view moves (a frame that changes only
+  // the lights would light the G-buffer's kept pixels again, and the table would time the lighting pass alone)
+  renderer.keepGBuffer = false;
   renderer.setScene(scene);
   renderer.setOptions(options);
   renderer.setMesh(mesh);
@@ -308,6 +311,9 @@ export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Pro
   canvas.height = c.height;
   const mesh = meshFor(c.mesh, c.triangles);
   if (!renderer) renderer = new Renderer(canvas, benchScene(c.lights), { program: 'auto', gizmos: false });
+  // a light-count change with the view at rest: the G-buffer's pixels are the same before and after, so
+  // with them kept the steady frames and the frames after the change would both time the lighting alone
+  renderer.keepGBuffer = false;
   renderer.setOptions({ program: 'auto', shading: 'phong', reflectionModel: 'phong', gizmos: false });
   renderer.setMesh(mesh);
   const gl = renderer.gl;

@@ -67,10 +67,64 @@ export const deferredMinLights = 1;
 /** The largest G-buffer auto lighting allocates: 2^20 pixels, 32 MB in two RGBA32F targets. */
 export const deferredMaxPixels = 1 << 20;
 
+/**
+ * A G-buffer pass the targets still hold: its inputs, compared by value, the scissor box it cleared and
+ * drew in, and the part of that box its frame draws over afterwards (the camera inset over the 3D view),
+ * where a later pass may draw without taking the kept pixels the frame shows.
+ */
+interface KeptPass {
+  key: Float64Array;
+  rect: PixelRect;
+  covered: PixelRect | null;
+}
+
+const inside = (a: PixelRect, b: PixelRect) => a.x >= b.x && a.y >= b.y && a.x + a.width <= b.x + b.width && a.y + a.height <= b.y + b.height;
+
 export class GBufferTargets {
   private targets: FloatTargets | null = null;
   /** how many G-buffers were made (tests: reduced and full frames share one) */
   creations = 0;
+  /**
+   * The passes whose pixels are still in the targets. P, N, the facing and the depth depend on the mesh,
+   * the matrices, the viewport, the raster state and the scissor box, not on the lights or the material:
+   * a frame of a light drag or of a material slider, whose camera rests, lights the kept pixels again
+   * without the mesh pass (the 3D view's pass and the camera inset's lie side by side, each kept until a
+   * pass draws over its box).
+   */
+  private kept: KeptPass[] = [];
+  /** G-buffer passes left out because the targets held them (tests) */
+  reuses = 0;
+
+  /** Whether the targets hold a pass with these inputs (`key`, with `rect` in it) that nothing has drawn over since. */
+  holds(key: ArrayLike<number>): boolean {
+    for (const k of this.kept) {
+      if (k.key.length !== key.length) continue;
+      let same = true;
+      for (let i = 0; i < key.length && same; i++) same = k.key[i] === key[i];
+      if (same) {
+        this.reuses++;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /**
+   * A pass with these inputs cleared and drew inside `rect`, and its frame draws over `covered` afterwards
+   * (`key` must hold `covered`: a frame without the same cover does not find the pass). The kept passes
+   * it overlaps are gone, but where all it overlaps of one is that one's covered part.
+   */
+  drew(key: ArrayLike<number>, rect: PixelRect, covered: PixelRect | null = null): void {
+    this.kept = this.kept.filter((k) => {
+      const x0 = Math.max(k.rect.x, rect.x), y0 = Math.max(k.rect.y, rect.y);
+      const x1 = Math.min(k.rect.x + k.rect.width, rect.x + rect.width), y1 = Math.min(k.rect.y + k.rect.height, rect.y + rect.height);
+      if (x1 <= x0 || y1 <= y0) return true;
+      return !!k.covered && inside({ x: x0, y: y0, width: x1 - x0, height: y1 - y0 }, k.covered);
+    });
+    // at most four (the view, the inset, the two halves of a comparison): a new one takes the oldest's place
+    if (this.kept.length >= 4) this.kept.shift();
+    this.kept.push({ key: Float64Array.from(key), rect: { ...rect }, covered: covered && { ...covered } });
+  }
   /** false once EXT_color_buffer_float turned out to be missing, or the targets incomplete */
   private available: boolean | null = null;
 
@@ -139,12 +193,14 @@ export class GBufferTargets {
   release(gl: WebGL2RenderingContext): void {
     if (this.targets) deleteFloatTargets(gl, this.targets);
     this.targets = null;
+    this.kept = [];
   }
 
   /** After a context loss: the objects are gone with the context, and the extension must be enabled again. */
   forget(): void {
     this.targets = null;
     this.available = null;
+    this.kept = [];
   }
 }
 

@@ -106,6 +106,19 @@ export class Renderer {
   private frameTarget: WebGLFramebuffer | null | undefined = undefined;
   /** the deferred lighting's G-buffer, and the geometry its lighting pass runs over (made with the mesh) */
   private readonly gbuffer = new GBufferTargets();
+  private readonly passKey = new Float64Array(56);
+  /**
+   * What the frame draws over after the view's mesh: the camera inset's box in a full frame (drawn anew
+   * or copied, it covers every pixel of it), null otherwise. The view's G-buffer pass may then be kept
+   * while the inset's pass draws into that box.
+   */
+  private coveredLater: Rect | null = null;
+  /**
+   * Whether a deferred frame may light the G-buffer's kept pixels again when its mesh pass would draw
+   * the same (a light drag, a material slider). The benchmark turns it off: it times what a frame costs
+   * when the view moves.
+   */
+  keepGBuffer = true;
   private proxy: LightingProxy | null = null;
   /** the viewport and the scissor box (null: no scissor test) the current draw of the mesh is confined to */
   private viewportRect: Rect = { x: 0, y: 0, width: 1, height: 1 };
@@ -322,8 +335,14 @@ export class Renderer {
     this.outOfRange = !fitsFloat32([...frame.modelView, ...frame.projection, ...frame.normalMatrix]);
     let insetLater = false;
     if (!this.outOfRange) {
-      if (this.options.compare !== 'none' || this.options.splitNormals) this.drawHalves(chosen, frame);
-      else this.drawMesh(chosen, frame);
+      // a reduced frame's inset may come later, over the frame scaled up: it covers nothing of this target for sure
+      this.coveredLater = reduced ? null : this.insetRect(this.targetWidth, this.targetHeight);
+      try {
+        if (this.options.compare !== 'none' || this.options.splitNormals) this.drawHalves(chosen, frame);
+        else this.drawMesh(chosen, frame);
+      } finally {
+        this.coveredLater = null;
+      }
       if (this.options.hedgehog) drawHedgehog(gl, this.programs, frame, () => this.mesh!.lines(gl), this.meshSphere.radius);
       // in pixels of the target: a reduced frame draws them smaller, so they are scaled up to the same size
       const gizmoPx = 14 * Math.min(2, window.devicePixelRatio || 1) * (this.targetWidth / this.canvas.width);
@@ -448,6 +467,11 @@ export class Renderer {
   /** G-buffers made so far (tests) */
   get gbufferCreations(): number {
     return this.gbuffer.creations;
+  }
+
+  /** G-buffer passes left out because the G-buffer still held them (tests) */
+  get gbufferReuses(): number {
+    return this.gbuffer.reuses;
   }
 
   /** frames whose inset came from the kept copy (tests) */
@@ -637,11 +661,16 @@ export class Renderer {
     gl.enable(gl.SCISSOR_TEST);
     gl.scissor(rect.x, rect.y, rect.width, rect.height);
     this.gbuffer.unbindTextures(gl);
-    this.gbuffer.bindAndClear(gl, t);
-    gl.useProgram(gbufferProgram.program);
-    this.rasterState();
-    uploadMeshUniforms(gl, gbufferProgram, this.scene, this.options, [], false, frame);
-    drawGeometry(gl, this.mesh!.forShading(gl, 'phong'));
+    const raster = this.rasterState();
+    const covered = this.coveredLater;
+    const key = this.gbufferPassKey(frame, rect, raster, covered);
+    if (!this.keepGBuffer || !this.gbuffer.holds(key)) {
+      this.gbuffer.bindAndClear(gl, t);
+      gl.useProgram(gbufferProgram.program);
+      uploadMeshUniforms(gl, gbufferProgram, this.scene, this.options, [], false, frame);
+      drawGeometry(gl, this.mesh!.forShading(gl, 'phong'));
+      this.gbuffer.drew(key, rect, covered);
+    }
 
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.frameTarget ?? null);
     gl.useProgram(lighting.program);
@@ -681,19 +710,43 @@ export class Renderer {
   private readonly tilesLoaded = () => this.requestDraw();
 
   /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
-  private rasterState(): void {
+  /** Depth test, culling and winding for the mesh; returns which (1: back faces culled, 2: clockwise fronts). */
+  private rasterState(): number {
     const gl = this.gl;
     const s = this.scene;
     gl.enable(gl.DEPTH_TEST);
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
     const outside = this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere);
-    if (this.options.backFaces === 'cull' || outside) gl.enable(gl.CULL_FACE);
+    const cull = this.options.backFaces === 'cull' || outside;
+    if (cull) gl.enable(gl.CULL_FACE);
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
     // clockwise on screen, and without this its front would be culled or its normal flipped
-    gl.frontFace(mirrors(s.model) ? gl.CW : gl.CCW);
+    const cw = mirrors(s.model);
+    gl.frontFace(cw ? gl.CW : gl.CCW);
+    return (cull ? 1 : 0) | (cw ? 2 : 0);
+  }
+
+  /**
+   * What a G-buffer pass draws depends on: the mesh, the G-buffer program's three matrices, the viewport,
+   * the scissor box, the raster state and the targets themselves (the G-buffer forgets its passes when
+   * they are made anew). Not the lights, the material or the lighting switches.
+   */
+  private gbufferPassKey(frame: Frame, rect: Rect, raster: number, covered: Rect | null): Float64Array {
+    const k = this.passKey, v = this.viewportRect;
+    k.set(frame.modelView, 0);
+    k.set(frame.projection, 16);
+    k.set(frame.normalMatrix, 32);
+    k[41] = v.x; k[42] = v.y; k[43] = v.width; k[44] = v.height;
+    k[45] = rect.x; k[46] = rect.y; k[47] = rect.width; k[48] = rect.height;
+    k[49] = raster;
+    k[50] = this.meshGeneration;
+    k[51] = this.gbuffer.creations;
+    k[52] = covered ? covered.x : -1; k[53] = covered ? covered.y : -1;
+    k[54] = covered ? covered.width : -1; k[55] = covered ? covered.height : -1;
+    return k;
   }
 
   /**

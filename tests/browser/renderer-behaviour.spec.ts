@@ -186,6 +186,102 @@ test.describe('renderer behaviour', () => {
     }
   });
 
+  test('a frame whose camera rests lights the G-buffer it kept: the same pixels as a frame that draws the mesh again, and no kept pass once the view, the model or the mesh changes', async ({ page }) => {
+    const r = await page.evaluate(() => {
+      type R = {
+        setMesh(m: unknown): void; setOptions(o: object): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array;
+        setViewpoint(o: unknown, inset?: boolean): void; keepGBuffer: boolean; gbufferReuses: number; stats: { deferredDraws: number };
+        gl: WebGL2RenderingContext; insetImage: { release(gl: WebGL2RenderingContext): void };
+      };
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown; teapot: (d: number) => unknown } } }).harness;
+      type S = { model: number[]; camera: { eye: number[] }; lights: Array<{ position: number[] }>; material: { n: number; kd: number[] } };
+      const { makeScene } = window as unknown as { makeScene: (c: object) => S };
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const torus = h.meshes.torus(0.7, 0.3, 48, 24), teapot = h.meshes.teapot(3);
+      const observer = { eye: [3, 2.5, 4], target: [0, 0, 0], up: [0, 1, 0] };
+      const differing = (a: Uint8Array, b: Uint8Array) => { let n = 0; for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) n++; return n; };
+      const cases: Array<{ name: string; options?: object; mesh?: unknown; observer?: boolean; close?: boolean }> = [
+        { name: 'torus' },
+        { name: 'teapot, both sides', mesh: teapot },
+        { name: 'observer with inset and hedgehog', options: { gizmos: true, hedgehog: true }, observer: true },
+        // the mesh over the whole view, the inset's box in it: a pass of the view draws over the inset's kept pass
+        { name: 'observer close up, the inset over the mesh', observer: true, close: true },
+        { name: 'split normals', options: { splitNormals: true } },
+      ];
+      return cases.map((c) => {
+        const scene = makeScene({ lights: 3, n: 40 });
+        const renderer = new h.Renderer(canvas, scene, { gizmos: false, program: 'specialised', lightingPass: 'deferred', ...c.options });
+        renderer.setMesh(c.mesh ?? torus);
+        // close to the torus's tube, which fills the view
+        const near = (k: number) => ({ eye: [1.15 + 0.03 * k, 0.1, 0.25], target: [0.7, 0, 0], up: [0, 1, 0] });
+        if (c.observer) renderer.setViewpoint(c.close ? near(0) : observer, true);
+        renderer.draw();
+        /** draws `s` with the G-buffer kept, then again with its mesh pass: the pixels, the kept passes used, whether they differ */
+        const step = (s: S, first?: () => void) => {
+          first?.();
+          renderer.setScene(s);
+          const before = renderer.gbufferReuses;
+          renderer.draw();
+          const kept = renderer.readCanvas(), reused = renderer.gbufferReuses - before;
+          // drawn again from scratch: the mesh passes, and the inset not copied from the image the first draw kept
+          renderer.keepGBuffer = false;
+          renderer.insetImage.release(renderer.gl);
+          renderer.setScene(structuredClone(s));
+          renderer.draw();
+          const drawn = renderer.readCanvas();
+          renderer.keepGBuffer = true;
+          return { reused, differing: differing(kept, drawn), kept };
+        };
+        // a light dragged, the material changed: the mesh pass is left out
+        const lit = structuredClone(scene);
+        lit.lights[0].position = [lit.lights[0].position[0] + 0.7, lit.lights[0].position[1] - 0.4, lit.lights[0].position[2]];
+        lit.material.n = 90;
+        lit.material.kd = [0.2, 0.9, 0.4];
+        const first = renderer.readCanvas();
+        const light = step(lit);
+        // the view moved, the model scaled, the mesh replaced: the mesh pass is drawn again
+        const moved = structuredClone(lit);
+        moved.camera.eye = [moved.camera.eye[0] + 0.3, moved.camera.eye[1] + 0.2, moved.camera.eye[2]];
+        const view = step(moved);
+        const scaled = structuredClone(moved);
+        scaled.model = [1.3, 0, 0, 0, 0, 0.8, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+        const model = step(scaled);
+        renderer.setMesh(c.mesh ? torus : teapot);
+        const mesh = step(structuredClone(scaled));
+        // the observer orbits, the scene's camera rests (the inset is copied from its kept image): the view's pass draws
+        // over the inset's, which must then not be kept; no reference frame in between, which would draw the inset's pass anew
+        let orbit: number | null = null;
+        if (c.close) {
+          renderer.setViewpoint(near(1), true);
+          const before = renderer.gbufferReuses;
+          renderer.draw();
+          orbit = renderer.gbufferReuses - before;
+        }
+        // then a light moves: the view's pass is kept (the inset's box is all the inset's pass drew over), the inset's drawn again
+        const relit = structuredClone(scaled);
+        relit.lights[1].position = [relit.lights[1].position[0] - 0.5, relit.lights[1].position[1] + 0.6, relit.lights[1].position[2]];
+        const afterOrbit = c.close ? step(relit) : null;
+        // the inset switched off: what its pass left in the view's G-buffer would show, so the view's pass is drawn again
+        const noInset = c.close ? step(structuredClone(relit), () => renderer.setViewpoint(near(1), false)) : null;
+        const strip = (x: ReturnType<typeof step>) => ({ reused: x.reused, differing: x.differing });
+        return { name: c.name, light: strip(light), view: strip(view), model: strip(model), mesh: strip(mesh), orbit, afterOrbit: afterOrbit && strip(afterOrbit), noInset: noInset && strip(noInset), lightChanged: differing(first, light.kept) };
+      });
+    });
+    for (const x of r) {
+      expect(x.light.reused, `${x.name}: a light drag reuses the kept G-buffer`).toBeGreaterThan(0);
+      for (const k of ['light', 'view', 'model', 'mesh'] as const) {
+        expect(x[k].differing, `${x.name}, ${k}: the same pixels as with the mesh pass`).toBe(0);
+      }
+      expect([x.view.reused, x.model.reused, x.mesh.reused], x.name).toEqual([0, 0, 0]);
+      if (x.orbit !== null) expect(x.orbit, x.name).toBe(0);
+      // the view's pass kept, the inset's drawn again
+      if (x.afterOrbit) expect(x.afterOrbit, x.name).toEqual({ reused: 1, differing: 0 });
+      if (x.noInset) expect(x.noInset, x.name).toEqual({ reused: 0, differing: 0 });
+      // the light's step changed the picture, so lighting with the old lights would have shown
+      expect(x.lightChanged, x.name).toBeGreaterThan(1000);
+    }
+  });
+
   test('auto lighting draws deferred from one light on, ambient alone in one pass; a cold scene is drawn in one pass or by the generic program until its deferred pass is warm', async ({ page }) => {
     const r = await page.evaluate(async () => {
       type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; lastVariant: { deferred: boolean; generic: boolean; defines: Record<string, unknown> } };
