@@ -96,17 +96,21 @@ export class GBufferTargets {
   reuses = 0;
 
   /** Whether the targets hold a pass with these inputs (`key`, with `rect` in it) that nothing has drawn over since. */
-  holds(key: ArrayLike<number>): boolean {
+  has(key: ArrayLike<number>): boolean {
     for (const k of this.kept) {
       if (k.key.length !== key.length) continue;
       let same = true;
       for (let i = 0; i < key.length && same; i++) same = k.key[i] === key[i];
-      if (same) {
-        this.reuses++;
-        return true;
-      }
+      if (same) return true;
     }
     return false;
+  }
+
+  /** has(key), counted as a pass left out. */
+  holds(key: ArrayLike<number>): boolean {
+    const kept = this.has(key);
+    if (kept) this.reuses++;
+    return kept;
   }
 
   /**

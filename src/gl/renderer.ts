@@ -261,7 +261,9 @@ export class Renderer {
     const started = performance.now();
     const gl = this.gl;
     this.takeGpuTimes();
-    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, this.meshSize, this.stats.fullFrameMs, () => !this.insetKept());
+    // a full frame whose view lights the kept G-buffer costs its lighting pass only: its own kind of cost
+    const meshKind = this.meshSize + (this.viewPassKept() ? '|mesh pass kept' : '');
+    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, meshKind, this.stats.fullFrameMs, () => !this.insetKept());
     const kind = this.refinement.measuredKind;
     this.refinement.cancelFull();
     const k = reduced ? this.refinement.reduction : 1;
@@ -279,7 +281,7 @@ export class Renderer {
       if (lowRes) this.upscale(lowRes, drawn);
     } finally {
       this.frameTarget = undefined;
-      frameKind = this.frameKind(reduced, kind);
+      frameKind = this.frameKind(reduced, kind, meshKind);
       if (timed) this.gpuTimer.end({ reduced, kind: frameKind });
     }
     requestAnimationFrame(() => {
@@ -293,8 +295,17 @@ export class Renderer {
   }
 
   /** The kind a frame's cost is kept for; a full frame's: whether it drew the inset's mesh or copied the kept image. */
-  private frameKind(reduced: boolean, reducedKind: string): string {
-    return reduced ? reducedKind : Refinement.kindOf(this.canvas.width, this.canvas.height, this.meshSize, this.insetDrawn);
+  private frameKind(reduced: boolean, reducedKind: string, meshKind: string): string {
+    return reduced ? reducedKind : Refinement.kindOf(this.canvas.width, this.canvas.height, meshKind, this.insetDrawn);
+  }
+
+  /** Whether a full frame drawn now would light the view's kept G-buffer pass (the same key drawDeferred makes). */
+  private viewPassKept(): boolean {
+    if (!this.keepGBuffer || !this.mesh || this.options.compare !== 'none' || this.options.splitNormals) return false;
+    const w = this.canvas.width, h = this.canvas.height, v: Rect = { x: 0, y: 0, width: w, height: h };
+    const frame = this.viewFrame(w / h);
+    const rect = this.meshRect(frame, v, null);
+    return !!rect && this.gbuffer.has(this.gbufferPassKey(frame, rect, this.rasterCode(), this.insetRect(w, h), v));
   }
 
   /** A reduced frame scaled up into the canvas, the kept inset over it; the full-quality frame follows once the input pauses. */
@@ -451,9 +462,8 @@ export class Renderer {
    * inside the viewport and the scissor box (where one reaches the eye, the others); null where
    * nothing is left.
    */
-  private meshRect(frame: Frame): Rect | null {
-    const v = this.viewportRect;
-    let r: Rect = this.scissorRect ?? v;
+  private meshRect(frame: Frame, v: Rect = this.viewportRect, scissor: Rect | null = this.scissorRect): Rect | null {
+    let r: Rect = scissor ?? v;
     for (const b of [sphereScreenBounds(frame), this.proxy?.box.ndcBounds(frame.modelView, frame.projection) ?? null]) {
       if (!b) continue;
       const x0 = Math.floor(v.x + ((b[0] + 1) / 2) * v.width) - 2, x1 = Math.ceil(v.x + ((b[1] + 1) / 2) * v.width) + 2;
@@ -713,20 +723,25 @@ export class Renderer {
   /** Depth test, culling and winding for the mesh; returns which (1: back faces culled, 2: clockwise fronts). */
   private rasterState(): number {
     const gl = this.gl;
-    const s = this.scene;
+    const code = this.rasterCode();
     gl.enable(gl.DEPTH_TEST);
+    if (code & 1) gl.enable(gl.CULL_FACE);
+    else gl.disable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
+    gl.frontFace(code & 2 ? gl.CW : gl.CCW);
+    return code;
+  }
+
+  /** The mesh's raster state: 1 where back faces are culled, 2 where front faces wind clockwise. */
+  private rasterCode(): number {
+    const s = this.scene;
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
     const outside = this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere);
     const cull = this.options.backFaces === 'cull' || outside;
-    if (cull) gl.enable(gl.CULL_FACE);
-    else gl.disable(gl.CULL_FACE);
-    gl.cullFace(gl.BACK);
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
     // clockwise on screen, and without this its front would be culled or its normal flipped
-    const cw = mirrors(s.model);
-    gl.frontFace(cw ? gl.CW : gl.CCW);
-    return (cull ? 1 : 0) | (cw ? 2 : 0);
+    return (cull ? 1 : 0) | (mirrors(s.model) ? 2 : 0);
   }
 
   /**
@@ -734,8 +749,8 @@ export class Renderer {
    * the scissor box, the raster state and the targets themselves (the G-buffer forgets its passes when
    * they are made anew). Not the lights, the material or the lighting switches.
    */
-  private gbufferPassKey(frame: Frame, rect: Rect, raster: number, covered: Rect | null): Float64Array {
-    const k = this.passKey, v = this.viewportRect;
+  private gbufferPassKey(frame: Frame, rect: Rect, raster: number, covered: Rect | null, v: Rect = this.viewportRect): Float64Array {
+    const k = this.passKey;
     k.set(frame.modelView, 0);
     k.set(frame.projection, 16);
     k.set(frame.normalMatrix, 32);

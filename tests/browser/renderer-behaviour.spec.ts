@@ -220,6 +220,8 @@ test.describe('renderer behaviour', () => {
         const step = (s: S, first?: () => void) => {
           first?.();
           renderer.setScene(s);
+          // what the frame's cost is filed under: whether the view's pass will be kept, foreseen before drawing
+          const foreseen = (renderer as unknown as { viewPassKept(): boolean }).viewPassKept();
           const before = renderer.gbufferReuses;
           renderer.draw();
           const kept = renderer.readCanvas(), reused = renderer.gbufferReuses - before;
@@ -230,7 +232,7 @@ test.describe('renderer behaviour', () => {
           renderer.draw();
           const drawn = renderer.readCanvas();
           renderer.keepGBuffer = true;
-          return { reused, differing: differing(kept, drawn), kept };
+          return { reused, differing: differing(kept, drawn), kept, foreseen };
         };
         // a light dragged, the material changed: the mesh pass is left out
         const lit = structuredClone(scene);
@@ -263,7 +265,7 @@ test.describe('renderer behaviour', () => {
         const afterOrbit = c.close ? step(relit) : null;
         // the inset switched off: what its pass left in the view's G-buffer would show, so the view's pass is drawn again
         const noInset = c.close ? step(structuredClone(relit), () => renderer.setViewpoint(near(1), false)) : null;
-        const strip = (x: ReturnType<typeof step>) => ({ reused: x.reused, differing: x.differing });
+        const strip = (x: ReturnType<typeof step>) => ({ reused: x.reused, differing: x.differing, foreseen: x.foreseen });
         return { name: c.name, light: strip(light), view: strip(view), model: strip(model), mesh: strip(mesh), orbit, afterOrbit: afterOrbit && strip(afterOrbit), noInset: noInset && strip(noInset), lightChanged: differing(first, light.kept) };
       });
     });
@@ -273,10 +275,13 @@ test.describe('renderer behaviour', () => {
         expect(x[k].differing, `${x.name}, ${k}: the same pixels as with the mesh pass`).toBe(0);
       }
       expect([x.view.reused, x.model.reused, x.mesh.reused], x.name).toEqual([0, 0, 0]);
+      // foreseen where the view's own pass is kept (a comparison's halves are not foreseen: filed as frames that draw the mesh)
+      const halves = x.name === 'split normals';
+      expect([x.light.foreseen, x.view.foreseen, x.model.foreseen, x.mesh.foreseen], x.name).toEqual([!halves, false, false, false]);
       if (x.orbit !== null) expect(x.orbit, x.name).toBe(0);
       // the view's pass kept, the inset's drawn again
-      if (x.afterOrbit) expect(x.afterOrbit, x.name).toEqual({ reused: 1, differing: 0 });
-      if (x.noInset) expect(x.noInset, x.name).toEqual({ reused: 0, differing: 0 });
+      if (x.afterOrbit) expect(x.afterOrbit, x.name).toEqual({ reused: 1, differing: 0, foreseen: true });
+      if (x.noInset) expect(x.noInset, x.name).toEqual({ reused: 0, differing: 0, foreseen: false });
       // the light's step changed the picture, so lighting with the old lights would have shown
       expect(x.lightChanged, x.name).toBeGreaterThan(1000);
     }
