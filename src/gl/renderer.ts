@@ -127,6 +127,8 @@ export class Renderer {
   private targetHeight = 1;
   /** whether the frame being drawn drew the inset's mesh (rather than copying its kept image) */
   private insetDrawn = false;
+  /** whether the mesh being drawn is the camera inset's (whose eye decides the culling) */
+  private drawingInset = false;
   /** whether the last frame showed the inset one frame late (during an interaction, at most every second frame does) */
   private insetLagged = false;
 
@@ -416,7 +418,12 @@ export class Renderer {
     this.setScissor(inset);
     this.setViewport(inset);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    this.drawMesh(chosen, this.frame(inset.width / inset.height));
+    this.drawingInset = true;
+    try {
+      this.drawMesh(chosen, this.frame(inset.width / inset.height));
+    } finally {
+      this.drawingInset = false;
+    }
     this.setScissor(null);
     this.setViewport({ x: 0, y: 0, width: this.targetWidth, height: this.targetHeight });
     // kept for the next frame that only moves the observer
@@ -737,7 +744,9 @@ export class Renderer {
     const s = this.scene;
     // a closed mesh seen from outside shows no back faces, so culling them changes no
     // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
-    const outside = this.meshClosed && eyeOutside(s.model, (this.observer ?? s.camera).eye, this.meshSphere);
+    // the eye of the image being drawn: the inset's is the scene's camera, the view's the observer where there is one
+    const eye = (this.drawingInset ? s.camera : this.observer ?? s.camera).eye;
+    const outside = this.meshClosed && eyeOutside(s.model, eye, this.meshSphere);
     const cull = this.options.backFaces === 'cull' || outside;
     // a mirroring model (det < 0) turns the triangles' winding around: what faces the eye is then
     // clockwise on screen, and without this its front would be culled or its normal flipped

@@ -287,6 +287,44 @@ test.describe('renderer behaviour', () => {
     }
   });
 
+  test("the camera inset culls by its own eye: the scene's camera inside the torus's tube sees its inner wall everywhere, while the observer outside would cull it", async ({ page }) => {
+    const r = await page.evaluate(() => {
+      type R = { setMesh(m: unknown): void; setViewpoint(o: unknown, inset?: boolean): void; draw(): void; readCanvas(): Uint8Array; insetRect(): { x: number; y: number; width: number; height: number } };
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { torus: (...a: number[]) => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => { camera: object } };
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const out: Array<{ pass: string; inside: boolean; lit: number; area: number }> = [];
+      // in the tube (the ring of radius 0.7 about y, the tube 0.3 thick), and outside the torus
+      for (const [inside, eye] of [[true, [0.7, 0.02, 0.05]], [false, [0.3, 2.2, 2.6]]] as const) {
+        const scene = makeScene({ lights: 2, n: 20 });
+        scene.camera = { eye, target: [0, 0, 0], up: [0, 1, 0] };
+        for (const pass of ['forward', 'deferred']) {
+          const renderer = new h.Renderer(canvas, scene, { gizmos: false, program: 'specialised', lightingPass: pass });
+          renderer.setMesh(h.meshes.torus(0.7, 0.3, 48, 24));
+          renderer.setViewpoint({ eye: [3, 2.5, 4], target: [0, 0, 0], up: [0, 1, 0] }, true);
+          renderer.draw();
+          const px = renderer.readCanvas(), box = renderer.insetRect();
+          let lit = 0;
+          for (let y = box.y; y < box.y + box.height; y++) {
+            for (let x = box.x; x < box.x + box.width; x++) {
+              const i = 4 * (y * canvas.width + x);
+              // not the background (0.12, 0.13, 0.16)
+              if (Math.abs(px[i] - 31) + Math.abs(px[i + 1] - 33) + Math.abs(px[i + 2] - 41) > 6) lit++;
+            }
+          }
+          out.push({ pass, inside, lit, area: box.width * box.height });
+        }
+      }
+      return out;
+    });
+    for (const x of r) {
+      // from inside the tube every direction meets its wall (culled by the observer's eye, 44 % of the inset was background)
+      if (x.inside) expect(x.lit, x.pass).toBe(x.area);
+      else expect(x.lit, x.pass).toBeLessThan(0.6 * x.area);
+      expect(x.lit, x.pass).toBeGreaterThan(0.1 * x.area);
+    }
+  });
+
   test('auto lighting draws deferred from one light on, ambient alone in one pass; a cold scene is drawn in one pass or by the generic program until its deferred pass is warm', async ({ page }) => {
     const r = await page.evaluate(async () => {
       type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; pending: boolean; lastVariant: { deferred: boolean; generic: boolean; defines: Record<string, unknown> } };
