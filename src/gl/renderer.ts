@@ -263,9 +263,12 @@ export class Renderer {
     const started = performance.now();
     const gl = this.gl;
     this.takeGpuTimes();
-    // a full frame whose view lights the kept G-buffer costs its lighting pass only: its own kind of cost
-    const meshKind = this.meshSize + (this.viewPassKept() ? '|mesh pass kept' : '');
-    const reduced = this.refinement.shouldReduce(this.canvas.width, this.canvas.height, meshKind, this.stats.fullFrameMs, () => !this.insetKept());
+    // a full frame whose view lights the kept G-buffer (a light drag, a slider) costs its lighting pass only:
+    // its own kind of cost, and never reduced, since a reduced frame would draw the mesh at its resolution
+    // and scale the image up (about 5 ms of SwiftShader's time alone), more than the lighting pass it saves
+    const viewKept = this.viewPassKept();
+    const meshKind = this.meshSize + (viewKept ? '|mesh pass kept' : '');
+    const reduced = !viewKept && this.refinement.shouldReduce(this.canvas.width, this.canvas.height, meshKind, this.stats.fullFrameMs, () => !this.insetKept());
     const kind = this.refinement.measuredKind;
     this.refinement.cancelFull();
     const k = reduced ? this.refinement.reduction : 1;

@@ -165,7 +165,7 @@ test('an orbit drag reuses the camera inset instead of drawing the mesh again, a
   expect(await reuses()).toBe(before);
 });
 
-test('a light dragged during reduced frames: the inset follows the light (the kept copy, which shows the old light, is not used)', async ({ page }) => {
+test('a light drag is drawn at full quality where full frames count as too slow (the view lights its kept G-buffer), and the inset follows the light (the kept copy, which shows the old light, is not used)', async ({ page }) => {
   // the full frame long after the read during the drag
   await openReduced(page, 2000);
   const box = (await page.locator('.view3d-canvas').boundingBox())!;
@@ -191,7 +191,9 @@ test('a light dragged during reduced frames: the inset follows the light (the ke
   const moving = await inset();
   await page.mouse.up();
   await settle(page);
-  expect((await stats(page)).reducedFrames - s0.reducedFrames, 'reduced frames during the drag').toBeGreaterThan(0);
+  const after = await stats(page);
+  expect(after.reducedFrames - s0.reducedFrames, 'no reduced frames during the drag').toBe(0);
+  expect(after.frames - s0.frames, 'a frame for each move').toBeGreaterThan(5);
   let differing = 0;
   for (let i = 0; i < still.length; i += 3) if (still[i] !== moving[i] || still[i + 1] !== moving[i + 1] || still[i + 2] !== moving[i + 2]) differing++;
   // a stale copy would leave every pixel as it was
