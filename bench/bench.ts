@@ -245,8 +245,9 @@ function prepare(c: BenchCase): { gl: WebGL2RenderingContext; draw: () => void; 
     lightingPass: method === 'phong-forward' ? 'forward' : 'auto',
   };
   if (!renderer) renderer = new Renderer(canvas, scene, options);
-  // every timed frame draws the mesh: what a frame costs while the view moves (a frame that changes only
-  // the lights would light the G-buffer's kept pixels again, and the table would time the lighting pass alone)
+  // every timed frame draws the mesh and works out the lighting pass's tiles: what a frame costs while the
+  // view moves (with the view at rest the G-buffer and the tiles would be kept, and the table would time the
+  // lighting pass alone)
   renderer.keepGBuffer = false;
   renderer.setScene(scene);
   renderer.setOptions(options);

@@ -386,11 +386,12 @@ export class LightingProxy {
    * drawTiles), or where there are no tiles the convex shape, or null for the triangle over the
    * viewport.
    */
-  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): ConvexProxy | TileCoverResult | null {
+  plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, reuse = true): ConvexProxy | TileCoverResult | null {
     // before the tile cover has loaded the plan is the convex shape, not kept (the next plan will have tiles)
     if (!this.mesh || !tileModule) return this.planned(modelView, projection, view, clip, this.current);
     const [a, b] = this.slots;
-    const hit = a.holds(modelView, projection, view, clip) ? a : b.holds(modelView, projection, view, clip) ? b : null;
+    // without `reuse` (the benchmark, which times frames as if the view moved) every plan is worked out
+    const hit = !reuse ? null : a.holds(modelView, projection, view, clip) ? a : b.holds(modelView, projection, view, clip) ? b : null;
     if (hit) {
       hit.used = ++useCount;
       this.current = hit;

@@ -115,8 +115,8 @@ export class Renderer {
   private coveredLater: Rect | null = null;
   /**
    * Whether a deferred frame may light the G-buffer's kept pixels again when its mesh pass would draw
-   * the same (a light drag, a material slider). The benchmark turns it off: it times what a frame costs
-   * when the view moves.
+   * the same (a light drag, a material slider), and reuse the lighting pass's tile plan. The benchmark
+   * turns it off: it times what a frame costs when the view moves.
    */
   keepGBuffer = true;
   private proxy: LightingProxy | null = null;
@@ -704,7 +704,7 @@ export class Renderer {
     const proxy = this.proxy!;
     // the tile cover comes after the first screen: until then the convex shapes, and a frame once it is there
     if (!tileCoverLoaded()) whenTilesLoad(this.tilesLoaded);
-    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect);
+    const shape = proxy.plan(frame.modelView, frame.projection, this.viewportRect, rect, this.keepGBuffer);
     if (shape instanceof ConvexProxy) {
       // its front faces: each pixel of its outline once (the winding turns with a mirroring model, as the mesh's)
       gl.enable(gl.CULL_FACE);

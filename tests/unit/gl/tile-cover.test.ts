@@ -296,6 +296,10 @@ describe('LightingProxy.plan', () => {
     expect(moved[12]).not.toBe(main.modelView[12]);
     expect(proxy.plan(moved, main.projection, view, view)).not.toBe(a);
     expect(proxy.plansMade).toBe(made + 3);
+    // without reuse (the benchmark's frames) the same inputs are worked out again
+    const again = proxy.plan(moved, main.projection, view, view, false) as TileCoverResult;
+    expect(proxy.plansMade).toBe(made + 4);
+    expect(again.pixels).toBeGreaterThan(0);
   });
 
   it('finds a convex outline: the hull of a square and its centre is the square, counter-clockwise', () => {
