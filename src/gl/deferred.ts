@@ -78,6 +78,13 @@ interface KeptPass {
   covered: PixelRect | null;
 }
 
+/** Whether two keys hold the same numbers (the caches' inputs, compared by value: NaN never matches). */
+function sameNumbers(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 const inside = (a: PixelRect, b: PixelRect) => a.x >= b.x && a.y >= b.y && a.x + a.width <= b.x + b.width && a.y + a.height <= b.y + b.height;
 
 export class GBufferTargets {
@@ -97,13 +104,7 @@ export class GBufferTargets {
 
   /** Whether the targets hold a pass with these inputs (`key`, with `rect` in it) that nothing has drawn over since. */
   has(key: ArrayLike<number>): boolean {
-    for (const k of this.kept) {
-      if (k.key.length !== key.length) continue;
-      let same = true;
-      for (let i = 0; i < key.length && same; i++) same = k.key[i] === key[i];
-      if (same) return true;
-    }
-    return false;
+    return this.kept.some((k) => sameNumbers(k.key, key));
   }
 
   /** has(key), counted as a pass left out. */
@@ -349,6 +350,8 @@ export class LightingProxy {
   private readonly slots: [PlanSlot, PlanSlot] = [new PlanSlot(), new PlanSlot()];
   /** the slot whose tiles drawTiles draws */
   private current: PlanSlot = this.slots[0];
+  /** a plan's inputs as the slots compare them: model-view, projection, viewport and scissor box */
+  private readonly planKey = new Float64Array(40);
   private tileVao: WebGLVertexArrayObject | null = null;
   /** how many plans were worked out rather than reused (the tests count them) */
   plansMade = 0;
@@ -389,16 +392,20 @@ export class LightingProxy {
   plan(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, reuse = true): ConvexProxy | TileCoverResult | null {
     // before the tile cover has loaded the plan is the convex shape, not kept (the next plan will have tiles)
     if (!this.mesh || !tileModule) return this.planned(modelView, projection, view, clip, this.current);
-    const [a, b] = this.slots;
+    const [a, b] = this.slots, key = this.planKey;
+    key.set(modelView, 0);
+    key.set(projection, 16);
+    key[32] = view.x; key[33] = view.y; key[34] = view.width; key[35] = view.height;
+    key[36] = clip.x; key[37] = clip.y; key[38] = clip.width; key[39] = clip.height;
     // without `reuse` (the benchmark, which times frames as if the view moved) every plan is worked out
-    const hit = !reuse ? null : a.holds(modelView, projection, view, clip) ? a : b.holds(modelView, projection, view, clip) ? b : null;
+    const hit = !reuse ? null : a.holds(key) ? a : b.holds(key) ? b : null;
     if (hit) {
       hit.used = ++useCount;
       this.current = hit;
       return hit.result;
     }
     const slot = a.used <= b.used ? a : b;
-    slot.keep(modelView, projection, view, clip, this.planned(modelView, projection, view, clip, slot));
+    slot.keep(key, this.planned(modelView, projection, view, clip, slot));
     slot.used = ++useCount;
     this.current = slot;
     return slot.result;
@@ -503,7 +510,7 @@ let useCount = 0;
 
 /** One remembered plan of LightingProxy: its inputs, its result, its tiles' vertices and their buffer. */
 class PlanSlot {
-  /** model-view, projection, viewport and scissor box, as compared */
+  /** the inputs of the plan it holds (LightingProxy.planKey) */
   private readonly key = new Float64Array(40);
   private filled = false;
   result: ConvexProxy | TileCoverResult | null = null;
@@ -516,21 +523,12 @@ class PlanSlot {
   /** the result whose vertices the buffer holds */
   sent: TileCoverResult | null = null;
 
-  holds(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect): boolean {
-    if (!this.filled) return false;
-    const k = this.key;
-    for (let i = 0; i < 16; i++) if (k[i] !== modelView[i] || k[16 + i] !== projection[i]) return false;
-    return k[32] === view.x && k[33] === view.y && k[34] === view.width && k[35] === view.height
-      && k[36] === clip.x && k[37] === clip.y && k[38] === clip.width && k[39] === clip.height;
+  holds(key: ArrayLike<number>): boolean {
+    return this.filled && sameNumbers(this.key, key);
   }
 
-  keep(modelView: ArrayLike<number>, projection: ArrayLike<number>, view: PixelRect, clip: PixelRect, result: ConvexProxy | TileCoverResult | null): void {
-    const k = this.key;
-    for (let i = 0; i < 16; i++) {
-      k[i] = modelView[i];
-      k[16 + i] = projection[i];
-    }
-    k.set([view.x, view.y, view.width, view.height, clip.x, clip.y, clip.width, clip.height], 32);
+  keep(key: ArrayLike<number>, result: ConvexProxy | TileCoverResult | null): void {
+    this.key.set(key);
     this.result = result;
     this.sent = null;
     this.filled = true;

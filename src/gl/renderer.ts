@@ -729,8 +729,7 @@ export class Renderer {
   /** once the tile cover is there, a frame over it (the schedule drops it after dispose) */
   private readonly tilesLoaded = () => this.requestDraw();
 
-  /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass). */
-  /** Depth test, culling and winding for the mesh; returns which (1: back faces culled, 2: clockwise fronts). */
+  /** Depth test, culling and winding for the mesh (forward, and the deferred G-buffer pass); returns rasterCode(). */
   private rasterState(): number {
     const gl = this.gl;
     const code = this.rasterCode();
@@ -745,9 +744,9 @@ export class Renderer {
   /** The mesh's raster state: 1 where back faces are culled, 2 where front faces wind clockwise. */
   private rasterCode(): number {
     const s = this.scene;
-    // a closed mesh seen from outside shows no back faces, so culling them changes no
-    // pixel, but halves the fragments shaded (rasterisers shade hidden back faces too)
-    // the eye of the image being drawn: the inset's is the scene's camera, the view's the observer where there is one
+    // a closed mesh seen from outside shows no back faces, so culling them changes no pixel, but halves
+    // the fragments shaded (rasterisers shade hidden back faces too); outside of the eye of the image
+    // being drawn: the inset's is the scene's camera, the view's the observer where there is one
     const eye = (this.drawingInset ? s.camera : this.observer ?? s.camera).eye;
     const outside = this.meshClosed && eyeOutside(s.model, eye, this.meshSphere);
     const cull = this.options.backFaces === 'cull' || outside;
