@@ -127,7 +127,7 @@ export function writeReport(run: Run, quick: boolean): void {
   if (existsSync('bench/results/stress.json')) {
     const st = JSON.parse(readFileSync('bench/results/stress.json', 'utf8'));
     const mps = st.cpu.termsPerSecond / 1e6;
-    targets.push(`| float64 CPU evaluator, light terms per second (Node, \`npm run stress\`) | ≥ 10 M | ${f(mps, 1)} M${st.cpu.range ? ` (median of ${st.cpu.rounds} rounds, ${st.cpu.range.map((x: number) => f(x / 1e6, 1)).join('–')} M)` : ''} | ${mps >= 10 ? 'met' : 'not met'} |`);
+    targets.push(`| float64 CPU evaluator, light terms per second (Node, \`npm run stress\`) | ≥ 10 M | ${f(mps, 1)} M${st.cpu.range ? ` (median of ${st.cpu.rounds} rounds, ${st.cpu.range.map((x: number) => f(x / 1e6, 1)).join('–')} M${st.cpu.ofFlat !== undefined ? `; ${f(st.cpu.ofFlat)} of a flat loop's rate in the same rounds, docs/accuracy.md` : ''})` : ''} | ${mps >= 10 ? 'met' : 'not met'} |`);
     targets.push(`| … with no allocation per evaluation (garbage collections during 10^7 terms) | 0 | ${st.cpu.gcDuringLoop} | ${st.cpu.gcDuringLoop <= 1 ? 'met' : 'not met: see docs/accuracy.md'} |`);
   }
   const kb = run.bundle.jsGzip / 1024;

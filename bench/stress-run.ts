@@ -16,7 +16,7 @@ const count = Number(process.argv.find((a) => a.startsWith('--cases='))?.slice(8
 const cpu = await cpuThroughput();
 /** the rounds' range of terms per second, in millions */
 const cpuRange = cpu.range.map((x) => (x / 1e6).toFixed(1)).join('–');
-console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s (rounds ${cpuRange}), ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
+console.log(`cpu: ${(cpu.termsPerSecond / 1e6).toFixed(1)} M light terms/s (rounds ${cpuRange}), ${cpu.ofFlat.toFixed(2)} of the flat loop's ${(cpu.flatTermsPerSecond / 1e6).toFixed(1)} M, ${cpu.gcDuringLoop} garbage collections during ${cpu.terms} terms`);
 const t0 = Date.now();
 const core = runStress(count, 7);
 console.log(`core: ${count} cases in ${((Date.now() - t0) / 1000).toFixed(1)} s, ${core.failures.length} failures`);
@@ -123,8 +123,10 @@ matrices; zero attenuation denominators; both specular modes, both R formulas, P
 
 ## The CPU evaluator's throughput (Node ${process.version})
 
-**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (the median of ${cpu.rounds} rounds of ${(cpu.terms / cpu.rounds).toLocaleString('en')} terms, n = 32, 16 lights, 0.2 s apart; the rounds ${cpuRange} M; target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), and
-**${cpu.gcDuringLoop}** garbage collections during ${cpu.terms.toLocaleString('en')} terms: ${cpu.gcDuringLoop <= 1
+**${(cpu.termsPerSecond / 1e6).toFixed(1)} million light terms per second** (the median of ${cpu.rounds} rounds of ${(cpu.terms / cpu.rounds).toLocaleString('en')} terms, n = 32, 16 lights; the rounds ${cpuRange} M; target: at least 10 million: ${cpu.termsPerSecond >= 1e7 ? 'met' : '**not met** on this machine'}), that is
+**${cpu.ofFlat.toFixed(2)}** of a flat loop's rate measured in the same rounds (the median of the rounds' ratios, ${cpu.ofFlatRange.map((x) => x.toFixed(2)).join('–')}; the flat loop ${(cpu.flatTermsPerSecond / 1e6).toFixed(1)} M terms per second): the same term at the same points written over typed arrays without the degenerate cases, the flags and the result object (\`flatTerms\` in bench/cpu.ts), timed before or after the evaluator in alternating order. This machine runs for minutes at a time at about 0.55 of its speed, the flat loop and the evaluator alike (9.5 and 18.5 M terms per second for the same code within the hour), so the ratio is what compares two versions of the code; the absolute rate depends on the minute it was measured in.
+
+**${cpu.gcDuringLoop}** garbage collections during ${cpu.terms.toLocaleString('en')} terms of each loop: ${cpu.gcDuringLoop <= 1
   ? 'evaluation allocates nothing (the sampling heap profiler, counting objects that minor GCs collect, finds none in `evaluateLight`; an earlier report of ~20 collections came from the benchmark loop\'s own boxed accumulator).'
   : `something in the loop allocates (young-generation collections of about 2 MB each: roughly ${((cpu.gcDuringLoop * 2e6) / cpu.terms).toFixed(1)} bytes per term on average). Find it with the inspector's \`HeapProfiler.startSampling\` and \`includeObjectsCollectedByMinorGC\`. **Target not met.**`}
 
@@ -133,6 +135,17 @@ Math.pow took more than half of a term's time. An integer n up to 1024 is raised
 integer arithmetic; any other n by Math.pow, within about one unit in the last place. In a throwaway loop of the same
 terms, Math.pow and the squaring interleaved in 6 rounds (2026-12-22): 1.6–2.4 times the time per term with
 Math.pow, median 1.8.
+
+Two changes of 2026-12-23, measured with this benchmark in 4 pairs of processes, the old code and the new one
+alternating: the evaluator at 0.30–0.32 of the flat loop before, 0.33–0.37 after (about 1.14 times the rate).
+(1) L and its length without the scaling by the largest component where |light − P|² lies between 2^−900 and 2^900
+(distances from 2^−450 to 2^450; the scaled path remains for the rest, such as the 10¹⁵⁰ coordinates a scene may have; \`unscaledMin\` in src/math/lighting.ts, whose test crosses both ends), three divisions
+fewer per term, as exact (\`vec3.normalize\` keeps its scaling: its quotients of proportional inputs are the same at every scale, which the view basis of a scene drawn at 10¹⁰⁰ relies on). (2) \`evaluateLight\` keeps L, R and the dot products in local numbers and writes its result
+once, instead of calling \`dot\` and the reflection on arrays: those helpers are shared with every other caller, and their
+mixed arrays sent the optimised code back to the interpreter once per process ("wrong map"); a unit test holds the
+local arithmetic to the helpers bit for bit. The benchmark itself gave one process in two at about 0.6 of the other's
+rate: its loop was optimised during its first long call, before the code after the loop had run, and thrown away when
+that code ran; short calls first give the whole loop its type feedback (8 of 8 processes at the same rate after it).
 
 ## The highlight, densely sampled (against the GPU's inputs, in 1/255)
 

@@ -13,9 +13,8 @@
  * once (createPointShading) and `shade` overwrites them.
  */
 import { attenuation } from './attenuation';
-import { reflectGLSLFromL, reflectLecture } from './reflect';
 import { diffuseFactor, specularFactor } from './specular';
-import { dot, normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
+import { normalize, set, type ReadonlyVec3, type Vec3 } from './vec3';
 
 export type SpecularMode = 'lecture' | 'gated';
 export type ReflectFormula = 'lecture' | 'glsl';
@@ -39,6 +38,20 @@ export interface LightingOptions {
    */
   renormalize?: boolean;
 }
+
+/**
+ * The range of |light − P|² in which L and d need no scaling before squaring: below 2^900 no
+ * square has overflowed, and above 2^-900 a square that underflowed (below 2^-1022) is less than
+ * 2^-122 of the sum, so d is as exact as the scaled one (within about 1.5 units in the last place,
+ * both). Distances from 2^-450 (3.5·10⁻¹³⁶) to 2^450 (2.9·10¹³⁵) are in range; NaN and ±∞ fail
+ * both comparisons. The rest, such as the 10¹⁵⁰ coordinates a scene may have (scene/types.ts),
+ * takes vec3.normalize's scaling by the largest component. vec3.normalize itself always scales:
+ * its quotients of proportional inputs come out the same at every scale, so that a scene drawn at
+ * 10¹⁰⁰ gets the very view basis it gets at 1 (tests/browser/reliability.spec.ts), where the
+ * unscaled form differed in the last digit and moved an edge pixel.
+ */
+export const unscaledMin = 2 ** -900;
+export const unscaledMax = 2 ** 900;
 
 export const defaultOptions: Readonly<LightingOptions> = { specular: 'lecture', reflect: 'lecture' };
 
@@ -173,30 +186,41 @@ export function evaluateLight(
   material: Material,
   options: LightingOptions,
 ): LightTerm {
+  // Everything is worked out in local numbers and written into `out` once: the vectors are read
+  // once each, and no helper shared with other callers (dot, reflect) is called on arrays here;
+  // their mixed arrays sent this function's optimised code back to the interpreter once per
+  // process ("wrong map"). With the unscaled L: 1.14 times the rate (docs/accuracy.md).
   let flags = 0;
-  set(out.H, 0, 0, 0);
+  const H = out.H;
+  H[0] = 0; H[1] = 0; H[2] = 0;
   out.NdotH = 0;
   // L = (light − P)/d, written out here rather than calling direction(): a
   // float returned from a call that is not inlined is boxed, and this loop
   // must not allocate. Same scaling as vec3.normalize (no overflow or underflow).
-  let d: number;
+  let lx = 0, ly = 0, lz = 0, d: number;
   {
-    const q = light.position, L = out.L;
+    const q = light.position;
     let dx = q[0] - P[0], dy = q[1] - P[1], dz = q[2] - P[2];
-    let scaleUp = 1;
-    if (!(Number.isFinite(dx) && Number.isFinite(dy) && Number.isFinite(dz))) {
-      dx = q[0] / 2 - P[0] / 2; dy = q[1] / 2 - P[1] / 2; dz = q[2] / 2 - P[2] / 2;
-      scaleUp = 2;
-    }
-    const m = Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
-    if (m === 0 || !Number.isFinite(m)) {
-      L[0] = 0; L[1] = 0; L[2] = 0;
-      d = m === 0 ? 0 : NaN;
+    const s = dx * dx + dy * dy + dz * dz;
+    if (s > unscaledMin && s < unscaledMax) {
+      // distances from 2^-450 to 2^450: no scaling needed (unscaledMin)
+      d = Math.sqrt(s);
+      lx = dx / d; ly = dy / d; lz = dz / d;
     } else {
-      const x = dx / m, y = dy / m, z = dz / m;
-      const r = Math.sqrt(x * x + y * y + z * z);
-      L[0] = x / r; L[1] = y / r; L[2] = z / r;
-      d = scaleUp * m * r;
+      let scaleUp = 1;
+      if (!(Number.isFinite(dx) && Number.isFinite(dy) && Number.isFinite(dz))) {
+        dx = q[0] / 2 - P[0] / 2; dy = q[1] / 2 - P[1] / 2; dz = q[2] / 2 - P[2] / 2;
+        scaleUp = 2;
+      }
+      const m = Math.max(Math.abs(dx), Math.abs(dy), Math.abs(dz));
+      if (m === 0 || !Number.isFinite(m)) {
+        d = m === 0 ? 0 : NaN;
+      } else {
+        const x = dx / m, y = dy / m, z = dz / m;
+        const r = Math.sqrt(x * x + y * y + z * z);
+        lx = x / r; ly = y / r; lz = z / r;
+        d = scaleUp * m * r;
+      }
     }
   }
   // a distance beyond float64 (only for unvalidated input) saturates; a
@@ -218,29 +242,42 @@ export function evaluateLight(
     out.flags = flags;
     return out;
   }
+  set(out.L, lx, ly, lz);
 
-  const L = out.L;
+  const nx = N[0], ny = N[1], nz = N[2];
   // a unit N gives cosines in [−1, 1]; an un-normalised one (renormalize: false) does not
   const unit = options.renormalize !== false;
   const upTo = unit ? 1 : Number.MAX_VALUE;
-  const NdotL = unit ? clampCosine(dot(N, L)) : boundedProduct(dot(N, L));
+  const nl = nx * lx + ny * ly + nz * lz; // N·L, summed in the order of vec3.dot
+  const NdotL = unit ? clampCosine(nl) : boundedProduct(nl);
   out.NdotL = NdotL;
   out.diffuseFactor = diffuseFactor(NdotL, upTo);
 
-  if (options.reflect === 'glsl') reflectGLSLFromL(out.R, N, L);
-  else reflectLecture(out.R, N, L);
+  // R as reflect.ts computes it, term for term: the lecture's 2·N·(N·L) − L (reflectLecture), or
+  // GLSL's reflect(−L, N) = −L + 2·(N·L)·N (reflectGLSLFromL); tests/unit/math/lighting.test.ts
+  // holds both to those functions bit for bit
+  const twoNdotL = 2 * nl;
+  let rx: number, ry: number, rz: number;
+  if (options.reflect === 'glsl') {
+    rx = -lx + twoNdotL * nx; ry = -ly + twoNdotL * ny; rz = -lz + twoNdotL * nz;
+  } else {
+    rx = twoNdotL * nx - lx; ry = twoNdotL * ny - ly; rz = twoNdotL * nz - lz;
+  }
+  set(out.R, rx, ry, rz);
 
   if (pointFlags & Flags.eyeAtPoint) {
     out.RdotV = 0;
     out.specularFactor = 0;
   } else {
-    out.RdotV = unit ? clampCosine(dot(out.R, V)) : boundedProduct(dot(out.R, V));
+    const vx = V[0], vy = V[1], vz = V[2];
+    const rv = rx * vx + ry * vy + rz * vz;
+    out.RdotV = unit ? clampCosine(rv) : boundedProduct(rv);
     let cosine = out.RdotV;
     if (options.highlight === 'blinn') {
-      const H = out.H;
-      set(H, L[0] + V[0], L[1] + V[1], L[2] + V[2]);
+      set(H, lx + vx, ly + vy, lz + vz);
       normalize(H, H); // L = −V leaves no half vector: H = 0, N·H = 0
-      out.NdotH = cosine = unit ? clampCosine(dot(N, H)) : boundedProduct(dot(N, H));
+      const nh = nx * H[0] + ny * H[1] + nz * H[2];
+      out.NdotH = cosine = unit ? clampCosine(nh) : boundedProduct(nh);
     }
     out.specularFactor = options.specular === 'gated' && NdotL <= 0 ? 0 : specularFactor(cosine, material.n, upTo);
   }

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { createPointShading, flagNames, Flags, shade, type CameraLight, type Material } from '../../../src/math/lighting';
+import { createPointShading, flagNames, Flags, shade, unscaledMax, unscaledMin, type CameraLight, type Material } from '../../../src/math/lighting';
+import { reflectGLSLFromL, reflectLecture } from '../../../src/math/reflect';
+import { direction, dot, normalize, vec3 } from '../../../src/math/vec3';
 
 const s = Math.SQRT1_2;
 
@@ -179,6 +181,69 @@ describe('bounds (property)', () => {
         },
       ),
       { seed: 11, numRuns: 3000 },
+    );
+  });
+});
+
+describe('L and d on both sides of the unscaled range (|light − P|² from 2^-900 to 2^900)', () => {
+  it('give the same direction and 2^k times the distance for the light at P + v·2^k, k from −1020 to 1020', () => {
+    // v·2^k is exact (no component subnormal), so every k must give v's direction and 2^k times its
+    // length; the range of k crosses both ends of the range in which L is not scaled first
+    const v: [number, number, number] = [0.3, -0.4, 1.2];
+    const material: Material = { ka: [0, 0, 0], kd: [1, 1, 1], ks: [1, 1, 1], n: 8 };
+    const unit = vec3();
+    const base = normalize(unit, v);
+    let scaled = 0;
+    for (let k = -1020; k <= 1020; k++) {
+      const s = 2 ** k;
+      const q: [number, number, number] = [v[0] * s, v[1] * s, v[2] * s];
+      const squared = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+      if (!(squared > unscaledMin && squared < unscaledMax)) scaled++;
+      const t = shade(createPointShading(1), [0, 0, 0], [0, 0, 1], [0, 0, 0], material, [light(q)]).lights[0];
+      for (let i = 0; i < 3; i++) expect(Math.abs(t.L[i] - unit[i])).toBeLessThanOrEqual(4 * Number.EPSILON);
+      expect(Math.abs(t.d / s / base - 1)).toBeLessThanOrEqual(4 * Number.EPSILON);
+    }
+    expect(scaled).toBeGreaterThan(200); // both paths were taken
+  });
+});
+
+describe('evaluateLight works its vectors out as vec3.ts and reflect.ts do (property)', () => {
+  // evaluateLight keeps L, R and the dot products in local numbers for speed; they must be, bit for
+  // bit, what the named helpers give, in both reflection formulas and with N as given or normalised
+  const coord = fc.oneof(fc.double({ min: -1e6, max: 1e6, noNaN: true }), fc.constantFrom(0, 1e-9, -3));
+  const v3 = fc.tuple(coord, coord, coord);
+  it('L = direction(P, light) to rounding; N·L, R by either formula, R·V and N·H bit for bit', () => {
+    fc.assert(
+      fc.property(
+        v3, v3, v3, fc.constantFrom('lecture', 'glsl'), fc.boolean(), fc.constantFrom('phong', 'blinn'),
+        (P, N, q, reflect, renormalize, highlight) => {
+          const options = { specular: 'lecture', reflect, renormalize, highlight } as const;
+          const out = shade(createPointShading(1), P, N, [0, 0, 0], { ka: [0, 0, 0], kd: [1, 1, 1], ks: [1, 1, 1], n: 8 }, [light(q)], options);
+          const t = out.lights[0];
+          if (out.flags & (Flags.degenerateNormal | Flags.eyeAtPoint) || t.flags & Flags.lightAtPoint) return;
+          // L and d to rounding (direction() scales by the largest component first, evaluateLight need
+          // not: the test above), the rest bit for bit from evaluateLight's own L
+          const expected = vec3();
+          const d = direction(expected, P, q);
+          for (let i = 0; i < 3; i++) expect(Math.abs(t.L[i] - expected[i])).toBeLessThanOrEqual(4 * Number.EPSILON);
+          expect(Math.abs(t.d / d - 1)).toBeLessThanOrEqual(4 * Number.EPSILON);
+          const L = t.L;
+          const clamp = (c: number) => (renormalize ? Math.min(1, Math.max(-1, c)) : c);
+          expect(t.NdotL).toBe(clamp(dot(out.N, L)));
+          const R = vec3();
+          if (reflect === 'glsl') reflectGLSLFromL(R, out.N, L);
+          else reflectLecture(R, out.N, L);
+          expect(t.R).toEqual(R);
+          expect(t.RdotV).toBe(clamp(dot(R, out.V)));
+          if (highlight === 'blinn') {
+            const H = vec3();
+            normalize(H, [L[0] + out.V[0], L[1] + out.V[1], L[2] + out.V[2]]);
+            expect(t.H).toEqual(H);
+            expect(t.NdotH).toBe(clamp(dot(out.N, H)));
+          }
+        },
+      ),
+      { seed: 5, numRuns: 3000 },
     );
   });
 });
