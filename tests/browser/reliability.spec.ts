@@ -134,7 +134,10 @@ test('a flood of 1000 slider events per second for 10 s queues at most one frame
   await page.goto('/');
   await settle(page);
   const r = await page.evaluate(async () => {
-    const app = (window as unknown as { phongLab: { store: { state: { material: { n: number } } }; view: { renderer: { stats: { frames: number }; pending: boolean } } } }).phongLab;
+    const app = (window as unknown as { phongLab: { store: { state: { material: { n: number } }; pending: boolean }; view: { renderer: { stats: { frames: number }; pending: boolean } } } }).phongLab;
+    // the store batches its updates into the next animation frame before the renderer hears of them:
+    // right after the last event the renderer can be idle with the last value still on its way
+    const queued = () => app.store.pending || app.view.renderer.pending;
     const slider = document.querySelector<HTMLInputElement>('[data-param="n"]')!;
     let rafs = 0;
     let running = true;
@@ -162,12 +165,12 @@ test('a flood of 1000 slider events per second for 10 s queues at most one frame
     }
     // what may follow the flood is one full-quality frame after reduced ones (progressive refinement), no backlog
     const stopped = performance.now();
-    while (app.view.renderer.pending && performance.now() - stopped < 2000) await new Promise((res) => setTimeout(res, 10));
+    while (queued() && performance.now() - stopped < 2000) await new Promise((res) => setTimeout(res, 10));
     const settleMs = performance.now() - stopped;
     running = false;
     await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
     const n = app.store.state.material.n;
-    const idle = !app.view.renderer.pending && settleMs < 600;
+    const idle = !queued() && settleMs < 600;
     // the last value won: sending it once more changes nothing (the slider is logarithmic, so compare states)
     slider.value = String(last);
     slider.dispatchEvent(new Event('input', { bubbles: true }));
