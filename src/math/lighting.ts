@@ -196,7 +196,8 @@ export function evaluateLight(
   out.NdotH = 0;
   // L = (light − P)/d, written out here rather than calling direction(): a
   // float returned from a call that is not inlined is boxed, and this loop
-  // must not allocate. Same scaling as vec3.normalize (no overflow or underflow).
+  // must not allocate. Outside [unscaledMin, unscaledMax] the scaling of vec3.normalize
+  // (no overflow or underflow).
   let lx = 0, ly = 0, lz = 0, d: number;
   {
     const q = light.position;
