@@ -104,13 +104,14 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
     await settle(page);
     const reusesDuring = (await page.evaluate(() => (window as unknown as Win).phongLab.view.renderer.insetReuses)) - reuses0;
     // against the full frame of the same state after the drag: how many pixels differ, in all and in the camera's inset
-    const { differing, insetPixels, insetDiffering } = await page.evaluate(() => {
+    const { differing, pixels, meanDifference, insetPixels, insetDiffering } = await page.evaluate(() => {
       const mid = (window as unknown as { __mid: Uint8Array }).__mid;
       const r = (window as unknown as { phongLab: { view: { renderer: { readCanvas(): Uint8Array; canvas: HTMLCanvasElement; insetRect(): { x: number; y: number; width: number; height: number } | null } } } }).phongLab.view.renderer;
       const now = r.readCanvas();
       const w = r.canvas.width, inset = r.insetRect()!;
-      let n = 0, inInset = 0, insetN = 0;
+      let n = 0, inInset = 0, insetN = 0, sum = 0;
       for (let i = 0; i < now.length; i += 4) {
+        sum += Math.abs(now[i] - mid[i]) + Math.abs(now[i + 1] - mid[i + 1]) + Math.abs(now[i + 2] - mid[i + 2]);
         const x = (i / 4) % w, y = Math.floor(i / 4 / w);
         const inside = x >= inset.x && x < inset.x + inset.width && y >= inset.y && y < inset.y + inset.height;
         if (inside) inInset++;
@@ -119,9 +120,9 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
           if (inside) insetN++;
         }
       }
-      return { differing: n, insetPixels: inInset, insetDiffering: insetN };
+      return { differing: n, pixels: now.length / 4, meanDifference: sum / now.length * 4 / 3, insetPixels: inInset, insetDiffering: insetN };
     });
-    return { reduced: (await stats(page)).reducedFrames - before, differing, insetPixels, insetDiffering, reusesDuring };
+    return { reduced: (await stats(page)).reducedFrames - before, differing, pixels, meanDifference, insetPixels, insetDiffering, reusesDuring };
   };
   const never = await drag(1e9);
   expect(never.reduced, 'full frames under the budget: none reduced').toBe(0);
@@ -130,6 +131,10 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   expect(always.reduced).toBeGreaterThan(0);
   // edges and the highlight at half resolution: a visible share of the pixels changes when the full frame comes
   expect(always.differing, 'the reduced frame differs from the full one').toBeGreaterThan(500);
+  // and is the same image at a lower resolution, not a blank or stale one (its target has the canvas's formats
+  // and is scaled up into the canvas): few pixels differ, by little on average (measured: 1.3 % and 0.05/255)
+  expect(always.differing / always.pixels, 'share of the reduced frame\'s pixels that differ').toBeLessThan(0.05);
+  expect(always.meanDifference, 'mean difference per channel, in 1/255').toBeLessThan(0.5);
   // but not in the camera's inset: a reduced frame puts it over the upscaled view at full resolution, from the
   // copy kept by the full frames while an orbit leaves the scene's camera where it is (no second mesh draw)
   expect(always.insetPixels, 'the default scene shows the inset').toBeGreaterThan(5000);
