@@ -126,6 +126,11 @@ export class MeshBuffers {
     return (this.smooth ??= smoothGeometry(gl, this.mesh));
   }
 
+  /** The vertex array of a shading where it is made already (the variants' warm-up draws with it), else null. */
+  made(shading: 'flat' | 'gouraud' | 'phong'): Geometry | null {
+    return shading === 'flat' ? this.flat : this.smooth;
+  }
+
   lines(gl: WebGL2RenderingContext): Geometry {
     return (this.hedgehog ??= hedgehogGeometry(gl, this.mesh));
   }

@@ -63,7 +63,7 @@ export function compareDifference(r: Renderer, width: number, height: number): n
   const o = r.options;
   if (o.compare === 'none' || !r.hasMesh || r.contextGone) return null;
   const gl = r.gl;
-  const target = createTarget(gl, width, height, true);
+  const target = createTarget(gl, width, height, 'depth');
   try {
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return null;
     const images = [{ ...o, compare: 'none' as const }, comparedOptions(o)].map((method) => {

@@ -18,7 +18,7 @@ import type { Mesh } from '../mesh/types';
 import { boundingSphere, bounds, isClosed } from '../mesh/types';
 import type { SceneLight } from '../scene/types';
 import type { ViewCamera } from '../scene/observer';
-import { drawGeometry, MeshBuffers } from './geometry';
+import { drawGeometry, MeshBuffers, type Geometry } from './geometry';
 import { ProgramCache, type Program } from './program';
 import { fitsFloat32 } from './conditioning';
 import { definesKey, type Defines } from './shader-source';
@@ -27,7 +27,7 @@ import { uploadMeshUniforms, type GpuInputs } from './mesh-uniforms';
 import { drawGizmos, drawHedgehog } from './overlays';
 import { compareDifference, comparedOptions, renderGBuffer, type GBuffer } from './read-back';
 import { DrawSchedule, Refinement, type RenderStats } from './schedule';
-import { deferredVariant, genericVariant, meshProgram, neighbourVariants, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
+import { deferredVariant, genericVariant, meshProgram, neighbourVariants, shadingOf, specialisedVariant, VariantWarmer, viewedLights, type RenderScene, type VariantInfo } from './variants';
 import { ConvexProxy, deferredMaxPixels, deferredMinLights, GBufferTargets, LightingProxy, tileCoverLoaded, whenTilesLoad } from './deferred';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import gbufferFrag from '../../shaders/gbuffer.frag.glsl?raw';
@@ -146,6 +146,7 @@ export class Renderer {
       gl,
       get programs() { return renderer.programs; },
       get contextGone() { return renderer.contextGone; },
+      frameGeometry: (defines) => renderer.frameGeometry(defines),
       warmed: (wasNeeded, defines) => {
         this.stats.warmups++;
         if (!wasNeeded) return;
@@ -739,6 +740,14 @@ export class Renderer {
     gl.cullFace(gl.BACK);
     gl.frontFace(code & 2 ? gl.CW : gl.CCW);
     return code;
+  }
+
+  /** The variants' warm-up: the vertex array a frame draws a forward variant's mesh with, the raster state applied. */
+  private frameGeometry(defines: Defines): Geometry | null {
+    if (!this.mesh || 'DEFERRED' in defines || 'GBUFFER' in defines) return null;
+    const geometry = this.mesh.made(shadingOf(defines));
+    if (geometry) this.rasterState();
+    return geometry;
   }
 
   /** The mesh's raster state: 1 where back faces are culled, 2 where front faces wind clockwise. */

@@ -252,7 +252,7 @@ export class Refinement {
   /** The reduced-resolution target of this size (made on first use, remade when the size changes). */
   target(gl: WebGL2RenderingContext, width: number, height: number): Target {
     if (this.lowRes && (this.lowRes.width !== width || this.lowRes.height !== height)) this.release(gl);
-    return (this.lowRes ??= createTarget(gl, width, height, true));
+    return (this.lowRes ??= createTarget(gl, width, height, 'canvas'));
   }
 
   /** The kind of frame the last reduced one was (for `measured`, which is told its cost a frame later). */

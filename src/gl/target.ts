@@ -11,19 +11,29 @@ export interface Target {
   height: number;
 }
 
+/**
+ * What a target holds: RGBA8 alone (a kept copy), RGBA8 with a 24-bit depth buffer (read-backs), or
+ * `canvas`: the formats of the canvas's own framebuffer, which the renderer asks for with
+ * `{ alpha: false, antialias: false }` and the default depth buffer and which ANGLE gives as RGB8
+ * with a 24-bit depth and 8-bit stencil buffer. A driver that builds its rasteriser for each
+ * combination of program and formats at the first draw (SwiftShader) reuses the canvas's build
+ * only for these: the reduced-resolution frames and the variants' warm-up draw into them.
+ */
+export type TargetKind = 'copy' | 'depth' | 'canvas';
+
 /** Makes a target and leaves it bound as the framebuffer. */
-export function createTarget(gl: WebGL2RenderingContext, width: number, height: number, withDepth: boolean): Target {
+export function createTarget(gl: WebGL2RenderingContext, width: number, height: number, kind: TargetKind): Target {
   const fbo = gl.createFramebuffer()!, color = gl.createRenderbuffer()!;
-  const depth = withDepth ? gl.createRenderbuffer()! : null;
+  const depth = kind === 'copy' ? null : gl.createRenderbuffer()!;
   gl.bindRenderbuffer(gl.RENDERBUFFER, color);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+  gl.renderbufferStorage(gl.RENDERBUFFER, kind === 'canvas' ? gl.RGB8 : gl.RGBA8, width, height);
   if (depth) {
     gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.renderbufferStorage(gl.RENDERBUFFER, kind === 'canvas' ? gl.DEPTH24_STENCIL8 : gl.DEPTH_COMPONENT24, width, height);
   }
   gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
   gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-  if (depth) gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+  if (depth) gl.framebufferRenderbuffer(gl.FRAMEBUFFER, kind === 'canvas' ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
   return { fbo, color, depth, width, height };
 }
 
@@ -74,7 +84,7 @@ export class KeptImage {
   /** Keeps `rect` of the canvas under `key`. */
   keep(gl: WebGL2RenderingContext, key: string, rect: Rect): void {
     if (this.kept && (this.kept.width !== rect.width || this.kept.height !== rect.height)) this.release(gl);
-    this.kept ??= { ...createTarget(gl, rect.width, rect.height, false), key: '' };
+    this.kept ??= { ...createTarget(gl, rect.width, rect.height, 'copy'), key: '' };
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, this.kept.fbo);
     gl.blitFramebuffer(rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, 0, 0, rect.width, rect.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);

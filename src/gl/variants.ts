@@ -12,6 +12,8 @@ import type { Program, ProgramCache } from './program';
 import type { RenderOptions, ShadingMethod } from './render-options';
 import { definesKey, type Defines } from './shader-source';
 import { deferredMinLights } from './deferred';
+import type { Geometry } from './geometry';
+import { createTarget, type Target } from './target';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
 import proxyVert from '../../shaders/proxy.vert.glsl?raw';
@@ -130,11 +132,28 @@ export interface WarmHost {
   readonly contextGone: boolean;
   /** a variant finished warming; `wasNeeded` when it was not warm before */
   warmed(wasNeeded: boolean, defines: Defines): void;
+  /**
+   * The vertex array that frames draw this variant's mesh with, where it is made already, with the
+   * frames' raster state applied; null where there is none (a deferred lighting pass, a G-buffer
+   * pass, no mesh yet).
+   */
+  frameGeometry(defines: Defines): Geometry | null;
+}
+
+/** The shading a variant's SHADING define selects. */
+export function shadingOf(defines: Defines): ShadingMethod {
+  return (Object.keys(shadingIndex) as ShadingMethod[]).find((k) => shadingIndex[k] === Number(defines.SHADING)) ?? 'phong';
 }
 
 /**
  * Compiles variants when the page is idle and draws each once into a 1×1
  * target, so that the driver builds its pipeline before a frame needs it.
+ * The draw is one triangle of the frames' own vertex array in their raster
+ * state, into a target of the canvas's formats: SwiftShader builds its
+ * rasteriser for each program, vertex layout, raster state and target format
+ * at the first draw that uses them, and a warm-up in another state left that
+ * build (40–140 ms for the 200k-triangle sphere) to the first frame, after a
+ * change of the light count for instance (bench/bench.ts lightChange).
  */
 export class VariantWarmer {
   /** keys of the variants that are compiled and were drawn once */
@@ -142,7 +161,7 @@ export class VariantWarmer {
   private queue: Defines[] = [];
   /** cancels the scheduled warm-up step (an idle callback, or a timeout where there is none) */
   private cancel: (() => void) | null = null;
-  private target: { fbo: WebGLFramebuffer; rb: WebGLRenderbuffer } | null = null;
+  private target: Target | null = null;
 
   constructor(private readonly host: WarmHost) {}
 
@@ -235,24 +254,28 @@ export class VariantWarmer {
       if (!p.error) this.queue.push(defines); // still compiling in parallel: look again later
       return;
     }
-    if (!this.target) {
-      const fbo = gl.createFramebuffer()!;
-      const rb = gl.createRenderbuffer()!;
-      gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, 1, 1);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb);
-      this.target = { fbo, rb };
-    }
+    this.target ??= createTarget(gl, 1, 1, 'canvas');
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.target.fbo);
     gl.viewport(0, 0, 1, 1);
+    gl.enable(gl.SCISSOR_TEST); // a frame's scissor box may lie outside the 1×1 target
+    gl.scissor(0, 0, 1, 1);
     gl.useProgram(p.program);
-    const vao = gl.createVertexArray();
-    gl.bindVertexArray(vao);
-    gl.disableVertexAttribArray(0);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.bindVertexArray(null);
-    gl.deleteVertexArray(vao);
+    const geometry = this.host.frameGeometry(defines);
+    if (geometry) {
+      // the uniforms are whatever the program holds: what is drawn does not matter, only the state
+      gl.bindVertexArray(geometry.vao);
+      if (geometry.indexed) gl.drawElements(geometry.mode, Math.min(3, geometry.count), gl.UNSIGNED_INT, 0);
+      else gl.drawArrays(geometry.mode, 0, Math.min(3, geometry.count));
+      gl.bindVertexArray(null);
+    } else {
+      const vao = gl.createVertexArray();
+      gl.bindVertexArray(vao);
+      gl.disableVertexAttribArray(0);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.bindVertexArray(null);
+      gl.deleteVertexArray(vao);
+    }
+    gl.disable(gl.SCISSOR_TEST); // as between frames
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     const key = definesKey(defines);
     const wasNeeded = !this.warmed.has(key);

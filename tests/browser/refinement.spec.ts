@@ -131,8 +131,8 @@ test('the budget decides: fast full frames are never reduced; a reduced frame di
   expect(always.reduced).toBeGreaterThan(0);
   // edges and the highlight at half resolution: a visible share of the pixels changes when the full frame comes
   expect(always.differing, 'the reduced frame differs from the full one').toBeGreaterThan(500);
-  // and is the same image at a lower resolution, not a blank or stale one (drawn into its own target and
-  // scaled up into the canvas): few pixels differ, by little on average (measured: 1.3 % and 0.05/255)
+  // and is the same image at a lower resolution, not a blank or stale one (its target has the canvas's formats
+  // and is scaled up into the canvas): few pixels differ, by little on average (measured: 1.3 % and 0.05/255)
   expect(always.differing / always.pixels, 'share of the reduced frame\'s pixels that differ').toBeLessThan(0.05);
   expect(always.meanDifference, 'mean difference per channel, in 1/255').toBeLessThan(0.5);
   // but not in the camera's inset: a reduced frame puts it over the upscaled view at full resolution, from the

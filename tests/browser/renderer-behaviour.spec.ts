@@ -369,6 +369,66 @@ test.describe('renderer behaviour', () => {
     ]);
   });
 
+  test("the variants' warm-up draws a triangle of the frames' own vertex array, in a target of the canvas's formats, and leaves the image alone", async ({ page }) => {
+    const r = await page.evaluate(async () => {
+      type R = { setMesh(m: unknown): void; setScene(s: unknown): void; draw(): void; readCanvas(): Uint8Array; gl: WebGL2RenderingContext; pending: boolean; stats: { warmups: number } };
+      const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => R; meshes: { uvSphere: () => unknown } } }).harness;
+      const { makeScene } = window as unknown as { makeScene: (c: object) => unknown };
+      const renderer = new h.Renderer(document.getElementById('view') as HTMLCanvasElement, makeScene({ lights: 2 }), {});
+      renderer.setMesh(h.meshes.uvSphere());
+      const gl = renderer.gl;
+      const idle = async () => { while (renderer.pending) await new Promise((res) => setTimeout(res, 50)); };
+      await idle();
+      // every draw from here on: its vertex array, its count and its target's formats
+      let vao: WebGLVertexArrayObject | null = null;
+      const bindVertexArray = gl.bindVertexArray.bind(gl);
+      gl.bindVertexArray = (v) => { vao = v; bindVertexArray(v); };
+      const size = (attachment: number, what: number) => gl.getFramebufferAttachmentParameter(gl.FRAMEBUFFER, attachment, what) as number;
+      const formats = () => {
+        const own = gl.getParameter(gl.FRAMEBUFFER_BINDING) === null;
+        const color = own ? gl.BACK : gl.COLOR_ATTACHMENT0, depth = own ? gl.DEPTH : gl.DEPTH_ATTACHMENT;
+        const stencil = gl.getFramebufferAttachmentParameter(gl.FRAMEBUFFER, own ? gl.STENCIL : gl.STENCIL_ATTACHMENT, gl.FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) === gl.NONE ? 0 : size(own ? gl.STENCIL : gl.STENCIL_ATTACHMENT, gl.FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE);
+        return [size(color, gl.FRAMEBUFFER_ATTACHMENT_RED_SIZE), size(color, gl.FRAMEBUFFER_ATTACHMENT_GREEN_SIZE), size(color, gl.FRAMEBUFFER_ATTACHMENT_BLUE_SIZE), size(color, gl.FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE), size(depth, gl.FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), stencil];
+      };
+      const draws: Array<{ vao: WebGLVertexArrayObject | null; count: number; own: boolean; width: number; formats: number[] }> = [];
+      const drawElements = gl.drawElements.bind(gl);
+      gl.drawElements = (mode, count, type, offset) => {
+        draws.push({ vao, count, own: gl.getParameter(gl.FRAMEBUFFER_BINDING) === null, width: (gl.getParameter(gl.VIEWPORT) as Int32Array)[2], formats: formats() });
+        drawElements(mode, count, type, offset);
+      };
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const canvasFormats = formats();
+      // a third light: the frame draws it, the idle warm-up then compiles its neighbours (two and four lights)
+      const warmupsBefore = renderer.stats.warmups;
+      renderer.setScene(makeScene({ lights: 3 }));
+      renderer.draw();
+      const drawn = renderer.readCanvas();
+      await idle();
+      const after = renderer.readCanvas();
+      let changed = 0;
+      for (let i = 0; i < drawn.length; i++) if (drawn[i] !== after[i]) changed++;
+      const meshDraws = draws.filter((d) => d.count > 3);
+      const warmDraws = draws.filter((d) => d.count === 3 && d.width === 1);
+      return {
+        canvasFormats, changed, warmups: renderer.stats.warmups - warmupsBefore,
+        meshVaos: new Set(meshDraws.map((d) => d.vao)).size, warmDraws: warmDraws.length,
+        warmWithMeshVao: warmDraws.filter((d) => meshDraws.some((m) => m.vao === d.vao)).length,
+        warmFormats: warmDraws.map((d) => d.formats.join(' ')), warmIntoCanvas: warmDraws.filter((d) => d.own).length,
+      };
+    });
+    expect(r.warmups).toBeGreaterThan(0);
+    expect(r.meshVaos).toBe(1);
+    // each forward variant warmed drew one triangle of the mesh's vertex array, into its own 1×1 target
+    expect(r.warmDraws).toBeGreaterThan(0);
+    expect(r.warmWithMeshVao).toBe(r.warmDraws);
+    expect(r.warmIntoCanvas).toBe(0);
+    // the canvas's colour and depth formats (RGB8, 24-bit depth); the stencil that ANGLE adds to the canvas's
+    // depth buffer without reporting it, which a target with depth alone does not match (bench/bench.ts lightChange)
+    expect(r.canvasFormats.slice(0, 5)).toEqual([8, 8, 8, 0, 24]);
+    for (const f of r.warmFormats) expect(f).toBe([...r.canvasFormats.slice(0, 5), 8].join(' '));
+    expect(r.changed).toBe(0);
+  });
+
   test('no draw call at all while nothing changes for 2 s; one change draws one frame', async ({ page }) => {
     await page.evaluate(() => {
       const h = (window as unknown as { harness: { Renderer: new (c: HTMLCanvasElement, s: unknown, o: object) => unknown; meshes: { uvSphere: () => unknown } } }).harness;
