@@ -187,9 +187,10 @@ export function evaluateLight(
   options: LightingOptions,
 ): LightTerm {
   // Everything is worked out in local numbers and written into `out` once: the vectors are read
-  // once each, and no helper shared with other callers (dot, reflect) is called on arrays here;
-  // their mixed arrays sent this function's optimised code back to the interpreter once per
-  // process ("wrong map"). With the unscaled L: 1.14 times the rate (docs/accuracy.md).
+  // once each, and no helper shared with other callers reads arrays here (dot, reflect; `set`
+  // only writes the results); their mixed arrays sent this function's optimised code back to the
+  // interpreter once per process ("wrong map"). With the unscaled L: 1.14 times the rate
+  // (docs/accuracy.md).
   let flags = 0;
   const H = out.H;
   H[0] = 0; H[1] = 0; H[2] = 0;
