@@ -3,7 +3,7 @@ import { spawnSync } from 'node:child_process';
 import { solveScene } from '../../src/scene/solve';
 import { formatNumber } from '../../src/ui/i18n';
 import { sceneOf } from '../../src/ui/state';
-import { appState, choosePreset, settle, shown } from './helpers';
+import { appState, choosePreset, nextFrames, settle, shown } from './helpers';
 
 test.beforeEach(async ({ page }) => {
   await page.goto('/');
@@ -441,6 +441,17 @@ test('while a key is held on a slider the equation\'s and the table\'s numbers c
   });
   const slider = page.locator('#controls input[type="range"][data-param="n"]');
   await slider.focus();
+  // Both panels on screen: an off-screen panel is rightly drawn only once the keys pause. Where focus()
+  // leaves the page depends on the sticky controls column, so the table is brought into view explicitly
+  // (the keys still go to the focused slider) and the test waits until both are seen.
+  await page.locator('#table').evaluate((el) => el.scrollIntoView({ block: 'nearest' }));
+  const onScreen = () => page.evaluate(() => ['live-equation', 'table'].map((id) => {
+    const b = document.getElementById(id)!.getBoundingClientRect();
+    return `${id} ${Math.round(b.top)}–${Math.round(b.bottom)} in 0–${innerHeight}: ${b.top < innerHeight && b.bottom > 0}`;
+  }).join(', '));
+  await expect.poll(onScreen).not.toContain('false');
+  await nextFrames(page);
+  await expect(slider).toBeFocused();
   const n0 = (await appState(page)).material.n;
   const t0 = await page.evaluate(() => performance.now());
   for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight', { delay: 8 });
@@ -453,7 +464,7 @@ test('while a key is held on a slider the equation\'s and the table\'s numbers c
     // one draw a frame at most changes many nodes: the draws are the distinct moments
     const draws = all.filter((t, i) => i === 0 || t - all[i - 1] > 5);
     const during = draws.filter((t) => t < t1);
-    expect(during.length, `${name}: redrawn while the keys came (${(t1 - t0).toFixed(0)} ms)`).toBeGreaterThan(1);
+    expect(during.length, `${name}: redrawn while the keys came (${(t1 - t0).toFixed(0)} ms; ${await onScreen()})`).toBeGreaterThan(1);
     // 40 changes in that time; drawn at most once per 100 ms (a timer fires no earlier than asked)
     expect(during.length, `${name}: draws during the keys`).toBeLessThanOrEqual(Math.ceil((t1 - t0) / 100) + 1);
     for (let i = 1; i < draws.length; i++) expect(draws[i] - draws[i - 1], `${name}: time between two draws`).toBeGreaterThanOrEqual(95);
