@@ -305,8 +305,13 @@ export function trianglesOf(c: BenchCase): number {
  * the slowest of the first five frames against the steady frame before or after it, whichever is
  * slower. `worstRatio` is the worst change's, `medianRatio` the typical one's (a frame time varies
  * from frame to frame here, and one change is one sample of it).
+ *
+ * The slowest of five frames is above their median even where nothing costs extra: before each change
+ * the same statistic is taken for a change that keeps the count (the first light moved, one step of a
+ * drag), after the same idle wait, in the same stretch of time (`controlRatios`). What a light-count
+ * change costs beyond the frame-to-frame noise is the difference between the two.
  */
-export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Promise<{ steadyMs: number; afterMs: number[]; worstRatio: number; medianRatio: number; ratios: number[] }> {
+export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Promise<{ steadyMs: number; afterMs: number[]; worstRatio: number; medianRatio: number; ratios: number[]; controlRatios: number[]; controlWorst: number; controlMedian: number }> {
   const idle = (ms: number) => new Promise((r) => setTimeout(r, ms));
   canvas.width = c.width;
   canvas.height = c.height;
@@ -328,22 +333,33 @@ export async function lightChange(c: Omit<BenchCase, 'method' | 'program'>): Pro
     }
     return times;
   };
-  const ratios: number[] = [], steadies: number[] = [];
-  let worstAfter: number[] = [];
-  for (let more = 1; more <= 5; more++) {
-    renderer.setScene(benchScene(c.lights));
+  /** the scene at rest and idle, then `next`: the slowest of five frames against the steady frame before or after */
+  const change = async (next: RenderScene) => {
+    renderer!.setScene(benchScene(c.lights));
     // let the app do what it does between interactions: warm the likely variants while idle
-    renderer.draw();
+    renderer!.draw();
     await idle(1500);
     const steady = stats(frameTimes(c.warmup + c.frames).slice(c.warmup)).medianMs;
-    renderer.setScene(benchScene(c.lights + more));
+    renderer!.setScene(next);
     const after = frameTimes(5);
-    const ratio = Math.max(...after) / Math.max(steady, stats(after.slice(2)).medianMs);
+    return { steady, after, ratio: Math.max(...after) / Math.max(steady, stats(after.slice(2)).medianMs) };
+  };
+  const moved = benchScene(c.lights);
+  const [x, y, z] = moved.lights[0].position;
+  moved.lights[0].position = [x + 0.05, y, z - 0.05];
+  const ratios: number[] = [], steadies: number[] = [], controlRatios: number[] = [];
+  let worstAfter: number[] = [];
+  for (let more = 1; more <= 5; more++) {
+    controlRatios.push((await change(moved)).ratio);
+    const { steady, after, ratio } = await change(benchScene(c.lights + more));
     if (!ratios.length || ratio > Math.max(...ratios)) worstAfter = after;
     ratios.push(ratio);
     steadies.push(steady);
   }
-  return { steadyMs: stats(steadies).medianMs, afterMs: worstAfter, worstRatio: Math.max(...ratios), medianRatio: stats(ratios).medianMs, ratios };
+  return {
+    steadyMs: stats(steadies).medianMs, afterMs: worstAfter, worstRatio: Math.max(...ratios), medianRatio: stats(ratios).medianMs, ratios,
+    controlRatios, controlWorst: Math.max(...controlRatios), controlMedian: stats(controlRatios).medianMs,
+  };
 }
 
 (window as unknown as { bench: unknown }).bench = { runCase, sampleCase, errorOfCase, trianglesOf, lightChange };

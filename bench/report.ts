@@ -120,9 +120,12 @@ export function writeReport(run: Run, quick: boolean): void {
       }
     }
   }
-  const lc = run.lightChange as { worstRatio: number; steadyMs: number; afterMs: number[]; medianRatio?: number; ratios?: number[]; date?: string };
-  // runs before 2026-12-22 measured one change; since then five (1 to 5 lights more), the worst of them counts
-  const measured = lc.ratios && lc.medianRatio !== undefined ? `${f(lc.worstRatio)} (the worst of ${lc.ratios.length} changes, 1 to ${lc.ratios.length} lights more: ${lc.ratios.map((r) => f(r)).join(', ')}; their median ${f(lc.medianRatio)}${lc.date ? `; measured apart from the run, ${lc.date.slice(0, 16).replace('T', ' ')} UTC` : ''})` : f(lc.worstRatio);
+  const lc = run.lightChange as { worstRatio: number; steadyMs: number; afterMs: number[]; medianRatio?: number; ratios?: number[]; controlRatios?: number[]; controlWorst?: number; controlMedian?: number; date?: string };
+  // runs before 2026-12-22 measured one change; since then five (1 to 5 lights more), the worst of them counts;
+  // since 2026-12-23 each beside a control, the same statistic for a change that keeps the count
+  const control = lc.controlRatios && lc.controlWorst !== undefined && lc.controlMedian !== undefined
+    ? `; the same statistic for a change that keeps the count (the first light moved), taken before each: ${lc.controlRatios.map((r) => f(r)).join(', ')}, worst ${f(lc.controlWorst)}, median ${f(lc.controlMedian)}` : '';
+  const measured = lc.ratios && lc.medianRatio !== undefined ? `${f(lc.worstRatio)} (the worst of ${lc.ratios.length} changes, 1 to ${lc.ratios.length} lights more: ${lc.ratios.map((r) => f(r)).join(', ')}; their median ${f(lc.medianRatio)}${control}${lc.date ? `; measured apart from the run, ${lc.date.slice(0, 16).replace('T', ' ')} UTC` : ''})` : f(lc.worstRatio);
   targets.push(`| light-count change: worst frame / steady frame | ≤ 1.2 (≤ 1.5 in issue 7's skip section) | ${measured} | ${lc.worstRatio <= 1.2 ? 'met' : lc.worstRatio <= 1.5 ? 'met for 1.5 only' : 'not met'} |`);
   if (existsSync('bench/results/stress.json')) {
     const st = JSON.parse(readFileSync('bench/results/stress.json', 'utf8'));
