@@ -48,4 +48,13 @@ describe('bench:ui report', () => {
     expect(s).not.toContain('NaN');
     expect(s).toContain('| default | orbit drag | – (–) | – | – | 0 | – | – | – | – | – | – |');
   });
+
+  it('gives no interval between images where a typical round drew fewer than two (a 2D-lab drag, the view off screen)', () => {
+    const r = results(false);
+    // one round drew the view twice, 3.35 s apart; the median round none
+    (r.summary.default as Record<string, Record<string, unknown>>)['orbit drag'].current = { ...cell(20), image: { mean: 3350, p95: 3350, count: 0 } };
+    const s = uiSection(r, null);
+    expect(s).not.toContain('3350');
+    expect(s).toContain('| default | orbit drag | 20 (19–21) | 40 | – | 40 | 2.5 | 21 (20–22) | 42 | 31 / 63 (38) | 40 | 2.5 |');
+  });
 });

@@ -13,7 +13,8 @@ export interface UiCell {
   /**
    * The 3D view's new images (animation frames in which the renderer drew): the mean and the p95 of the
    * intervals between them, and how many an interaction brought (median over the rounds). What the
-   * student watches: a page can run at frame rate while its 3D view falls behind. Absent in older runs.
+   * student watches: a page can run at frame rate while its 3D view falls behind. Absent in older runs;
+   * shown only where the median round drew two or more (else the interval is that of a stray round).
    */
   image?: { mean: number; p95: number; count: number };
 }
@@ -96,7 +97,7 @@ export function uiSection(data: UiResults, oldSection: string | null): string {
         if (!bucket) continue;
         const cells = variants.map((v) => {
           const c = bucket[v];
-          const image = c?.image && Number.isFinite(c.image.mean) ? `${ms(c.image.mean)} / ${ms(c.image.p95)} (${ms(c.image.count)})` : '–';
+          const image = c?.image && Number.isFinite(c.image.mean) && c.image.count >= 2 ? `${ms(c.image.mean)} / ${ms(c.image.p95)} (${ms(c.image.count)})` : '–';
           return c ? `${ms(c.p50)} (${range(c.p50Range)}) | ${ms(c.p95)} | ${image} | ${ms(c.longest)} | ${Number.isFinite(c.script) ? c.script.toFixed(1) : '–'}` : '– | – | – | – | –';
         });
         out.push(`| ${scene} | ${what} | ${cells.join(' | ')} |`);
