@@ -108,7 +108,7 @@ export function startApp(doc: Document): App {
     if (axesSelect.value !== s.render.axes) axesSelect.value = s.render.axes;
     presetMenu.follow(s);
   };
-  keepScene(store, opening, messages);
+  keepScene(store, opening, messages, interaction);
   store.subscribe(() => {
     // the panels show older numbers from now until the refresh (a test or a print waits for them)
     live.panels.invalidate();
@@ -161,8 +161,8 @@ function keepInView(target: HTMLElement): void {
   const timer = window.setTimeout(stop, 5000);
 }
 
-function keepScene(store: Store, opening: Opening, messages: Messages): void {
-  const persistence = new Persistence(store, opening);
+function keepScene(store: Store, opening: Opening, messages: Messages, interaction: Interaction): void {
+  const persistence = new Persistence(store, opening, () => interaction.held, window);
   const boundary = (detail: string) => {
     try {
       persistence.keep();

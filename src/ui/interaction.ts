@@ -46,6 +46,11 @@ export class Interaction {
     return this.pointers.size > 0 || this.now() - this.last < this.quietMs;
   }
 
+  /** True while a pointer is down (a drag, or a click not yet released). */
+  get held(): boolean {
+    return this.pointers.size > 0;
+  }
+
   /** True when the last input was less than quietMs ago (a pointer held still is not an input). */
   get recent(): boolean {
     return this.now() - this.last < this.quietMs;

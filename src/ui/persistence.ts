@@ -65,24 +65,39 @@ export class Persistence {
   private timer = 0;
   private lastChange = -Infinity;
   private readonly protectKept: number;
+  /** a change came while a pointer was held and is not written yet */
+  private dragged = false;
 
-  constructor(private readonly store: Store, opening: Opening) {
+  /**
+   * @param held whether a pointer is held (a drag is going on)
+   * @param target where the pointer's release is heard (the window)
+   */
+  constructor(private readonly store: Store, opening: Opening, private readonly held: () => boolean = () => false, target: EventTarget | null = null) {
     this.protectKept = opening.protectKept;
     // a change after a quiet spell is written at once (a reload right after a switch keeps it: the
-    // reload's URL is fixed before the page could still write); a stream of changes, a drag, once it
-    // pauses for quietMs (written during the drag, every write serialised the scene and sent the
-    // browser a new URL every few frames, which the frames of a drag on a busy GPU thread felt)
+    // reload's URL is fixed before the page could still write); a stream of changes once it pauses
+    // for quietMs (written during a drag, every write serialised the scene and sent the browser a new
+    // URL every few frames, which the frames of a drag on a busy GPU thread felt); a drag when the
+    // pointer is released, not at its first move, which is the frame the drag's start costs most
     store.subscribe(() => {
       const now = performance.now();
       const afterQuiet = now - this.lastChange >= Persistence.quietMs;
       this.lastChange = now;
-      if (afterQuiet) {
+      if (this.held()) this.dragged = true;
+      else if (afterQuiet) {
         this.keep();
         return;
       }
       clearTimeout(this.timer);
       this.timer = window.setTimeout(() => this.keep(), Persistence.quietMs);
     });
+    // the drag's end at once, its last move included: a reload right after it keeps where it ended
+    const released = () => {
+      if (!this.dragged) return;
+      this.store.flush();
+      this.keep();
+    };
+    for (const type of ['pointerup', 'pointercancel']) target?.addEventListener(type, released, { capture: true, passive: true });
   }
 
   static readonly quietMs = 300;
@@ -91,6 +106,7 @@ export class Persistence {
   keep(): void {
     clearTimeout(this.timer);
     this.timer = 0;
+    this.dragged = false;
     const hash = encodeState(this.store.state);
     history.replaceState(null, '', hash);
     if (this.store.replacements === this.protectKept) return;

@@ -75,7 +75,7 @@ test('a change is kept when the page is reloaded at once after it', async ({ pag
   expect(await n()).toBe(changed);
 });
 
-test('a drag writes the link when it starts and once it pauses, not during it', async ({ page }) => {
+test('a drag writes the link once, when the pointer is released, and a reload right after keeps where it ended', async ({ page }) => {
   await page.goto('/');
   await settle(page);
   await page.evaluate(() => {
@@ -101,13 +101,21 @@ test('a drag writes the link when it starts and once it pauses, not during it', 
     await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok(null))));
   }
   const during = await writes();
+  // the last move, then the release at once: the write comes with the release, not 300 ms later
+  await page.mouse.move(box.x + at![0] - 45, box.y + at![1] + 35);
   await page.mouse.up();
-  await settle(page);
+  const released = await page.evaluate(() => ({
+    writes: (window as unknown as { linkWrites: number }).linkWrites,
+    position: JSON.stringify((window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position),
+  }));
+  expect(released.position, 'the light moved').not.toBe(before);
+  expect(during, 'link writes during the drag (its first move included)').toBe(0);
+  expect(released.writes, 'one write with the release').toBe(1);
   await linkFollows(page);
-  const moved = JSON.stringify(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position));
-  expect(moved, 'the light moved').not.toBe(before);
-  expect(during, 'link writes during the drag').toBeLessThanOrEqual(1);
-  expect(await writes(), 'and one after it').toBeLessThanOrEqual(during + 2);
+  await page.reload();
+  await settle(page);
+  const reloaded = JSON.stringify(await page.evaluate(() => (window as unknown as { phongLab: { store: { state: { lights: { position: number[] }[] } } } }).phongLab.store.state.lights[0].position));
+  expect(reloaded, 'the reloaded page has the light where the drag ended').toBe(released.position);
 });
 
 test('every heading is shown once: no caption, legend or title repeats its panel\'s heading', async ({ page }) => {

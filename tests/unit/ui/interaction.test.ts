@@ -17,15 +17,18 @@ describe('Interaction', () => {
     it.whenOver(done);
     expect(done).toHaveBeenCalledTimes(1); // nothing going on: at once
 
+    expect(it.held).toBe(false);
     target.dispatchEvent(pointer('pointerdown'));
     const later = vi.fn();
     it.whenOver(later);
     vi.advanceTimersByTime(5000); // a held pointer: however long
     expect(it.active).toBe(true);
+    expect(it.held).toBe(true);
     expect(it.remaining).toBe(Infinity);
     expect(later).not.toHaveBeenCalled();
     target.dispatchEvent(pointer('pointermove'));
     target.dispatchEvent(pointer('pointerup'));
+    expect(it.held).toBe(false);
     vi.advanceTimersByTime(100);
     expect(later).not.toHaveBeenCalled();
     vi.advanceTimersByTime(60);
