@@ -102,10 +102,11 @@ export function deleteGeometry(gl: WebGL2RenderingContext, g: Geometry | null | 
   gl.deleteVertexArray(g.vao);
 }
 
-export function drawGeometry(gl: WebGL2RenderingContext, g: Geometry): void {
+/** Draws `g`, or its first `count` vertices or indices (the variants' warm-up draws one triangle). */
+export function drawGeometry(gl: WebGL2RenderingContext, g: Geometry, count = g.count): void {
   gl.bindVertexArray(g.vao);
-  if (g.indexed) gl.drawElements(g.mode, g.count, gl.UNSIGNED_INT, 0);
-  else gl.drawArrays(g.mode, 0, g.count);
+  if (g.indexed) gl.drawElements(g.mode, count, gl.UNSIGNED_INT, 0);
+  else gl.drawArrays(g.mode, 0, count);
   gl.bindVertexArray(null);
 }
 

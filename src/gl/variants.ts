@@ -12,7 +12,7 @@ import type { Program, ProgramCache } from './program';
 import type { RenderOptions, ShadingMethod } from './render-options';
 import { definesKey, type Defines } from './shader-source';
 import { deferredMinLights } from './deferred';
-import type { Geometry } from './geometry';
+import { drawGeometry, type Geometry } from './geometry';
 import { createTarget, type Target } from './target';
 import meshVert from '../../shaders/mesh.vert.glsl?raw';
 import meshFrag from '../../shaders/mesh.frag.glsl?raw';
@@ -263,10 +263,7 @@ export class VariantWarmer {
     const geometry = this.host.frameGeometry(defines);
     if (geometry) {
       // the uniforms are whatever the program holds: what is drawn does not matter, only the state
-      gl.bindVertexArray(geometry.vao);
-      if (geometry.indexed) gl.drawElements(geometry.mode, Math.min(3, geometry.count), gl.UNSIGNED_INT, 0);
-      else gl.drawArrays(geometry.mode, 0, Math.min(3, geometry.count));
-      gl.bindVertexArray(null);
+      drawGeometry(gl, geometry, Math.min(3, geometry.count));
     } else {
       const vao = gl.createVertexArray();
       gl.bindVertexArray(vao);
