@@ -162,7 +162,7 @@ function keepInView(target: HTMLElement): void {
 }
 
 function keepScene(store: Store, opening: Opening, messages: Messages, interaction: Interaction): void {
-  const persistence = new Persistence(store, opening, () => interaction.held, window);
+  const persistence = new Persistence(store, opening, interaction);
   const boundary = (detail: string) => {
     try {
       persistence.keep();

@@ -11,6 +11,7 @@ export class Interaction {
   private last = -Infinity;
   private endListeners = new Set<() => void>();
   private endTimer: ReturnType<typeof setTimeout> | null = null;
+  private releaseListeners = new Set<() => void>();
 
   constructor(target: EventTarget | null, readonly quietMs = 150, private now: () => number = () => performance.now()) {
     if (!target) return;
@@ -20,8 +21,10 @@ export class Interaction {
       this.touch();
     }, opts);
     const up = (e: Event) => {
+      const wasHeld = this.held;
       this.pointers.delete((e as PointerEvent).pointerId);
       this.touch();
+      if (wasHeld && !this.held) this.released();
     };
     target.addEventListener('pointerup', up, opts);
     target.addEventListener('pointercancel', up, opts);
@@ -29,8 +32,10 @@ export class Interaction {
     // (the window's own blur, not an element's, which a capturing listener sees as well)
     target.addEventListener('blur', (e) => {
       if (e.target !== target) return;
+      const wasHeld = this.held;
       this.pointers.clear();
       this.touch();
+      if (wasHeld) this.released();
     }, opts);
     for (const type of ['pointermove', 'keydown', 'input', 'wheel'] as const) target.addEventListener(type, () => this.touch(), opts);
   }
@@ -49,6 +54,15 @@ export class Interaction {
   /** True while a pointer is down (a drag, or a click not yet released). */
   get held(): boolean {
     return this.pointers.size > 0;
+  }
+
+  /** Calls fn each time the last held pointer is released (its pointerup or pointercancel, or the window's blur). */
+  onRelease(fn: () => void): void {
+    this.releaseListeners.add(fn);
+  }
+
+  private released(): void {
+    for (const fn of this.releaseListeners) fn();
   }
 
   /** True when the last input was less than quietMs ago (a pointer held still is not an input). */

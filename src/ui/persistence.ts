@@ -68,11 +68,8 @@ export class Persistence {
   /** a change came while a pointer was held and is not written yet */
   private dragged = false;
 
-  /**
-   * @param held whether a pointer is held (a drag is going on)
-   * @param target where the pointer's release is heard (the window)
-   */
-  constructor(private readonly store: Store, opening: Opening, private readonly held: () => boolean = () => false, target: EventTarget | null = null) {
+  /** @param drag whether a pointer is held (a drag is going on), and its release (the app's Interaction) */
+  constructor(private readonly store: Store, opening: Opening, private readonly drag: { readonly held: boolean; onRelease(fn: () => void): void } | null = null) {
     this.protectKept = opening.protectKept;
     // a change after a quiet spell is written at once (a reload right after a switch keeps it: the
     // reload's URL is fixed before the page could still write); a stream of changes once it pauses
@@ -83,7 +80,7 @@ export class Persistence {
       const now = performance.now();
       const afterQuiet = now - this.lastChange >= Persistence.quietMs;
       this.lastChange = now;
-      if (this.held()) this.dragged = true;
+      if (this.drag?.held) this.dragged = true;
       else if (afterQuiet) {
         this.keep();
         return;
@@ -92,12 +89,11 @@ export class Persistence {
       this.timer = window.setTimeout(() => this.keep(), Persistence.quietMs);
     });
     // the drag's end at once, its last move included: a reload right after it keeps where it ended
-    const released = () => {
+    drag?.onRelease(() => {
       if (!this.dragged) return;
       this.store.flush();
       this.keep();
-    };
-    for (const type of ['pointerup', 'pointercancel']) target?.addEventListener(type, released, { capture: true, passive: true });
+    });
   }
 
   static readonly quietMs = 300;

@@ -65,6 +65,26 @@ describe('Interaction', () => {
     expect(it.active).toBe(false);
   });
 
+  it('says when the last held pointer is released: by pointerup, pointercancel or the window blur, once each', () => {
+    const target = new EventTarget();
+    const it = new Interaction(target, 150, () => Date.now());
+    const released = vi.fn();
+    it.onRelease(released);
+    target.dispatchEvent(pointer('pointerup')); // nothing was held
+    expect(released).not.toHaveBeenCalled();
+    target.dispatchEvent(pointer('pointerdown', 1));
+    target.dispatchEvent(pointer('pointerdown', 2));
+    target.dispatchEvent(pointer('pointerup', 1)); // another pointer still held
+    expect(released).not.toHaveBeenCalled();
+    target.dispatchEvent(pointer('pointercancel', 2));
+    expect(released).toHaveBeenCalledTimes(1);
+    target.dispatchEvent(pointer('pointerdown', 3));
+    target.dispatchEvent(new Event('blur'));
+    expect(released).toHaveBeenCalledTimes(2);
+    target.dispatchEvent(new Event('blur')); // nothing held any more
+    expect(released).toHaveBeenCalledTimes(2);
+  });
+
   it('holds back LazyPanels off screen until a drag ends', () => {
     vi.useFakeTimers();
     let callback: ((records: Array<{ target: object; isIntersecting: boolean }>) => void) | null = null;
