@@ -467,7 +467,11 @@ test('while a key is held on a slider the equation\'s and the table\'s numbers c
     expect(during.length, `${name}: redrawn while the keys came (${(t1 - t0).toFixed(0)} ms; ${await onScreen()})`).toBeGreaterThan(1);
     // 40 changes in that time; drawn at most once per 100 ms (a timer fires no earlier than asked)
     expect(during.length, `${name}: draws during the keys`).toBeLessThanOrEqual(Math.ceil((t1 - t0) / 100) + 1);
-    for (let i = 1; i < draws.length; i++) expect(draws[i] - draws[i - 1], `${name}: time between two draws`).toBeGreaterThanOrEqual(95);
+    // The throttle holds the starts of two draws 100 ms apart; a MutationObserver reports the end of the
+    // task that drew. A draw in a frame's task also draws the other panel after this one (several ms on a
+    // busy machine: 92 ms was seen), a draw by the timer only this one, so the times seen can be closer by
+    // that much. Drawn every frame, as without the throttle, they would be 17–50 ms apart.
+    for (let i = 1; i < draws.length; i++) expect(draws[i] - draws[i - 1], `${name}: time between two draws`).toBeGreaterThanOrEqual(75);
   }
   // and once the keys stop, the numbers of the last state: the sum row is the float64 evaluator's
   const solved = solveScene(sceneOf(state)).points[0];
