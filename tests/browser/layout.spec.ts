@@ -93,6 +93,22 @@ for (const [name, width, height] of sizes) {
     }
     if (width > 320) await page.screenshot({ path: `docs/screenshots/${name}.png`, fullPage: false });
     if (width < 700 && width > 320) await page.screenshot({ path: `docs/screenshots/${name}-full.png`, fullPage: true });
+    // each discussion question inside its box: a question on the box's border (a fieldset's legend as
+    // browsers place it) cut the border in the middle of its text once it wrapped to two lines
+    await page.locator('#quiz-panel').scrollIntoViewIfNeeded();
+    await expect(page.locator('#quiz .quiz legend').first()).toBeVisible();
+    const questions = await page.evaluate(() => [...document.querySelectorAll<HTMLFieldSetElement>('#quiz .quiz')].map((fs) => {
+      const box = fs.getBoundingClientRect(), q = fs.querySelector('legend')!.getBoundingClientRect();
+      const first = fs.querySelector('legend + *')!.getBoundingClientRect();
+      return { text: fs.querySelector('legend')!.textContent, lines: Math.round(q.height / parseFloat(getComputedStyle(fs.querySelector('legend')!).lineHeight)), below: q.top - box.top - parseFloat(getComputedStyle(fs).borderTopWidth), left: q.left - box.left, right: box.right - q.right, gap: first.top - q.bottom };
+    }));
+    expect(questions.length).toBeGreaterThan(5);
+    if (width <= 1280) expect(questions.some((q) => q.lines >= 2), 'some question wraps to two lines here').toBe(true);
+    for (const q of questions) {
+      expect(q.below, `question "${q.text}" below its box's top border`).toBeGreaterThanOrEqual(2);
+      expect(Math.min(q.left, q.right), `question "${q.text}" inside its box's sides`).toBeGreaterThan(0);
+      expect(q.gap, `question "${q.text}" above its first answer`).toBeGreaterThanOrEqual(0);
+    }
   });
 }
 
