@@ -8,6 +8,7 @@ import katex from 'katex';
 import { mat4Identity, mat4Invert, mat4Transpose, normalMatrix, mat3TransformVec3, transformDirection, transformPoint, type Mat4 } from '../math/mat4';
 import { dot, subtract } from '../math/vec3';
 import { formatNumber, t, type Language, type MessageText } from './i18n';
+import { LabelPlacer } from './labels';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const V1: [number, number, number] = [1, 0, 0];
@@ -54,6 +55,10 @@ function num(x: number, lang: Language, d = 3): string {
   return formatNumber(x, lang, d).replace(',', '{,}');
 }
 
+/** the figure's drawing area, in its own units (x right, y down), and how many of the labels' units make one */
+const VIEW = { x: -3.2, y: -3.2, width: 6.4, height: 6.4 };
+const PX = 100;
+
 export class NormalLab {
   T = [2, 0, 0, 0, 1, 0, 0, 0, 1];
   private inputs: HTMLInputElement[] = [];
@@ -86,7 +91,7 @@ export class NormalLab {
       this.render(this.lang);
     });
     this.figure = document.createElementNS(SVG, 'svg');
-    this.figure.setAttribute('viewBox', '-3.2 -3.2 6.4 6.4');
+    this.figure.setAttribute('viewBox', `${VIEW.x} ${VIEW.y} ${VIEW.width} ${VIEW.height}`);
     this.figure.classList.add('normal-figure');
     this.figure.setAttribute('role', 'img');
     this.out = document.createElement('div');
@@ -167,24 +172,37 @@ export class NormalLab {
       const l = Math.hypot(v[0], v[1]);
       return l > 0 ? [(v[0] / l) * len, (v[1] / l) * len] : [0, 0];
     };
-    // the original plane and normal, faint
-    el('line', { x1: X(V1[0]), y1: Y(V1[1]), x2: X(V2[0]), y2: Y(V2[1]), class: 'plane original' });
-    // the transformed plane (an edge in this view)
-    el('line', { x1: X(n.V1[0]), y1: Y(n.V1[1]), x2: X(n.V2[0]), y2: Y(n.V2[1]), class: 'plane' });
+    // the names are placed by the 3D view's and the 2D lab's label placer, which counts in pixels: in a
+    // group of PX units to one of the figure's, each name off every line, point and other name, inside the figure
+    const labels = new LabelPlacer(VIEW.width * PX, VIEW.height * PX, 28);
+    const px = (x: number, y: number): [number, number] => [(X(x) - VIEW.x) * PX, (Y(y) - VIEW.y) * PX];
+    const segment = (a: readonly number[], b: readonly number[], attrs: Record<string, string | number>) => {
+      el('line', { x1: X(a[0]), y1: Y(a[1]), x2: X(b[0]), y2: Y(b[1]), ...attrs });
+      labels.blockLine(px(a[0], a[1]), px(b[0], b[1]), 5);
+    };
+    // the original plane, faint, and the transformed one (an edge in this view)
+    segment(V1, V2, { class: 'plane original' });
+    segment(n.V1, n.V2, { class: 'plane' });
     const mid = [(n.V1[0] + n.V2[0]) / 2, (n.V1[1] + n.V2[1]) / 2];
+    const names: Array<(group: SVGGElement) => void> = [];
     const arrow = (v: readonly number[], cls: string, label: string, dash?: string) => {
       const d = clampLen(v, 1.3);
-      const a = el('line', { x1: X(mid[0]), y1: Y(mid[1]), x2: X(mid[0] + d[0]), y2: Y(mid[1] + d[1]), class: `vec ${cls}` });
-      if (dash) a.setAttribute('stroke-dasharray', dash);
-      const tx = el('text', { x: X(mid[0] + d[0] * 1.18), y: Y(mid[1] + d[1] * 1.18), class: `vec-label ${cls}` });
-      tx.textContent = label;
+      const tip = [mid[0] + d[0], mid[1] + d[1]];
+      segment(mid, tip, { class: `vec ${cls}`, ...(dash ? { 'stroke-dasharray': dash } : {}) });
+      labels.block(...px(tip[0], tip[1]), 6);
+      names.push((group) => labels.place(group, label, `vec-label ${cls}`, px(mid[0], mid[1]), px(tip[0], tip[1])));
     };
     arrow(n.TN, 'wrong', "T·N", '0.12 0.08');
     if (n.correct) arrow(n.correct, 'right', "(Tᵀ)⁻¹·N");
-    for (const [p, name] of [[n.V1, "V1'"], [n.V2, "V2'"]] as const) {
+    // each vertex named beyond its end of the edge first
+    for (const [p, other, name] of [[n.V1, n.V2, "V1'"], [n.V2, n.V1, "V2'"]] as const) {
       el('circle', { cx: X(p[0]), cy: Y(p[1]), r: 0.07, class: 'vertex' });
-      const tx = el('text', { x: X(p[0]) + 0.1, y: Y(p[1]) + 0.3, class: 'vertex-label' });
-      tx.textContent = name;
+      labels.block(...px(p[0], p[1]), 10);
+      const from = p[0] === other[0] && p[1] === other[1] ? null : px(other[0], other[1]);
+      names.push((group) => labels.place(group, name, 'vertex-label', from, px(p[0], p[1]), 26));
     }
+    // the names last, over every line
+    const group = el('g', { transform: `translate(${VIEW.x} ${VIEW.y}) scale(${1 / PX})` }) as SVGGElement;
+    for (const place of names) place(group);
   }
 }

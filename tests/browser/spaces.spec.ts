@@ -20,6 +20,51 @@ test("the normal lab shows the lecture's numbers for T = diag(2,1,1)", async ({ 
   await expect(page.locator('.normal-note')).toHaveAttribute('data-note', 'normals.explain');
 });
 
+test("the normal lab's figure: every name inside the figure, and no line through a vertex's name, for the lecture's T and others", async ({ page }) => {
+  const cell = (r: number, c: number) => page.locator(`.matrix-input input[data-t="${r}${c}"]`);
+  await page.locator('#normals').scrollIntoViewIfNeeded();
+  // the lecture's T, then (rows and columns from 1) T[2][2] = 3, T[2][2] = 0.5, T[1][2] = 1 (there the names
+  // of T·N and (Tᵀ)⁻¹·N ran out at the figure's right), T[1][1] = 0.5
+  for (const [r, c, value] of [[-1, -1, ''], [1, 1, '3'], [1, 1, '0,5'], [0, 1, '1'], [0, 0, '0,5']] as const) {
+    if (r >= 0) {
+      await cell(r, c).fill(value);
+      await cell(r, c).press('Enter');
+    }
+    const crossings = await page.evaluate(() => {
+      const svg = document.querySelector<SVGSVGElement>('#normal-lab svg.normal-figure')!;
+      const lines = [...svg.querySelectorAll<SVGLineElement>('line:not(.axis)')];
+      const found: string[] = [];
+      // a text's box in the figure's own units (the names sit in a scaled group of their own)
+      const boxOf = (text: SVGTextElement) => {
+        const b = text.getBBox(), m = svg.getScreenCTM()!.inverse().multiply(text.getScreenCTM()!);
+        const corners = [[b.x, b.y], [b.x + b.width, b.y + b.height]].map(([x, y]) => new DOMPoint(x, y).matrixTransform(m));
+        return { x: Math.min(corners[0].x, corners[1].x), y: Math.min(corners[0].y, corners[1].y), width: Math.abs(corners[1].x - corners[0].x), height: Math.abs(corners[1].y - corners[0].y) };
+      };
+      for (const label of svg.querySelectorAll<SVGTextElement>('text')) {
+        const b = boxOf(label);
+        for (const line of lines) {
+          const [x1, y1, x2, y2] = (['x1', 'y1', 'x2', 'y2'] as const).map((k) => line[k].baseVal.value);
+          for (let i = 0; i <= 400; i++) {
+            const x = x1 + ((x2 - x1) * i) / 400, y = y1 + ((y2 - y1) * i) / 400;
+            if (x > b.x + 0.01 && x < b.x + b.width - 0.01 && y > b.y + 0.01 && y < b.y + b.height - 0.01) {
+              found.push(`"${label.textContent}" crossed by the line ${line.getAttribute('class')}`);
+              break;
+            }
+          }
+        }
+      }
+      const view = svg.viewBox.baseVal;
+      for (const label of svg.querySelectorAll<SVGTextElement>('text')) {
+        const b = boxOf(label);
+        if (b.x < view.x || b.y < view.y || b.x + b.width > view.x + view.width || b.y + b.height > view.y + view.height) found.push(`"${label.textContent}" out of the figure`);
+      }
+      return { found, labels: svg.querySelectorAll('text.vertex-label').length };
+    });
+    expect(crossings.labels, 'both vertices named').toBe(2);
+    expect(crossings.found, `T changed at ${r},${c}`).toEqual([]);
+  }
+});
+
 test('editing T updates every number to the float64 core, and singular or mirroring T are explained', async ({ page }) => {
   const cell = (r: number, c: number) => page.locator(`.matrix-input input[data-t="${r}${c}"]`);
   await cell(1, 1).fill('3');
