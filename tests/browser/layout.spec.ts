@@ -36,6 +36,20 @@ for (const [name, width, height] of sizes) {
         expect(overlap, `${a.id} overlaps ${c.id}`).toBe(false);
       }
     }
+    // every scene's name whole in the scene menu: the menu as wide as the browser makes one that holds its
+    // longest name (a copy without a width limit), at least where the screen has room for that
+    const menu = await page.evaluate(() => {
+      const select = document.getElementById('preset') as HTMLSelectElement;
+      const copy = select.cloneNode(true) as HTMLSelectElement;
+      copy.style.maxWidth = 'none';
+      copy.style.width = 'auto';
+      copy.style.position = 'absolute';
+      select.after(copy);
+      const needed = copy.getBoundingClientRect().width;
+      copy.remove();
+      return { width: select.getBoundingClientRect().width, needed, names: [...select.options].map((o) => o.textContent) };
+    });
+    if (width >= 390) expect(menu.width, `the scene menu holds its longest name (${menu.names.join(', ')})`).toBeGreaterThanOrEqual(menu.needed - 0.5);
     // nothing wider than the window: no horizontal scrolling of the page, every panel inside
     const widths = await page.evaluate(() => ({ doc: document.documentElement.scrollWidth, win: innerWidth }));
     expect(widths.doc).toBeLessThanOrEqual(widths.win);
