@@ -49,6 +49,22 @@ export function lightName(i: number, lang: Language): string {
   return t(lang, 'light.name', { light: i + 1 });
 }
 
+const colourNames = ['light.red', 'light.green', 'light.blue'] as const;
+
+/**
+ * A light's name in a language: the names the app and its presets give ("Licht 2", the teapot's "Rot")
+ * follow the language, in either direction; a name of the user's own (from a scene file) stays as it is.
+ */
+export function lightNameIn(name: string, lang: Language): string {
+  for (const from of ['de', 'en'] as const) {
+    const [before, after] = t(from, 'light.name').split('{light}');
+    const number = name.startsWith(before) && name.endsWith(after) ? name.slice(before.length, name.length - after.length) : '';
+    if (/^[1-9]\d{0,2}$/.test(number)) return t(lang, 'light.name', { light: number });
+    for (const key of colourNames) if (name === t(from, key)) return t(lang, key);
+  }
+  return name;
+}
+
 export const presetMeshes: Record<PresetName, MeshKind> = {
   reflection: 'plane',
   sphere: 'uvSphere',
@@ -92,6 +108,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
 export function presetState(name: PresetName, base: AppState | null, lang: Language): AppState {
   const scene = presets[name]();
   const state = stateFromScene(scene, base, lang, presetMeshes[name]);
+  for (const l of state.lights) l.name = lightNameIn(l.name, lang);
   // the presets' points lie on the unit sphere or the plane; the teapot lies inside that sphere.
   // Always on the default detail's teapot: the preset is then the same at every detail (the preset
   // menu recognises it by its numbers), within the tessellation's difference of the mesh drawn

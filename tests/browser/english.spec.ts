@@ -149,3 +149,34 @@ test('in English no German text is shown: every panel open, presenter mode walke
   }
   expect([...new Set(found)]).toEqual([]);
 });
+
+test('the light names the app gives follow the language: the lights list and the table, a preset, the exercise scene, and back', async ({ page }) => {
+  await page.goto('/');
+  await settle(page);
+  const names = async () => ({
+    chips: await page.locator('#controls .light-chip').allTextContents(),
+    rows: await page.locator('table.values tbody tr[data-light] th').allTextContents(),
+  });
+  expect((await names()).chips).toEqual(['1: Licht 1']);
+  await page.locator('#lang-toggle').click();
+  await settle(page);
+  expect(await names()).toEqual({ chips: ['1: Light 1'], rows: ['1 Light 1'] });
+  await page.locator('#preset').selectOption('shinyThree');
+  await settle(page);
+  expect((await names()).chips).toEqual(['1: Red', '2: Green', '3: Blue']);
+  await page.locator('#preset').selectOption('fiveLights');
+  await settle(page);
+  expect((await names()).chips).toEqual([1, 2, 3, 4, 5].map((i) => `${i}: Light ${i}`));
+  // the exercise's own scene, shown from its panel
+  await page.locator('#exercise-panel').scrollIntoViewIfNeeded();
+  await page.locator('#exercise-panel button[data-action="show"]').click();
+  await settle(page);
+  expect((await names()).chips).toEqual([1, 2, 3, 4, 5].map((i) => `${i}: Light ${i}`));
+  await page.locator('#preset').selectOption('shinyThree');
+  await settle(page);
+  await page.locator('#lang-toggle').click();
+  await settle(page);
+  expect((await names()).chips).toEqual(['1: Rot', '2: Grün', '3: Blau']);
+  // the preset menu still names the preset: light names are not part of what it compares
+  await expect(page.locator('#preset')).toHaveValue('shinyThree');
+});

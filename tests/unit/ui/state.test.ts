@@ -1,5 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { presetState, Store, type AppState } from '../../../src/ui/state';
+import { lightNameIn, presetState, Store, type AppState } from '../../../src/ui/state';
+import { presets } from '../../../src/scene/presets';
 
 // In Node there is no requestAnimationFrame: the store falls back to a 16 ms timer, which fake timers drive.
 describe('Store.updateSoon: one update per frame however many events arrive', () => {
@@ -61,5 +62,29 @@ describe('Store.updateSoon: one update per frame however many events arrive', ()
     store.update((d) => { d.material.n = n0 + 5; d.lights[0].position[0] = 123; });
     expect(before.material.n).toBe(n0);
     expect(before.lights[0].position[0]).not.toBe(123);
+  });
+});
+
+describe('light names follow the language where the app gave them', () => {
+  it('translates the numbered names and the colours both ways, and keeps a name of the user\'s own', () => {
+    expect(lightNameIn('Licht 1', 'en')).toBe('Light 1');
+    expect(lightNameIn('Light 12', 'de')).toBe('Licht 12');
+    expect(lightNameIn('Licht 3', 'de')).toBe('Licht 3');
+    expect(lightNameIn('Grün', 'en')).toBe('Green');
+    expect(lightNameIn('Blue', 'de')).toBe('Blau');
+    for (const own of ['Lampe A', 'Licht', 'Licht 0', 'Licht 1a', 'Light 1 ', 'rot', 'Licht 1234', '']) {
+      expect(lightNameIn(own, 'en')).toBe(own);
+      expect(lightNameIn(own, 'de')).toBe(own);
+    }
+  });
+
+  it('gives every preset its light names in the language it is opened in', () => {
+    for (const name of Object.keys(presets) as Array<keyof typeof presets>) {
+      const de = presetState(name, null, 'de').lights.map((l) => l.name);
+      const en = presetState(name, null, 'en').lights.map((l) => l.name);
+      expect(de.length).toBeGreaterThan(0);
+      expect(en.map((n) => lightNameIn(n, 'de'))).toEqual(de);
+      for (const n of en) expect(n, `${name}: an English light name`).toMatch(/^(Light \d+|Red|Green|Blue)$/);
+    }
   });
 });
