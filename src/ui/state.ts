@@ -44,7 +44,7 @@ export interface AppState {
   observer: ViewCamera;
 }
 
-/** Light colours for the swatches and gizmos: the light's own I_d, never the only cue (each light is numbered). */
+/** The name a light added as the i-th gets ("Licht 2", "Light 2"). */
 export function lightName(i: number, lang: Language): string {
   return t(lang, 'light.name', { light: i + 1 });
 }
