@@ -184,14 +184,26 @@ export function typesetLive(div: HTMLElement, tex: string, options: { throwOnErr
     before.values = values;
     return;
   }
-  katex.render(tex, div, { ...katexOptions, throwOnError: options.throwOnError ?? katexOptions.throwOnError, displayMode: false });
+  // each number's box told by its place in the TeX: KaTeX lays out a matrix (and every aligned block)
+  // column by column, so the boxes' order in the HTML is not the TeX's
+  let k = 0;
+  const indexed = tex.replace(liveNumber, (_m, v: string) => `\\htmlClass{lv lv${k++}}{\\text{${v}}}`);
+  katex.render(indexed, div, { ...katexOptions, throwOnError: options.throwOnError ?? katexOptions.throwOnError, displayMode: false });
+  const source = div.querySelector('.katex-mathml annotation');
+  if (source) setTextContent(source, tex);
   shown.set(div, { shape, values });
 }
 
 /** Replaces the digits of a typeset line; false when its boxes do not match (then it is typeset anew). */
 function patchNumbers(div: HTMLElement, old: string[], values: string[]): boolean {
-  const boxes = div.querySelectorAll('.katex-html .lv > .text > .mord');
-  if (boxes.length !== values.length) return false;
+  // in the TeX's order (class lv<k>), not the HTML's
+  const boxes: Element[] = [];
+  for (const box of div.querySelectorAll('.katex-html .lv > .text > .mord')) {
+    const k = Number(/(?:^|\s)lv(\d+)(?:\s|$)/.exec(box.parentElement!.parentElement!.className)?.[1]);
+    if (!(k >= 0 && k < values.length) || boxes[k]) return false;
+    boxes[k] = box;
+  }
+  if (boxes.filter(Boolean).length !== values.length) return false;
   // the MathML's number texts, told from other \text by their old values, in order
   const mtext: Element[] = [];
   for (const m of div.querySelectorAll('.katex-mathml mtext')) if (mtext.length < old.length && m.textContent === old[mtext.length]) mtext.push(m);

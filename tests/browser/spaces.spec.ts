@@ -1,5 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { spawnSync } from 'node:child_process';
+import katex from 'katex';
 import { normalLabNumbers } from '../../src/ui/normal-lab';
 import { sceneOf } from '../../src/ui/state';
 import { appState, canvasPixels, choosePreset, settle } from './helpers';
@@ -259,4 +260,26 @@ test('side by side: the left half is lit with normals × M, the right half with 
   expect(split.right).toEqual(right.right);
   expect(split.left).not.toEqual(right.left);
   await expect(page.locator('.view3d-overlay .split-label').first()).toContainText('falsch');
+});
+
+test("numbers patched into a typeset formula read as the same TeX typeset anew: the stepper's matrices and the live equation, after the camera moved", async ({ page }) => {
+  await page.locator('#spaces').scrollIntoViewIfNeeded();
+  await page.getByRole('button', { name: 'Alle Schritte' }).click();
+  await settle(page);
+  // the camera moved by the keys on the 2D lab's eye: View changes, and it is not symmetric
+  const eye = page.locator('svg.lab2d g.handle[data-handle="eye"]');
+  await eye.scrollIntoViewIfNeeded();
+  await eye.focus();
+  for (let i = 0; i < 6; i++) await eye.press('ArrowLeft');
+  await page.locator('#spaces').scrollIntoViewIfNeeded();
+  await settle(page);
+  const shown = await page.evaluate(() => [...document.querySelectorAll('#spaces .step-line, #live-equation .live-line')].flatMap((line) =>
+    [...line.querySelectorAll('.katex')].map((k) => ({ tex: k.querySelector('.katex-mathml annotation')!.textContent!, text: k.querySelector('.katex-html')!.textContent! }))));
+  const matrices = shown.filter((f) => f.tex.includes('bmatrix'));
+  expect(matrices.length, 'the stepper shows its matrices').toBeGreaterThanOrEqual(2);
+  const fresh = await page.evaluate((htmls) => htmls.map((h) => new DOMParser().parseFromString(h, 'text/html').querySelector('.katex-html')!.textContent),
+    shown.map((f) => katex.renderToString(f.tex, { output: 'html', trust: (c: { command: string }) => c.command === '\\htmlClass', strict: false, throwOnError: false })));
+  shown.forEach((f, i) => expect(f.text, f.tex).toBe(fresh[i]));
+  // the keys moved the camera, so these formulas were patched, not typeset anew (their shapes did not change)
+  expect((await appState(page)).camera.eye).not.toEqual([0, 0.6, 5.5]);
 });
