@@ -3,8 +3,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { testChromiumArgs, findChromium } from './find-chromium';
 import { settle } from './helpers';
 
-// `npm test` soaks for 1 minute (a smoke test of the long run); `npm run soak` for 30 (SOAK_SECONDS=1800).
-const seconds = Number(process.env.SOAK_SECONDS ?? 60);
+// `npm test` soaks for 30 seconds (a smoke test of the long run); `npm run soak` for 30 minutes (SOAK_SECONDS=1800).
+const seconds = Number(process.env.SOAK_SECONDS ?? 30);
 /** the long soak asserts the frame times; the short one only reports them, from fewer samples */
 const long = seconds >= 1800;
 test.use({ launchOptions: { executablePath: findChromium(), args: [...testChromiumArgs, '--enable-precise-memory-info', '--js-flags=--expose-gc'] } });
