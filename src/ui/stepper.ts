@@ -231,9 +231,11 @@ export class Stepper {
     if (shown.includes('result')) add('result', (div) => {
       const check = worldCheck(s, 2);
       r.lights.forEach((l, i) => {
-        line(div, `N \\cdot L_${i + 1} = ${num(l.NdotL, lang, 4)},\\quad R_${i + 1} \\cdot V = ${num(l.RdotV, lang, 4)}` +
-          `\\qquad \\text{${t(lang, 'stepper.inWorld')}}: ${num(check.world[i][0], lang, 4)},\\ ${num(check.world[i][1], lang, 4)}` +
-          `\\qquad \\text{${t(lang, 'stepper.stretched')}}: ${num(check.stretched[i][0], lang, 4)},\\ ${num(check.stretched[i][1], lang, 4)}`,
+        // three groups, each kept on one line (braces), the line broken only between them: a label never
+        // ends a line apart from its numbers
+        line(div, `{N \\cdot L_${i + 1} = ${num(l.NdotL, lang, 4)},\\quad R_${i + 1} \\cdot V = ${num(l.RdotV, lang, 4)}}` +
+          `\\qquad\\allowbreak {\\text{${t(lang, 'stepper.inWorld')}}: ${num(check.world[i][0], lang, 4)},\\ ${num(check.world[i][1], lang, 4)}}` +
+          `\\qquad\\allowbreak {\\text{${t(lang, 'stepper.stretched')}}: ${num(check.stretched[i][0], lang, 4)},\\ ${num(check.stretched[i][1], lang, 4)}}`,
         { check: String(i), value: JSON.stringify({ camera: [l.NdotL, l.RdotV], world: check.world[i], stretched: check.stretched[i] }) });
       });
       text(div, 'stepper.rigid');

@@ -283,3 +283,27 @@ test("numbers patched into a typeset formula read as the same TeX typeset anew: 
   // the keys moved the camera, so these formulas were patched, not typeset anew (their shapes did not change)
   expect((await appState(page)).camera.eye).not.toEqual([0, 0.6, 5.5]);
 });
+
+test("the stepper's last step keeps each label with its numbers when its line wraps, also in presenter mode", async ({ page }) => {
+  await page.locator('#spaces').scrollIntoViewIfNeeded();
+  await page.getByRole('button', { name: 'Alle Schritte' }).click();
+  await settle(page);
+  // KaTeX puts each piece of a line between two places where it may wrap in a span of its own
+  const pieces = () => page.locator('#spaces .step-line[data-check] .katex-html').evaluateAll((lines) =>
+    lines.map((l) => [...l.querySelectorAll(':scope > .katex-base, :scope > .base')].map((b) => ({ text: b.textContent!.replace(/\u200b/g, '').trim(), top: Math.round(b.getBoundingClientRect().top) }))));
+  for (const mode of ['page', 'presenter']) {
+    if (mode === 'presenter') {
+      await page.locator('#presenter-toggle').click();
+      await expect(page.locator('body.presenter')).toHaveCount(1);
+      // to the stepper's part, whose lines are wider in large type
+      for (let i = 0; i < 40 && !(await page.locator('#spaces .step-line[data-check]').first().isVisible()); i++) await page.keyboard.press('PageDown');
+      await settle(page);
+    }
+    const lines = await pieces();
+    expect(lines.length).toBeGreaterThan(0);
+    // no piece may end with a label's colon, which would leave the label at a line's end
+    for (const bases of lines) for (const b of bases) expect(b.text, `${mode}: ${bases.map((x) => x.text).join(' | ')}`).not.toMatch(/:$/);
+    // in large type the line does wrap, so the pieces are what the reader sees
+    if (mode === 'presenter') expect(lines.some((bases) => new Set(bases.map((b) => b.top)).size > 1), `presenter mode wraps: ${JSON.stringify(lines)}`).toBe(true);
+  }
+});
