@@ -12,7 +12,7 @@ import { messages as messageTable, storedLanguage, storeLanguage, t, type Langua
 import { Controls } from './controls';
 import type { Lab2D } from './lab2d';
 import { renderTable } from './table';
-import { enabledIndex, lightNameIn, presetState, sceneOf, Store, type AppState } from './state';
+import { enabledIndex, localiseLightNames, presetState, sceneOf, Store, type AppState } from './state';
 import { View3D } from './view3d';
 import type { Stepper } from './stepper';
 import type { NormalLab } from './normal-lab';
@@ -197,7 +197,7 @@ function bindLanguage(doc: Document, store: Store): void {
     storeLanguage(next);
     store.update((d) => {
       d.lang = next;
-      for (const l of d.lights) l.name = lightNameIn(l.name, next);
+      localiseLightNames(d.lights, next);
     });
   });
 }

@@ -198,12 +198,14 @@ export function typesetLive(div: HTMLElement, tex: string, options: { throwOnErr
 function patchNumbers(div: HTMLElement, old: string[], values: string[]): boolean {
   // in the TeX's order (class lv<k>), not the HTML's
   const boxes: Element[] = [];
+  let found = 0;
   for (const box of div.querySelectorAll('.katex-html .lv > .text > .mord')) {
-    const k = Number(/(?:^|\s)lv(\d+)(?:\s|$)/.exec(box.parentElement!.parentElement!.className)?.[1]);
-    if (!(k >= 0 && k < values.length) || boxes[k]) return false;
+    const k = Number(/(?:^|\s)lv(\d+)(?:\s|$)/.exec(box.closest('.lv')!.className)?.[1]);
+    if (!(k < values.length) || boxes[k]) return false;
     boxes[k] = box;
+    found++;
   }
-  if (boxes.filter(Boolean).length !== values.length) return false;
+  if (found !== values.length) return false;
   // the MathML's number texts, told from other \text by their old values, in order
   const mtext: Element[] = [];
   for (const m of div.querySelectorAll('.katex-mathml mtext')) if (mtext.length < old.length && m.textContent === old[mtext.length]) mtext.push(m);

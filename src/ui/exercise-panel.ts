@@ -8,7 +8,7 @@ import { loadProgress, saveProgress, type Progress } from '../lesson/progress';
 import { questions, isCorrect, type Question } from '../lesson/quiz';
 import { formatNumber, formatSmart, formatVector, t, type Language, type MessageKey, type MessageText } from './i18n';
 import './messages-exercise';
-import { lightNameIn, stateFromScene, type Store } from './state';
+import { localiseLightNames, stateFromScene, type Store } from './state';
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, text?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -92,7 +92,7 @@ export class ExercisePanel {
     const show = el('button', { type: 'button', 'data-action': 'show' }, t(lang, 'exercise.show'));
     show.addEventListener('click', () => {
       const state = stateFromScene(this.task.scene, this.store.state, lang, 'plane');
-      for (const l of state.lights) l.name = lightNameIn(l.name, lang);
+      localiseLightNames(state.lights, lang);
       this.store.replace(state);
       this.store.update((d) => { d.selectedLight = 0; });
     });

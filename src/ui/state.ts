@@ -65,6 +65,11 @@ export function lightNameIn(name: string, lang: Language): string {
   return name;
 }
 
+/** The app's own light names in `lang` (lightNameIn): for a scene the app made, and when the language is switched. */
+export function localiseLightNames(lights: Array<{ name: string }>, lang: Language): void {
+  for (const l of lights) l.name = lightNameIn(l.name, lang);
+}
+
 export const presetMeshes: Record<PresetName, MeshKind> = {
   reflection: 'plane',
   sphere: 'uvSphere',
@@ -108,7 +113,7 @@ export function stateFromScene(scene: Scene, base: AppState | null, lang: Langua
 export function presetState(name: PresetName, base: AppState | null, lang: Language): AppState {
   const scene = presets[name]();
   const state = stateFromScene(scene, base, lang, presetMeshes[name]);
-  for (const l of state.lights) l.name = lightNameIn(l.name, lang);
+  localiseLightNames(state.lights, lang);
   // the presets' points lie on the unit sphere or the plane; the teapot lies inside that sphere.
   // Always on the default detail's teapot: the preset is then the same at every detail (the preset
   // menu recognises it by its numbers), within the tessellation's difference of the mesh drawn
